@@ -1,0 +1,5 @@
+add_subdirectory(physics)
+add_subdirectory(scenario)
+add_subdirectory(geometry)
+add_subdirectory(trace)
+add_subdirectory(optimise)
