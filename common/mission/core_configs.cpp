@@ -1,0 +1,66 @@
+#include "mission/core_configs.hpp"
+
+#include <cmath>
+
+namespace despin::mission {
+
+TwinConfig twin_config(const scenario::LoadedScenario& scn, const TargetModel& model) {
+  TwinConfig c;
+  c.inertia_B_kgm2 = model.inertia_B_kgm2();
+  c.initial = scn.initial_state;
+  c.rep_rate_hz = scn.rep_rate_hz;
+  return c;
+}
+
+JitterConfig jitter_config(const scenario::LoadedScenario& scn, uint64_t seed) {
+  JitterConfig c;
+  c.angle_1 = scn.jitter_1;
+  c.angle_2 = scn.jitter_2;
+  c.servicer_position = scn.servicer_position;
+  c.target_position = scn.target_position;
+  c.rep_rate_hz = scn.rep_rate_hz;
+  c.seed = seed;
+  return c;
+}
+
+optimise::OptimiserConfig optimiser_config(const scenario::LoadedScenario& scn) {
+  const auto& o = scn.proto.optimiser();
+  optimise::OptimiserConfig c;
+  c.merit_expression = o.merit_expression();
+  c.map_resolution = o.map_resolution();
+  c.candidates = o.candidates();
+  c.robust = o.robust();
+  c.erosion_jitter_multiple = o.erosion_jitter_multiple();
+  c.lowpass_jitter_multiple = o.lowpass_jitter_multiple();
+  JitterCore jitter(jitter_config(scn, 0));
+  c.jitter_rms_rad = jitter.pointing_rms_rad(scn.laser_position_N_m.norm());
+  return c;
+}
+
+StopRule stop_rule(const scenario::LoadedScenario& scn) {
+  const auto& run = scn.proto.run();
+  StopRule r;
+  const double f = scn.rep_rate_hz;
+  const double w0 = scn.initial_state.omega_BN_B.norm();
+  r.capture_rate_rad_s = run.capture_rate_deg_s() * M_PI / 180.0;
+  switch (run.stop_case()) {
+    case scenario::Run::kPulses:
+      r.max_pulses = run.pulses();
+      break;
+    case scenario::Run::kRevolutions:
+      // One revolution of the initial spin = 2π/|ω0| seconds (paper: 7.6 s, 380 pulses).
+      r.max_pulses = static_cast<uint64_t>(std::llround(run.revolutions() * 2.0 * M_PI / w0 * f));
+      break;
+    case scenario::Run::kDurationS:
+      r.max_pulses = static_cast<uint64_t>(std::llround(run.duration_s() * f));
+      break;
+    case scenario::Run::kUntilCapture:
+    case scenario::Run::STOP_NOT_SET:
+      r.until_capture = true;
+      r.max_pulses = static_cast<uint64_t>(std::llround(run.max_duration_s() * f));
+      break;
+  }
+  return r;
+}
+
+}  // namespace despin::mission

@@ -1,0 +1,27 @@
+// Builds each core's Config from a loaded scenario: one place, so the in-process run and
+// the DDS services configure their cores identically (bit-identical results depend on it).
+#pragma once
+
+#include <cstdint>
+
+#include "mission/jitter_core.hpp"
+#include "mission/target_model.hpp"
+#include "mission/twin_core.hpp"
+#include "optimise/aim_optimiser.hpp"
+#include "scenario/scenario_loader.hpp"
+
+namespace despin::mission {
+
+TwinConfig twin_config(const scenario::LoadedScenario& scn, const TargetModel& model);
+JitterConfig jitter_config(const scenario::LoadedScenario& scn, uint64_t seed);
+optimise::OptimiserConfig optimiser_config(const scenario::LoadedScenario& scn);
+
+// How many pulses a run lasts, resolved from the scenario's stop condition.
+struct StopRule {
+  uint64_t max_pulses = 0;       // hard bound
+  bool until_capture = false;    // also stop once |ω| < capture rate
+  double capture_rate_rad_s = 0.0;
+};
+StopRule stop_rule(const scenario::LoadedScenario& scn);
+
+}  // namespace despin::mission

@@ -1,0 +1,79 @@
+#include "mission/inproc_run.hpp"
+
+namespace despin::mission {
+
+trace::PulseInput pulse_input(const TwinState& state, const optimise::AimDecision& aim,
+                              const trace::Disturbance& dist, const Vec3& laser_position_N_m) {
+  trace::PulseInput in;
+  in.q_BN = state.q_BN;
+  in.laser_position_N_m = laser_position_N_m;
+  in.aim_dir_N = aim.aim_dir_N;
+  in.disturbance = dist;
+  return in;
+}
+
+PulseRecord make_record(const TwinState& state, const optimise::AimDecision& aim,
+                        const trace::PulseOutput* result) {
+  PulseRecord r;
+  r.seq = state.seq;
+  r.t_s = state.t_s;
+  r.omega_BN_B_rad_s = state.omega_BN_B_rad_s;
+  r.L_N_kgm2_s = state.L_N_kgm2_s;
+  r.held = aim.hold_fire || result == nullptr;
+  r.aim_dir_N = aim.aim_dir_N;
+  r.aim_point_B_m = aim.aim_point_B_m;
+  if (result != nullptr) {
+    r.delta_L_N_kgm2_s = result->delta_L_N_kgm2_s;
+    r.delta_L_B_kgm2_s = result->delta_L_B_kgm2_s;
+    r.delta_p_N_Ns = result->delta_p_N_Ns;
+    r.energy_fired_J = result->energy_fired_J;
+    r.energy_clipped_J = result->energy_clipped_J;
+    r.energy_on_target_J = result->energy_on_target_J;
+    r.energy_restricted_J = result->energy_restricted_J;
+    r.energy_missed_J = result->energy_missed_J;
+    r.hits = result->hits;
+    r.peak_fluence_J_cm2 = result->peak_fluence_J_cm2;
+    r.mean_cm_Ns_J = result->mean_cm_Ns_J;
+  }
+  return r;
+}
+
+InprocResult run_inproc(const scenario::LoadedScenario& scn, const TargetModel& model,
+                        const StopRule& stop, uint64_t seed, const ProgressFn& progress) {
+  TwinCore twin(twin_config(scn, model));
+  JitterCore jitter(jitter_config(scn, seed));
+  optimise::AimOptimiser optimiser(model.scene(), scn.materials, model.tracer(),
+                                   optimiser_config(scn));
+  const Vec3 laser_N = scn.laser_position_N_m;
+
+  InprocResult out;
+  out.summary_inputs.initial_omega_BN_B_rad_s = twin.state().omega_BN_B_rad_s;
+  out.summary_inputs.initial_L_N_kgm2_s = twin.state().L_N_kgm2_s;
+  out.summary_inputs.rep_rate_hz = scn.rep_rate_hz;
+  out.summary_inputs.efficiency_total = scn.efficiency_total;
+  out.summary_inputs.capture_rate_rad_s = stop.capture_rate_rad_s;
+  out.records.reserve(static_cast<size_t>(std::min<uint64_t>(stop.max_pulses, 1u << 22)));
+
+  for (uint64_t k = 0; k < stop.max_pulses; ++k) {
+    const TwinState state = twin.state();                           // 1. twin state k
+    if (stop.until_capture && state.omega_BN_B_rad_s.norm() < stop.capture_rate_rad_s) break;
+    const trace::Disturbance dist = jitter.at(state.seq);           // 2. disturbance k
+    const optimise::AimDecision aim = optimiser.step(               // 3. aim k
+        {state.seq, state.q_BN, state.omega_BN_B_rad_s, laser_N});
+    if (aim.hold_fire) {
+      out.records.push_back(make_record(state, aim, nullptr));
+      twin.step(Vec3::Zero());
+    } else {
+      const trace::PulseOutput result =                              // 4. pulse k
+          model.tracer().fire(pulse_input(state, aim, dist, laser_N));
+      out.records.push_back(make_record(state, aim, &result));
+      twin.step(result.delta_L_N_kgm2_s);                            // 5. apply, propagate
+    }
+    if (progress) progress(k + 1, stop.max_pulses);
+  }
+  out.summary_inputs.final_omega_BN_B_rad_s = twin.state().omega_BN_B_rad_s;
+  out.summary_inputs.final_L_N_kgm2_s = twin.state().L_N_kgm2_s;
+  return out;
+}
+
+}  // namespace despin::mission

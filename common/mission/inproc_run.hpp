@@ -1,0 +1,34 @@
+// The pulse cycle of DESIGN §1 with the cores wired directly in one process
+// (`despin run --mode inproc`). The distributed run wires the same cores over DDS.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "mission/core_configs.hpp"
+#include "mission/mission_summary.hpp"
+#include "mission/pulse_record.hpp"
+
+namespace despin::mission {
+
+struct InprocResult {
+  std::vector<PulseRecord> records;
+  SummaryInputs summary_inputs;
+};
+
+using ProgressFn = std::function<void(uint64_t done, uint64_t total)>;
+
+// Runs the pulse cycle until `stop` says so.
+InprocResult run_inproc(const scenario::LoadedScenario& scn, const TargetModel& model,
+                        const StopRule& stop, uint64_t seed, const ProgressFn& progress = {});
+
+// One pulse of the cycle, shared with the distributed tracer: the tracer input for
+// twin state + aim + disturbance.
+trace::PulseInput pulse_input(const TwinState& state, const optimise::AimDecision& aim,
+                              const trace::Disturbance& dist, const Vec3& laser_position_N_m);
+
+// Fills a record from the state before the pulse, the aim and the pulse's result.
+PulseRecord make_record(const TwinState& state, const optimise::AimDecision& aim,
+                        const trace::PulseOutput* result);
+
+}  // namespace despin::mission

@@ -1,0 +1,49 @@
+// Mission figures from a pulse sequence (DESIGN §3 "Mission figures", paper §5.2 and §5.4).
+// Field names are the stable keys of OUT/summary.json (documented in the README).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "mission/pulse_record.hpp"
+
+namespace despin::mission {
+
+struct SummaryInputs {
+  Vec3 initial_omega_BN_B_rad_s = Vec3::Zero();
+  Vec3 initial_L_N_kgm2_s = Vec3::Zero();
+  Vec3 final_omega_BN_B_rad_s = Vec3::Zero();  // after the last pulse and its interval
+  Vec3 final_L_N_kgm2_s = Vec3::Zero();
+  double rep_rate_hz = 50.0;
+  double efficiency_total = 0.2;
+  double capture_rate_rad_s = 0.0;
+};
+
+struct MissionSummary {
+  uint64_t pulses_fired = 0;
+  uint64_t pulses_held = 0;
+  double sim_time_s = 0.0;
+  double energy_fired_J = 0.0, energy_clipped_J = 0.0, energy_on_target_J = 0.0;
+  double energy_restricted_J = 0.0, energy_missed_J = 0.0;
+  Vec3 delta_L_N_kgm2_s = Vec3::Zero();
+  double spin_period_s = 0.0;                   // 2π / |ω0|
+  double revolutions = 0.0;                     // sim_time / spin period
+  double delta_L_z_per_rev_kgm2_s = 0.0;        // along the initial L direction, per revolution
+  double transverse_delta_L_per_rev_kgm2_s = 0.0;
+  double energy_on_target_per_rev_J = 0.0;
+  double initial_L_kgm2_s = 0.0;
+  double capture_L_kgm2_s = 0.0;
+  double despin_time_estimate_days = 0.0;       // < 0 when the spin is not decreasing
+  double mean_power_W = 0.0;                    // Eq. 14 with the energy on target (paper)
+  double mean_power_fired_W = 0.0;              // Eq. 14 with the energy fired
+  Vec3 omega_final_B_rad_s = Vec3::Zero();
+  double max_transverse_rate_deg_s = 0.0;
+  double final_rate_deg_s = 0.0;
+};
+
+MissionSummary summarise(const std::vector<PulseRecord>& records, const SummaryInputs& in);
+nlohmann::json to_json(const MissionSummary& s);
+
+}  // namespace despin::mission

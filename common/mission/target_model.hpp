@@ -1,0 +1,36 @@
+// The target as the cores see it, built once from a loaded scenario: the mesh in B (origin at
+// the centre of mass), its inertia, the Embree scene and the tracer. Owned in one place so the
+// in-process run, `despin pulse` and the services build it identically.
+#pragma once
+
+#include <memory>
+
+#include "geometry/embree_scene.hpp"
+#include "geometry/mass_properties.hpp"
+#include "geometry/target_mesh.hpp"
+#include "scenario/scenario_loader.hpp"
+#include "trace/ablation_tracer.hpp"
+
+namespace despin::mission {
+
+class TargetModel {
+ public:
+  // Keeps a reference to `scn` (its material library): scn must outlive the model.
+  explicit TargetModel(const scenario::LoadedScenario& scn, trace::TracerConfig tracer_cfg = {});
+
+  const geometry::TargetMesh& mesh() const { return mesh_; }
+  const Mat3& inertia_B_kgm2() const { return inertia_B_kgm2_; }
+  const geometry::EmbreeScene& scene() const { return *scene_; }
+  const trace::AblationTracer& tracer() const { return *tracer_; }
+  // Mass properties of the mesh at the scenario mass, when the mesh is closed.
+  const std::optional<geometry::MassProperties>& mesh_mass_properties() const { return mesh_mp_; }
+
+ private:
+  geometry::TargetMesh mesh_;
+  Mat3 inertia_B_kgm2_;
+  std::optional<geometry::MassProperties> mesh_mp_;
+  std::unique_ptr<geometry::EmbreeScene> scene_;   // references mesh_
+  std::unique_ptr<trace::AblationTracer> tracer_;  // references *scene_
+};
+
+}  // namespace despin::mission

@@ -1,0 +1,5 @@
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+add_library(despin_plot STATIC line_plot.cpp)
+target_include_directories(despin_plot PUBLIC ${DESPIN_SOURCE_DIR}/common)
+target_include_directories(despin_plot SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(despin_plot PRIVATE ${OpenCV_LIBS} despin_warnings)

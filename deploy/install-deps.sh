@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package despin needs to build, test and run.
+# Idempotent and fast when everything is present: apt-get update runs only when a package
+# is missing. Needs root (or sudo) only when something has to be installed.
+set -euo pipefail
+
+PACKAGES=(
+  build-essential cmake ccache pkg-config git
+  libeigen3-dev                      # linear algebra, quaternions
+  libprotobuf-dev protobuf-compiler  # scenario files (protobuf text format)
+  libembree-dev libtbb-dev           # ray tracing, parallel loops
+  libassimp-dev                      # mesh import (OBJ/MTL, STL, PLY, glTF 2.0)
+  libmuparser-dev                    # merit expressions
+  libopencv-imgproc-dev libopencv-imgcodecs-dev  # map filters, PNG pictures and plots
+  nlohmann-json3-dev libcli11-dev    # JSON output, command-line parsing
+  libfastrtps-dev libfastcdr-dev fastddsgen      # onboard services (Fast DDS)
+  cyclonedds-dev cyclonedds-tools    # ground segment (Cyclone DDS, idlc)
+  libzstd-dev                        # MCAP chunk compression
+  libgtest-dev libgmock-dev libbenchmark-dev     # tests and benchmarks
+  iproute2 procps                    # ip netns for multi-host tests, pkill/ps
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#PACKAGES[@]} packages present"
+  exit 0
+fi
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+echo "install-deps: installing ${missing[*]}"
+$SUDO apt-get update -q
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
