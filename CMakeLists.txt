@@ -24,6 +24,9 @@ endif()
 add_library(despin_warnings INTERFACE)
 target_compile_options(despin_warnings INTERFACE -Wall -Wextra)
 
+# Debian's split OpenCV -dev packages have no CMake config: see cmake/opencv/.
+list(APPEND CMAKE_PREFIX_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake/opencv)
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Protobuf REQUIRED)
 find_package(TBB REQUIRED)
