@@ -11,6 +11,12 @@
 // the normalised disc ρ ≤ rho_max with equal area (sunflower lattice); each carries the energy
 // E_ray = E · f(ξ) · dA_ξ, renormalised so the unclipped rays sum to E exactly. Rays whose
 // aperture-plane position lies outside R_ap are clipped (their energy reported, not traced).
+//
+// Note: away from the waist the skew-ray pattern is the waist pattern rotated by
+// atan((z − z_f)/z_R) about the axis. Gaussian, top-hat and super-Gaussian profiles are
+// axisymmetric, so nothing changes; a non-axisymmetric tabulated profile is reproduced exactly
+// at the focus and rotated elsewhere (radial aperture clipping is unaffected), while
+// BeamCaustic::fluence_J_m2 describes it unrotated.
 #pragma once
 
 #include <cstdint>
