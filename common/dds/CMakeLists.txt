@@ -1,0 +1,12 @@
+# despin_dds: Fast DDS helpers for the onboard services (participant, typed writers and
+# readers with QoS profiles by name, topic names, the loopback guard). No process logic.
+add_library(despin_dds STATIC
+  endpoint.cpp
+  loopback_guard.cpp
+  participant.cpp
+  scenario_hash.cpp
+)
+target_include_directories(despin_dds PUBLIC ${DESPIN_SOURCE_DIR}/common)
+target_compile_definitions(despin_dds PRIVATE
+  DESPIN_DDS_DEFAULT_PROFILE="${DESPIN_SOURCE_DIR}/deploy/dds/fastdds-loopback.xml")
+target_link_libraries(despin_dds PUBLIC despin_idl_fastdds fastrtps fastcdr PRIVATE despin_warnings)

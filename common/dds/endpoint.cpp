@@ -1,0 +1,221 @@
+#include "dds/endpoint.hpp"
+
+#include <algorithm>
+#include <condition_variable>
+#include <mutex>
+
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+
+namespace despin::dds::detail {
+
+namespace fdds = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+namespace {
+
+eprosima::fastrtps::Duration_t to_duration(std::chrono::nanoseconds d) {
+  const auto ns = std::max<std::int64_t>(0, d.count());
+  constexpr std::int64_t kMaxSeconds = 0x7fffffff;
+  const std::int64_t s = std::min(ns / 1'000'000'000, kMaxSeconds);
+  return {static_cast<std::int32_t>(s), static_cast<std::uint32_t>(ns % 1'000'000'000)};
+}
+
+}  // namespace
+
+// ---- writer --------------------------------------------------------------------------
+
+struct WriterBase::Listener : fdds::DataWriterListener {
+  mutable std::mutex mutex;
+  mutable std::condition_variable matched_cv;
+  WriterStatus status;
+
+  void on_publication_matched(fdds::DataWriter*,
+                              const fdds::PublicationMatchedStatus& s) override {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      status.matched_readers = s.current_count;
+    }
+    matched_cv.notify_all();
+  }
+  void on_offered_deadline_missed(fdds::DataWriter*,
+                                  const fdds::OfferedDeadlineMissedStatus& s) override {
+    std::lock_guard<std::mutex> lock(mutex);
+    status.offered_deadline_missed = s.total_count;
+  }
+  void on_offered_incompatible_qos(fdds::DataWriter*,
+                                   const fdds::OfferedIncompatibleQosStatus& s) override {
+    std::lock_guard<std::mutex> lock(mutex);
+    status.incompatible_qos = s.total_count;
+  }
+  void on_liveliness_lost(fdds::DataWriter*, const fdds::LivelinessLostStatus& s) override {
+    std::lock_guard<std::mutex> lock(mutex);
+    status.liveliness_lost = s.total_count;
+  }
+};
+
+WriterBase::WriterBase(std::shared_ptr<ParticipantCore> core, fdds::Topic* topic,
+                       std::string_view profile)
+    : core_(std::move(core)), listener_(std::make_unique<Listener>()),
+      topic_name_(topic->get_name()) {
+  const std::string p(profile);
+  fdds::DataWriterQos qos;
+  if (core_->publisher->get_datawriter_qos_from_profile(p, qos) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("topic '" + topic_name_ + "': no <data_writer> profile '" + p + "' in " +
+                   core_->profile.path);
+  }
+  writer_ = core_->publisher->create_datawriter(topic, qos, listener_.get(),
+                                                fdds::StatusMask::all());
+  if (writer_ == nullptr) {
+    throw DdsError("create_datawriter failed for topic '" + topic_name_ + "' with profile '" +
+                   p + "' of " + core_->profile.path);
+  }
+}
+
+WriterBase::~WriterBase() {
+  core_->publisher->delete_datawriter(writer_);
+}
+
+void WriterBase::write_raw(const void* sample) {
+  // DataWriter::write takes void* but only reads the sample.
+  if (!writer_->write(const_cast<void*>(sample))) {
+    throw DdsError("DataWriter::write failed on topic '" + topic_name_ +
+                   "' (reliable history full past max_blocking_time, or sample too large)");
+  }
+  std::lock_guard<std::mutex> lock(listener_->mutex);
+  ++listener_->status.samples_written;
+}
+
+bool WriterBase::wait_for_readers(int n, std::chrono::nanoseconds timeout) const {
+  std::unique_lock<std::mutex> lock(listener_->mutex);
+  return listener_->matched_cv.wait_for(
+      lock, timeout, [&] { return listener_->status.matched_readers >= n; });
+}
+
+bool WriterBase::wait_for_acknowledgments(std::chrono::nanoseconds timeout) const {
+  return writer_->wait_for_acknowledgments(to_duration(timeout)) == ReturnCode_t::RETCODE_OK;
+}
+
+WriterStatus WriterBase::status() const {
+  std::lock_guard<std::mutex> lock(listener_->mutex);
+  return listener_->status;
+}
+
+// ---- reader --------------------------------------------------------------------------
+
+struct ReaderBase::Listener : fdds::DataReaderListener {
+  mutable std::mutex mutex;
+  mutable std::condition_variable matched_cv;
+  ReaderStatus status;
+  std::function<void()> on_data;
+
+  void on_data_available(fdds::DataReader*) override {
+    std::function<void()> cb;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      cb = on_data;
+    }
+    if (cb) cb();
+  }
+  void on_subscription_matched(fdds::DataReader*,
+                               const fdds::SubscriptionMatchedStatus& s) override {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      status.matched_writers = s.current_count;
+    }
+    matched_cv.notify_all();
+  }
+  void on_requested_deadline_missed(fdds::DataReader*,
+                                    const fdds::RequestedDeadlineMissedStatus& s) override {
+    std::lock_guard<std::mutex> lock(mutex);
+    status.requested_deadline_missed = s.total_count;
+  }
+  void on_liveliness_changed(fdds::DataReader*,
+                             const fdds::LivelinessChangedStatus& s) override {
+    std::lock_guard<std::mutex> lock(mutex);
+    status.alive_writers = s.alive_count;
+    if (s.not_alive_count_change > 0) status.liveliness_lost += s.not_alive_count_change;
+  }
+  void on_sample_rejected(fdds::DataReader*, const fdds::SampleRejectedStatus& s) override {
+    std::lock_guard<std::mutex> lock(mutex);
+    status.samples_rejected = s.total_count;
+  }
+  void on_requested_incompatible_qos(fdds::DataReader*,
+                                     const fdds::RequestedIncompatibleQosStatus& s) override {
+    std::lock_guard<std::mutex> lock(mutex);
+    status.incompatible_qos = s.total_count;
+  }
+  void on_sample_lost(fdds::DataReader*, const fdds::SampleLostStatus& s) override {
+    std::lock_guard<std::mutex> lock(mutex);
+    status.samples_lost = s.total_count;
+  }
+};
+
+ReaderBase::ReaderBase(std::shared_ptr<ParticipantCore> core, fdds::Topic* topic,
+                       std::string_view profile)
+    : core_(std::move(core)), listener_(std::make_unique<Listener>()),
+      topic_name_(topic->get_name()) {
+  const std::string p(profile);
+  fdds::DataReaderQos qos;
+  if (core_->subscriber->get_datareader_qos_from_profile(p, qos) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("topic '" + topic_name_ + "': no <data_reader> profile '" + p + "' in " +
+                   core_->profile.path);
+  }
+  reader_ = core_->subscriber->create_datareader(topic, qos, listener_.get(),
+                                                 fdds::StatusMask::all());
+  if (reader_ == nullptr) {
+    throw DdsError("create_datareader failed for topic '" + topic_name_ + "' with profile '" +
+                   p + "' of " + core_->profile.path);
+  }
+}
+
+ReaderBase::~ReaderBase() {
+  core_->subscriber->delete_datareader(reader_);
+}
+
+bool ReaderBase::take_raw(void* sample, std::chrono::nanoseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    fdds::SampleInfo info;
+    const ReturnCode_t rc = reader_->take_next_sample(sample, &info);
+    if (rc == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;  // dispose / unregister notification: no sample
+      std::lock_guard<std::mutex> lock(listener_->mutex);
+      ++listener_->status.samples_taken;
+      return true;
+    }
+    if (rc != ReturnCode_t::RETCODE_NO_DATA) {
+      throw DdsError("DataReader::take_next_sample failed on topic '" + topic_name_ +
+                     "' (return code " + std::to_string(rc()) + ")");
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= deadline) return false;
+    reader_->wait_for_unread_message(to_duration(deadline - now));
+  }
+}
+
+bool ReaderBase::wait_for_writers(int n, std::chrono::nanoseconds timeout) const {
+  std::unique_lock<std::mutex> lock(listener_->mutex);
+  return listener_->matched_cv.wait_for(
+      lock, timeout, [&] { return listener_->status.matched_writers >= n; });
+}
+
+ReaderStatus ReaderBase::status() const {
+  std::lock_guard<std::mutex> lock(listener_->mutex);
+  return listener_->status;
+}
+
+void ReaderBase::on_data(std::function<void()> callback) {
+  std::lock_guard<std::mutex> lock(listener_->mutex);
+  listener_->on_data = std::move(callback);
+}
+
+}  // namespace despin::dds::detail

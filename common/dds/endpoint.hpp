@@ -1,0 +1,77 @@
+// Type-erased halves of Writer<T> / Reader<T> (dds/writer.hpp, dds/reader.hpp): entity
+// creation from a QoS profile by name, status counters, blocking take. Use the typed
+// templates; these live here so the Fast DDS plumbing is compiled once, in endpoint.cpp.
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "dds/endpoint_status.hpp"
+#include "dds/participant.hpp"
+
+namespace eprosima::fastdds::dds {
+class DataReader;
+class DataWriter;
+}  // namespace eprosima::fastdds::dds
+
+namespace despin::dds::detail {
+
+class WriterBase {
+ public:
+  WriterBase(std::shared_ptr<ParticipantCore> core, eprosima::fastdds::dds::Topic* topic,
+             std::string_view profile);
+  ~WriterBase();  // deletes the DataWriter, then releases the core
+  WriterBase(const WriterBase&) = delete;
+  WriterBase& operator=(const WriterBase&) = delete;
+
+  // Publishes one sample (of the topic's type). Throws DdsError when Fast DDS refuses it,
+  // e.g. a reliable history full of unacknowledged samples past max_blocking_time.
+  void write_raw(const void* sample);
+  // Waits until at least n readers are matched; false on timeout.
+  bool wait_for_readers(int n, std::chrono::nanoseconds timeout) const;
+  // Waits until every matched reliable reader acknowledged every sample; false on timeout.
+  bool wait_for_acknowledgments(std::chrono::nanoseconds timeout) const;
+  WriterStatus status() const;
+  const std::string& topic_name() const { return topic_name_; }
+  eprosima::fastdds::dds::DataWriter& native() const { return *writer_; }
+
+ private:
+  struct Listener;
+  std::shared_ptr<ParticipantCore> core_;  // keeps publisher and topic alive
+  std::unique_ptr<Listener> listener_;     // outlives writer_ (deleted after it)
+  eprosima::fastdds::dds::DataWriter* writer_ = nullptr;  // owned: deleted in ~WriterBase
+  std::string topic_name_;
+};
+
+class ReaderBase {
+ public:
+  ReaderBase(std::shared_ptr<ParticipantCore> core, eprosima::fastdds::dds::Topic* topic,
+             std::string_view profile);
+  ~ReaderBase();  // deletes the DataReader, then releases the core
+  ReaderBase(const ReaderBase&) = delete;
+  ReaderBase& operator=(const ReaderBase&) = delete;
+
+  // Takes the next valid sample into *sample (of the topic's type), waiting up to timeout;
+  // false when none arrived in time. Instance-state-only samples (dispose, unregister)
+  // are skipped. Throws DdsError when Fast DDS fails.
+  bool take_raw(void* sample, std::chrono::nanoseconds timeout);
+  bool wait_for_writers(int n, std::chrono::nanoseconds timeout) const;
+  ReaderStatus status() const;
+  // Called from a Fast DDS thread whenever data arrives (e.g. to wake a loop waiting on
+  // several readers). Keep it short; it must not call back into this reader's take.
+  void on_data(std::function<void()> callback);
+  const std::string& topic_name() const { return topic_name_; }
+  eprosima::fastdds::dds::DataReader& native() const { return *reader_; }
+
+ private:
+  struct Listener;
+  std::shared_ptr<ParticipantCore> core_;
+  std::unique_ptr<Listener> listener_;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;  // owned: deleted in ~ReaderBase
+  std::string topic_name_;
+};
+
+}  // namespace despin::dds::detail

@@ -1,0 +1,50 @@
+// Reader<T>: a DataReader of one despin type, QoS from a profile by name, take with timeout.
+//
+//   dds::Reader<despin::PulseResult> r(p);
+//   if (auto pulse = r.take(std::chrono::milliseconds(100))) { ... } else { /* no data */ }
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "dds/endpoint.hpp"
+
+namespace despin::dds {
+
+template <class T>
+class Reader {
+ public:
+  explicit Reader(Participant& participant,
+                  std::string_view topic_name = TopicTraits<T>::topic,
+                  std::string_view profile = TopicTraits<T>::profile)
+      : base_(participant.core(), participant.topic<T>(topic_name), profile) {}
+
+  // The next sample, waiting up to timeout; std::nullopt ("no data") after the timeout.
+  std::optional<T> take(std::chrono::nanoseconds timeout = std::chrono::nanoseconds::zero()) {
+    T sample;
+    if (base_.take_raw(&sample, timeout)) return sample;
+    return std::nullopt;
+  }
+  // Everything available now, oldest first, without waiting.
+  std::vector<T> take_all() {
+    std::vector<T> out;
+    T sample;
+    while (base_.take_raw(&sample, std::chrono::nanoseconds::zero())) out.push_back(sample);
+    return out;
+  }
+  bool wait_for_writers(int n, std::chrono::nanoseconds timeout) const {
+    return base_.wait_for_writers(n, timeout);
+  }
+  ReaderStatus status() const { return base_.status(); }
+  void on_data(std::function<void()> callback) { base_.on_data(std::move(callback)); }
+  const std::string& topic_name() const { return base_.topic_name(); }
+  eprosima::fastdds::dds::DataReader& native() const { return base_.native(); }
+
+ private:
+  detail::ReaderBase base_;
+};
+
+}  // namespace despin::dds

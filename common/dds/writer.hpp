@@ -1,0 +1,38 @@
+// Writer<T>: a DataWriter of one despin type, QoS from a profile by name.
+//
+//   dds::Participant p;                       // loopback guard + DESPIN_DOMAIN_ID
+//   dds::Writer<despin::TwinState> w(p);      // topic despin.TwinState, profile despin_pulse_cycle
+//   w.write(state);
+#pragma once
+
+#include <chrono>
+#include <string_view>
+
+#include "dds/endpoint.hpp"
+
+namespace despin::dds {
+
+template <class T>
+class Writer {
+ public:
+  explicit Writer(Participant& participant,
+                  std::string_view topic_name = TopicTraits<T>::topic,
+                  std::string_view profile = TopicTraits<T>::profile)
+      : base_(participant.core(), participant.topic<T>(topic_name), profile) {}
+
+  void write(const T& sample) { base_.write_raw(&sample); }
+  bool wait_for_readers(int n, std::chrono::nanoseconds timeout) const {
+    return base_.wait_for_readers(n, timeout);
+  }
+  bool wait_for_acknowledgments(std::chrono::nanoseconds timeout) const {
+    return base_.wait_for_acknowledgments(timeout);
+  }
+  WriterStatus status() const { return base_.status(); }
+  const std::string& topic_name() const { return base_.topic_name(); }
+  eprosima::fastdds::dds::DataWriter& native() const { return base_.native(); }
+
+ private:
+  detail::WriterBase base_;
+};
+
+}  // namespace despin::dds
