@@ -1,5 +1,8 @@
 # despin_dds: Fast DDS helpers for the onboard services (participant, typed writers and
 # readers with QoS profiles by name, topic names, the loopback guard). No process logic.
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+
 add_library(despin_dds STATIC
   endpoint.cpp
   loopback_guard.cpp
