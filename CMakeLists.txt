@@ -41,6 +41,7 @@ endif()
 
 include(cmake/despin_helpers.cmake)
 
+add_subdirectory(idl)
 add_subdirectory(common)
 add_subdirectory(services)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/meshes/CMakeLists.txt)
