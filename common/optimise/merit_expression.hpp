@@ -1,0 +1,55 @@
+// Merit expressions (paper §4.2, Eqs. 9, 12, 13): a user formula over the per-pulse results a
+// pulse aimed at one spot would produce, parsed by muParser. Lower merit = better aim.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <string>
+
+namespace despin::optimise {
+
+// Variables a merit expression may use. Units are SI, per pulse.
+struct MeritVariables {
+  double Lx = 0.0, Ly = 0.0, Lz = 0.0;  // ΔL_B, body frame [kg m²/s]
+  double L = 0.0;                       // |ΔL_B| [kg m²/s]
+  double E = 0.0;                       // energy on target [J]
+  double cos_i = 0.0;                   // cosine of the incidence angle
+  double phi = 0.0;                     // surface fluence Φ_S [J/cm²]
+  double wx = 0.0, wy = 0.0, wz = 0.0;  // current body rates ω_BN_B [rad/s]
+};
+
+// The paper's figures of merit, Eqs. 12 and 13. The paper does not state the units of its
+// L terms. With SI per-pulse ΔL (|ΔL| ~ 1e-6..1e-5 kg m²/s for 0.42 J at c_m ~ 2e-5 N s/J
+// on a metre-sized target), FOM_1's square terms are ~1e-10 against L_z ~ 1e-6, so FOM_1 is
+// in effect "minimise L_z", and FOM_2's 1e5·(L_x² + L_y²) outweighs its 1e-3·L_z unless
+// |L_x|, |L_y| ≲ 1e-4·√|L_z|: it strongly penalises transverse impulse. That reproduces the
+// paper's relative weighting qualitatively (§5.2), not its absolute numbers.
+inline constexpr const char* kFom1 = "Lz + Lx^2 + Ly^2";
+inline constexpr const char* kFom2 = "1e-3*Lz + 1e5*(Lx^2 + Ly^2)";
+
+class MeritExpression {
+ public:
+  // Parses `expr` (muParser syntax: + - * / ^, sin, cos, sqrt, abs, min, max, ...; the
+  // variables above and the constants _pi, _e). Throws std::invalid_argument
+  // "merit expression: <reason> at position N:\n  <expr>\n  <caret>" for bad syntax, an
+  // unknown variable, an empty expression or more than one comma-separated result.
+  explicit MeritExpression(const std::string& expr);
+  ~MeritExpression();
+  MeritExpression(MeritExpression&&) noexcept;
+  MeritExpression& operator=(MeritExpression&&) noexcept;
+  MeritExpression(const MeritExpression&) = delete;
+  MeritExpression& operator=(const MeritExpression&) = delete;
+
+  // Thread-safe (an internal mutex serialises the parser); the result depends only on `v`.
+  double evaluate(const MeritVariables& v) const;
+  // out[k] = evaluate(in[k]) for k < count, under one lock, in index order.
+  void evaluate_many(const MeritVariables* in, double* out, std::size_t count) const;
+  const std::string& text() const { return text_; }
+
+ private:
+  struct State;
+  std::string text_;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace despin::optimise

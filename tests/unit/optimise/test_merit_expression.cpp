@@ -1,0 +1,89 @@
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "optimise/merit_expression.hpp"
+
+namespace despin::optimise {
+namespace {
+
+MeritVariables sample() {
+  MeritVariables v;
+  v.Lx = 3.25e-6;
+  v.Ly = -1.5e-6;
+  v.Lz = -7.125e-6;
+  v.L = 8.0e-6;
+  v.E = 0.42;
+  v.cos_i = 0.875;
+  v.phi = 6.5;
+  v.wx = 0.01;
+  v.wy = -0.02;
+  v.wz = 0.8267;
+  return v;
+}
+
+TEST(MeritExpression, Fom1AndFom2EvaluateThePaperFormulas) {
+  const MeritVariables v = sample();
+  // Eqs. 12 and 13 written out; x^2 is x·x (correctly rounded), so equality is exact.
+  EXPECT_EQ(MeritExpression(kFom1).evaluate(v), v.Lz + v.Lx * v.Lx + v.Ly * v.Ly);
+  EXPECT_EQ(MeritExpression(kFom2).evaluate(v),
+            1e-3 * v.Lz + 1e5 * (v.Lx * v.Lx + v.Ly * v.Ly));
+}
+
+TEST(MeritExpression, EveryVariableIsBoundToItsField) {
+  const MeritVariables v = sample();
+  const std::pair<const char*, double> cases[] = {
+      {"Lx", v.Lx}, {"Ly", v.Ly},       {"Lz", v.Lz},   {"L", v.L},   {"E", v.E},
+      {"cos_i", v.cos_i}, {"phi", v.phi}, {"wx", v.wx}, {"wy", v.wy}, {"wz", v.wz}};
+  for (const auto& [name, value] : cases) {
+    EXPECT_EQ(MeritExpression(name).evaluate(v), value) << name;
+  }
+  // Rate-aware merit, e.g. ΔL against the spin direction.
+  EXPECT_EQ(MeritExpression("Lx*wx + Ly*wy + Lz*wz").evaluate(v),
+            v.Lx * v.wx + v.Ly * v.wy + v.Lz * v.wz);
+}
+
+TEST(MeritExpression, EvaluateManyMatchesEvaluate) {
+  MeritExpression e(kFom2);
+  MeritVariables in[3] = {sample(), sample(), sample()};
+  in[1].Lx = -2e-5;
+  in[2].Lz = 4e-6;
+  double out[3];
+  e.evaluate_many(in, out, 3);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(out[k], e.evaluate(in[k]));
+}
+
+std::string error_of(const std::string& expr) {
+  try {
+    MeritExpression e(expr);
+  } catch (const std::invalid_argument& x) {
+    return x.what();
+  }
+  return "";
+}
+
+TEST(MeritExpression, BadSyntaxThrowsWithThePosition) {
+  const std::string msg = error_of("Lz + * 2");
+  ASSERT_FALSE(msg.empty());
+  EXPECT_EQ(msg.rfind("merit expression: ", 0), 0u) << msg;
+  EXPECT_NE(msg.find("at position 5:"), std::string::npos) << msg;
+  // The caret sits under the '*' (5 spaces after the two-space indent).
+  EXPECT_NE(msg.find("\n  Lz + * 2\n       ^"), std::string::npos) << msg;
+}
+
+TEST(MeritExpression, UnknownVariableThrowsNamingIt) {
+  const std::string msg = error_of("foo + 1");
+  ASSERT_FALSE(msg.empty());
+  EXPECT_NE(msg.find("foo"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("at position 0:"), std::string::npos) << msg;
+}
+
+TEST(MeritExpression, EmptyAndMultiResultExpressionsAreRefused) {
+  EXPECT_NE(error_of("  ").find("empty"), std::string::npos);
+  EXPECT_NE(error_of("Lz, Lx").find("at position 2:"), std::string::npos);
+  EXPECT_NE(error_of("(Lz").find("merit expression: "), std::string::npos);
+}
+
+}  // namespace
+}  // namespace despin::optimise
