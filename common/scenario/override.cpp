@@ -180,10 +180,10 @@ bool apply_override(Message& root, const Override& ov, Problems& problems) {
   for (size_t i = 0; i < parts.size(); ++i) {
     const Descriptor* d = m->GetDescriptor();
     const FieldDescriptor* f = d->FindFieldByName(parts[i]);
-    const std::string at = walked.empty() ? d->full_name() : walked;
+    const std::string at = walked.empty() ? d->full_name() : walked + " (" + d->full_name() + ")";
     if (f == nullptr) {
-      problems.add(where + "bad path '" + ov.path + "': no field '" + parts[i] + "' in " +
-                   at + " (" + d->full_name() + "); available fields: " + available_fields(d));
+      problems.add(where + "bad path '" + ov.path + "': no field '" + parts[i] + "' in " + at +
+                   "; available fields: " + available_fields(d));
       return false;
     }
     walked += (walked.empty() ? "" : ".") + parts[i];

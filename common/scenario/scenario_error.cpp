@@ -50,6 +50,10 @@ Interval non_negative() {
 std::string format_number(double v) {
   if (std::isnan(v)) return "nan";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  // Whole numbers print in full (1000000, not 1e+06) so ranges read like the docs.
+  if (v == std::floor(v) && std::abs(v) < 1e16) {
+    return std::to_string(static_cast<long long>(v));
+  }
   char buf[64];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, r.ptr);

@@ -8,21 +8,42 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 namespace despin::scenario {
 namespace {
 
 namespace fs = std::filesystem;
 
-// Forwards parser errors to Problems. The parser counts lines and columns from 0.
+// The protobuf tokenizer's column rule: a tab advances to the next multiple of 8.
+int advance_column(int column, char c) { return c == '\t' ? column + 8 - column % 8 : column + 1; }
+
+// The last "quoted" token of a parser message (the offending field name or value), or "".
+std::string last_quoted(const std::string& message) {
+  const size_t end = message.rfind('"');
+  if (end == std::string::npos || end == 0) return "";
+  const size_t begin = message.rfind('"', end - 1);
+  if (begin == std::string::npos) return "";
+  return message.substr(begin + 1, end - begin - 1);
+}
+
+// Forwards parser errors to Problems with 1-based line:column. The parser reports some
+// errors (unknown field, bad value) at the token *after* the culprit; the position is moved
+// back to the start of the quoted culprit when it is found earlier in the text.
 class LocatedErrorCollector final : public google::protobuf::io::ErrorCollector {
  public:
-  explicit LocatedErrorCollector(Problems& problems) : problems_(problems) {}
+  LocatedErrorCollector(const std::string& text, Problems& problems)
+      : text_(text), problems_(problems) {
+    line_starts_.push_back(0);
+    for (size_t i = 0; i < text_.size(); ++i)
+      if (text_[i] == '\n') line_starts_.push_back(i + 1);
+  }
   void AddError(int line, google::protobuf::io::ColumnNumber column,
                 const std::string& message) override {
-    if (line < 0) {
+    if (line < 0 || static_cast<size_t>(line) >= line_starts_.size()) {
       problems_.add(message);
     } else {
+      locate_culprit(line, column, last_quoted(message));
       problems_.add_at(line + 1, column + 1, message);
     }
     ++errors_;
@@ -35,6 +56,30 @@ class LocatedErrorCollector final : public google::protobuf::io::ErrorCollector 
   int errors() const { return errors_; }
 
  private:
+  size_t offset_of(int line, int column) const {
+    size_t i = line_starts_[static_cast<size_t>(line)];
+    for (int c = 0; i < text_.size() && text_[i] != '\n' && c < column; ++i)
+      c = advance_column(c, text_[i]);
+    return i;
+  }
+  // Moves (line, column) to the last occurrence of `token` that starts at or before the
+  // reported position, if there is one on the same or the previous lines.
+  void locate_culprit(int& line, int& column, const std::string& token) const {
+    if (token.empty()) return;
+    const size_t at = offset_of(line, column);
+    const size_t found = text_.rfind(token, at);
+    if (found == std::string::npos) return;
+    int l = line;
+    while (l > 0 && line_starts_[static_cast<size_t>(l)] > found) --l;
+    if (line - l > 1) return;  // too far back to be the culprit
+    int c = 0;
+    for (size_t i = line_starts_[static_cast<size_t>(l)]; i < found; ++i) c = advance_column(c, text_[i]);
+    line = l;
+    column = c;
+  }
+
+  const std::string& text_;
+  std::vector<size_t> line_starts_;
   Problems& problems_;
   int errors_ = 0;
 };
@@ -75,7 +120,7 @@ bool read_text_file(const std::string& path, std::string& contents, Problems& pr
 bool parse_text_format(const std::string& text, google::protobuf::Message& message,
                        Problems& problems) {
   message.Clear();
-  LocatedErrorCollector collector(problems);
+  LocatedErrorCollector collector(text, problems);
   google::protobuf::TextFormat::Parser parser;
   parser.RecordErrorsTo(&collector);
   parser.AllowUnknownField(false);
