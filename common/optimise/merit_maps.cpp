@@ -124,16 +124,23 @@ void render_merit_maps(const geometry::EmbreeScene& scene,
     }
   });
 
-  // Merit in index order on this thread (muParser is not re-entrant).
-  std::vector<double> m(count, 0.0);
-  merit.evaluate_many(vars.data(), m.data(), count);
+  // Merit of the valid pixels in index order on this thread (muParser is not re-entrant).
+  std::vector<size_t> idx;
+  idx.reserve(count);
   for (size_t k = 0; k < count; ++k) {
-    if (!out.valid[k]) continue;
-    if (!std::isfinite(m[k])) {
-      out.valid[k] = 0;  // a merit that is not a number cannot be compared
-      continue;
+    if (out.valid[k]) {
+      vars[idx.size()] = vars[k];  // compact in place: idx.size() <= k
+      idx.push_back(k);
     }
-    out.merit[k] = static_cast<float>(m[k]);
+  }
+  std::vector<double> m(idx.size(), 0.0);
+  merit.evaluate_many(vars.data(), m.data(), idx.size());
+  for (size_t j = 0; j < idx.size(); ++j) {
+    if (std::isfinite(m[j])) {
+      out.merit[idx[j]] = static_cast<float>(m[j]);
+    } else {
+      out.valid[idx[j]] = 0;  // a merit that is not a number cannot be compared
+    }
   }
   out.merit_filtered = out.merit;
   out.valid_eroded = out.valid;
