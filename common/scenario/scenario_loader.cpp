@@ -3,6 +3,9 @@
 
 #include <google/protobuf/text_format.h>
 
+#include <cfloat>
+#include <cmath>
+
 #include "scenario/fnv_hash.hpp"
 #include "scenario/scenario_defaults.hpp"
 #include "scenario/scenario_validate.hpp"
@@ -40,23 +43,32 @@ physics::BeamConfig beam_config(const Laser& l, const physics::TabulatedProfile&
   return b;
 }
 
+// True when |norm − 1| is beyond round-off. Values already normalised are left alone, so
+// loading a resolved scenario again reproduces it bit for bit (the hash is a fixed point).
+bool needs_normalising(double norm) { return std::abs(norm - 1.0) > 4.0 * DBL_EPSILON; }
+
 // Normalises q_BN and the spin axis in the resolved proto (validated to be non-degenerate).
 void normalise_in_place(Target& t) {
   if (t.initial_attitude().has_q_bn()) {
     Quaternion* q = t.mutable_initial_attitude()->mutable_q_bn();
     Quat e(q->w(), q->x(), q->y(), q->z());
-    e.normalize();
-    q->set_w(e.w());
-    q->set_x(e.x());
-    q->set_y(e.y());
-    q->set_z(e.z());
+    if (needs_normalising(e.norm())) {
+      e.normalize();
+      q->set_w(e.w());
+      q->set_x(e.x());
+      q->set_y(e.y());
+      q->set_z(e.z());
+    }
   }
   if (t.has_spin()) {
     Vector3* a = t.mutable_spin()->mutable_axis_b();
-    const Vec3 n = to_vec3(*a).normalized();
-    a->set_x(n.x());
-    a->set_y(n.y());
-    a->set_z(n.z());
+    const Vec3 v = to_vec3(*a);
+    if (needs_normalising(v.norm())) {
+      const Vec3 n = v.normalized();
+      a->set_x(n.x());
+      a->set_y(n.y());
+      a->set_z(n.z());
+    }
   }
 }
 

@@ -122,13 +122,24 @@ TEST(ScenarioHash, StableAndSensitive) {
 }
 
 TEST(ScenarioHash, ResolvedTextIsAFixedPoint) {
-  // The resolved text is itself a complete scenario: loading it changes nothing.
-  const LoadedScenario a = test::load_reference();
+  // The resolved text is itself a complete scenario: loading it changes nothing, bit for bit,
+  // also for a quaternion and spin axis that needed normalising.
+  const LoadedScenario a = test::load_reference({{"target.initial_attitude.q_BN.w", "0.8"},
+                                                 {"target.initial_attitude.q_BN.x", "0.6"},
+                                                 {"target.initial_attitude.q_BN.z", "3e-7"},
+                                                 {"target.spin.axis_B.x", "1"},
+                                                 {"target.spin.axis_B.y", "2"},
+                                                 {"target.spin.axis_B.z", "3"}});
+  EXPECT_NE(a.proto.target().initial_attitude().q_bn().w(), 0.8);  // it was normalised
   test::TempDir dir;
   const auto path = dir.write("resolved.pbtxt", resolved_text(a));
   const LoadedScenario b = load_scenario(path);
   EXPECT_EQ(resolved_text(b), resolved_text(a));
   EXPECT_EQ(b.hash, a.hash);
+  EXPECT_EQ(b.initial_state.omega_BN_B, a.initial_state.omega_BN_B);
+  EXPECT_EQ(b.initial_state.q_BN.coeffs(), a.initial_state.q_BN.coeffs());
+  EXPECT_EQ(b.beam.waist_radius_m, a.beam.waist_radius_m);
+  EXPECT_EQ(b.jitter_1.dt_s, a.jitter_1.dt_s);
 }
 
 }  // namespace
