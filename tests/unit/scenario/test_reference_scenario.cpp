@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <string>
 
 #include "scenario_test_util.hpp"
 
@@ -63,6 +65,17 @@ TEST(ScenarioReference, LoadsAsCommittedWhenTheMeshExists) {
   if (!std::filesystem::exists(mesh)) GTEST_SKIP() << "mesh not generated yet: " << mesh;
   const LoadedScenario s = load_scenario(test::reference_path());
   EXPECT_EQ(s.proto.target().mesh_path(), std::filesystem::path(mesh).lexically_normal().string());
+  // Every material the mesh uses resolves in the library by name (no material_map needed).
+  std::ifstream obj(mesh);
+  std::string line;
+  int used = 0;
+  while (std::getline(obj, line)) {
+    if (line.rfind("usemtl ", 0) != 0) continue;
+    const std::string name = line.substr(7, line.find_last_not_of(" \r") - 6);
+    EXPECT_TRUE(s.materials.contains(name)) << "mesh material '" << name << "'";
+    ++used;
+  }
+  EXPECT_GE(used, 1);
 }
 
 }  // namespace
