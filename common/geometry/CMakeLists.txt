@@ -1,1 +1,24 @@
-# filled by the geometry work
+# despin_geometry: mesh loading (assimp), mass properties (divergence theorem), Embree scene,
+# and the mesh report behind `despin inspect-mesh`.
+find_package(assimp REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+add_library(despin_geometry STATIC
+  target_mesh.cpp
+  mesh_loader.cpp
+  mass_properties.cpp
+  embree_scene.cpp
+  mesh_report.cpp
+  mesh_writer.cpp
+  primitives.cpp
+)
+target_include_directories(despin_geometry PUBLIC ${DESPIN_SOURCE_DIR}/common)
+if(TARGET assimp::assimp)
+  set(_despin_assimp assimp::assimp)
+else()
+  set(_despin_assimp ${ASSIMP_LIBRARIES})
+endif()
+target_link_libraries(despin_geometry
+  PUBLIC despin_physics embree Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE ${_despin_assimp} despin_warnings)

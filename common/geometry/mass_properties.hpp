@@ -1,6 +1,8 @@
 // Mass properties of a closed triangle mesh at homogeneous density (divergence theorem).
 #pragma once
 
+#include <cstddef>
+
 #include "geometry/target_mesh.hpp"
 
 namespace despin::geometry {
@@ -13,6 +15,19 @@ struct MassProperties {
   Vec3 principal_moments_kgm2 = Vec3::Zero();  // ascending
   Mat3 principal_axes = Mat3::Identity();      // columns: principal axes in mesh coordinates, right-handed
 };
+
+// Closedness: every undirected edge (vertices compared by exact position) must be used by
+// exactly two faces, once in each direction (consistent winding). Open edges are counted.
+struct ClosednessReport {
+  std::size_t edge_count = 0;
+  std::size_t open_edge_count = 0;
+  Vec3 example_open_edge_a_m = Vec3::Zero();  // one open edge, for messages
+  Vec3 example_open_edge_b_m = Vec3::Zero();
+  int example_uses_forward = 0;                // how often that edge runs a→b / b→a
+  int example_uses_backward = 0;
+  bool closed() const { return open_edge_count == 0; }
+};
+ClosednessReport check_closed(const TargetMesh& mesh);
 
 // Throws std::runtime_error if the mesh is open (names an open edge and how many there are)
 // or has non-positive volume (inside-out).
