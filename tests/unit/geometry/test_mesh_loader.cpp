@@ -96,6 +96,20 @@ TEST(MeshLoader, DegenerateTriangleIsCountedAndRefused) {
   EXPECT_EQ(load_target_mesh(data("degenerate_triangle.obj"), lib, opt).triangles.size(), 5u);
 }
 
+TEST(MeshLoader, TriangleRepeatingAVertexIsDegenerate) {
+  expect_refused(data("degenerate_repeated_vertex.obj"), {"1 degenerate triangle", "area 0"});
+}
+
+TEST(MeshLoader, NodeTransformIsAppliedAndMirroringKeepsOutwardWinding) {
+  // glTF node: x mirrored, translated by (2, 3, 4). A mirror flips the winding; the loader
+  // must flip it back, so the volume stays +1/6 and the CoM lands at (2−¼, 3+¼, 4+¼).
+  const physics::MaterialLibrary lib = make_test_library();
+  const TargetMesh mesh = load_target_mesh(data("tetra_mirrored_node.gltf"), lib);
+  const MassProperties mp = compute_mass_properties(mesh, 1.0);
+  EXPECT_NEAR(mp.volume_m3, 1.0 / 6.0, 1e-7);
+  EXPECT_NEAR((mp.center_of_mass_m - Vec3(1.75, 3.25, 4.25)).norm(), 0.0, 1e-6);
+}
+
 TEST(MeshLoader, DegenerateToleranceIsAnAreaThreshold) {
   // The tetrahedron's smallest face has area 0.5 m²: a threshold above that refuses all 4.
   MeshLoadOptions opt;
