@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   despin::cli::add_check_command(app, run);
   despin::cli::add_laser_budget_command(app, run);
   despin::cli::add_pulse_command(app, run);
+  despin::cli::add_inspect_mesh_command(app, run);
   despin::cli::add_run_command(app, run);
   try {
     app.parse(argc, argv);
