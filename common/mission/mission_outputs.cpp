@@ -125,7 +125,8 @@ void write_summary_json(const nlohmann::json& summary, const std::string& path) 
 }
 
 void write_mission_plots(const std::vector<PulseRecord>& records, const std::string& out_dir) {
-  plot::LinePlot omega{"Angular velocity (body frame)", "time [s]", "omega [deg/s]", {}, 1000, 600};
+  plot::LinePlot omega{"Change of angular velocity since the start (body frame)", "time [s]",
+                       "omega - omega_0 [mdeg/s]", {}, 1000, 600};
   plot::LinePlot dL{"Angular impulse per pulse (body frame)", "time [s]", "dL [g m^2/s]", {}, 1000, 600};
   const unsigned colours[3] = {0xd62728, 0x2ca02c, 0x1f77b4};
   const char* axes[3] = {"x", "y", "z"};
@@ -137,7 +138,7 @@ void write_mission_plots(const std::vector<PulseRecord>& records, const std::str
     for (size_t i = 0; i < records.size(); i += stride) {
       const auto& r = records[i];
       so.x.push_back(r.t_s);
-      so.y.push_back(r.omega_BN_B_rad_s[a] * 180.0 / M_PI);
+      so.y.push_back((r.omega_BN_B_rad_s[a] - records.front().omega_BN_B_rad_s[a]) * 180.0 / M_PI * 1e3);
       sd.x.push_back(r.t_s);
       sd.y.push_back(r.delta_L_B_kgm2_s[a] * 1e3);
     }

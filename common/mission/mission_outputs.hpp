@@ -19,7 +19,7 @@ std::vector<PulseRecord> read_pulses_csv(const std::string& path);  // throws wi
 
 void write_summary_json(const nlohmann::json& summary, const std::string& path);
 
-// omega.png (ω_B components over time) and delta_L.png (ΔL_B per pulse over time).
+// omega.png (ω_B − ω_B(0) components over time, mdeg/s) and delta_L.png (ΔL_B per pulse over time).
 void write_mission_plots(const std::vector<PulseRecord>& records, const std::string& out_dir);
 
 // Writes `text` to `path` atomically (temporary file + rename); throws naming the path.

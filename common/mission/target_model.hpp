@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "geometry/embree_scene.hpp"
 #include "geometry/mass_properties.hpp"

@@ -33,7 +33,7 @@ double nice_step(double span, int n) {
 
 void write_png(const LinePlot& plot, const std::string& path) {
   const int W = plot.width_px, H = plot.height_px;
-  const int left = 110, right = 30, top = 50, bottom = 70;
+  const int left = 110, right = 30, top = 64, bottom = 70;
   cv::Mat img(H, W, CV_8UC3, cv::Scalar(255, 255, 255));
 
   double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
@@ -83,7 +83,9 @@ void write_png(const LinePlot& plot, const std::string& path) {
   }
 
   // Labels and legend.
-  cv::putText(img, plot.title, {left, 30}, font, 0.7, black, 1, cv::LINE_AA);
+  int baseline = 0;
+  const cv::Size title_size = cv::getTextSize(plot.title, font, 0.7, 1, &baseline);
+  cv::putText(img, plot.title, {(W - title_size.width) / 2, 26}, font, 0.7, black, 1, cv::LINE_AA);
   cv::putText(img, plot.x_label, {left + pw / 2 - 60, H - 20}, font, 0.55, black, 1, cv::LINE_AA);
   cv::putText(img, plot.y_label, {8, top - 12}, font, 0.5, black, 1, cv::LINE_AA);
   int ly = top + 20;

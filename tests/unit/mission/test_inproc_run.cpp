@@ -20,15 +20,15 @@ std::vector<scenario::Override> light(const std::string& merit) {
           {"optimiser.merit_expression", merit}};
 }
 
-struct Run {
+struct MissionRun {
   scenario::LoadedScenario scn;
   std::unique_ptr<mission::TargetModel> model;
   mission::InprocResult result;
   mission::MissionSummary summary;
 };
 
-Run run(const std::vector<scenario::Override>& ov) {
-  Run r{scenario::load_scenario(kDmsp, ov), nullptr, {}, {}};
+MissionRun run(const std::vector<scenario::Override>& ov) {
+  MissionRun r{scenario::load_scenario(kDmsp, ov), nullptr, {}, {}};
   r.model = std::make_unique<mission::TargetModel>(r.scn);
   r.result = mission::run_inproc(r.scn, *r.model, mission::stop_rule(r.scn), r.scn.proto.run().seed());
   r.summary = mission::summarise(r.result.records, r.result.summary_inputs);
@@ -45,8 +45,8 @@ TEST(InprocRun, OneRevolutionIs380PulsesAt50Hz) {
 }
 
 TEST(InprocRun, Fom1DeceleratesMoreButTiltsMoreThanFom2) {
-  const Run fom1 = run(light("Lz + Lx^2 + Ly^2"));
-  const Run fom2 = run(light("1e-3*Lz + 1e5*(Lx^2 + Ly^2)"));
+  const MissionRun fom1 = run(light("Lz + Lx^2 + Ly^2"));
+  const MissionRun fom2 = run(light("1e-3*Lz + 1e5*(Lx^2 + Ly^2)"));
   // Both decelerate the +z spin.
   EXPECT_LT(fom1.summary.delta_L_z_per_rev_kgm2_s, 0.0);
   EXPECT_LT(fom2.summary.delta_L_z_per_rev_kgm2_s, 0.0);
@@ -69,7 +69,7 @@ TEST(InprocRun, DoublingTheRepetitionRateHalvesTheDespinEstimate) {
   auto ov50 = light("1e-3*Lz + 1e5*(Lx^2 + Ly^2)");
   auto ov100 = ov50;
   ov100.push_back({"laser.rep_rate_hz", "100"});
-  const Run r50 = run(ov50), r100 = run(ov100);
+  const MissionRun r50 = run(ov50), r100 = run(ov100);
   ASSERT_GT(r50.summary.despin_time_estimate_days, 0.0);
   EXPECT_NEAR(r100.summary.despin_time_estimate_days / r50.summary.despin_time_estimate_days, 0.5, 0.05);
 }
@@ -78,7 +78,7 @@ TEST(InprocRun, SameSeedSameRunBitForBit) {
   auto ov = light("1e-3*Lz + 1e5*(Lx^2 + Ly^2)");
   ov.push_back({"jitter.angle_1.sigma_urad", "40"});
   ov.push_back({"jitter.angle_2.sigma_urad", "40"});
-  const Run a = run(ov), b = run(ov);
+  const MissionRun a = run(ov), b = run(ov);
   ASSERT_EQ(a.result.records.size(), b.result.records.size());
   for (size_t i = 0; i < a.result.records.size(); ++i) {
     EXPECT_EQ(a.result.records[i].delta_L_N_kgm2_s, b.result.records[i].delta_L_N_kgm2_s) << "pulse " << i;
