@@ -117,6 +117,11 @@ AimDecision AimOptimiser::step(const OptimiserInput& in) {
     }
   }
   d.hold_fire = !have;
+  if (have && cfg_.hold_without_gain) {
+    const Vec3& w = in.omega_BN_B_rad_s;
+    const double idle = merit_.evaluate(MeritVariables{0, 0, 0, 0, 0, 0, 0, w.x(), w.y(), w.z()});
+    d.hold_fire = !(d.merit < idle);
+  }
   return d;
 }
 

@@ -29,6 +29,9 @@ struct OptimiserConfig {
   double erosion_jitter_multiple = 2.0;  // erosion radius = multiple · jitter RMS  (≥ 0)
   double lowpass_jitter_multiple = 1.0;  // Gaussian σ = multiple · jitter RMS     (≥ 0)
   double jitter_rms_rad = 0.0;           // beam pointing jitter RMS per axis        (≥ 0)
+  // Hold fire when the best full-beam merit is not below the merit of not firing (the
+  // expression at zero impulse and energy): never fire a pulse that makes things worse.
+  bool hold_without_gain = false;
 };
 
 // Throws std::invalid_argument naming the field, its value and the allowed range (the

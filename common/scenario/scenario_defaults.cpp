@@ -62,6 +62,7 @@ void fill_defaults(Scenario& s, const std::string& source_path) {
     o->set_erosion_jitter_multiple(defaults::kErosionJitterMultiple);
   if (!o->has_lowpass_jitter_multiple())
     o->set_lowpass_jitter_multiple(defaults::kLowpassJitterMultiple);
+  if (!o->has_hold_without_gain()) o->set_hold_without_gain(false);
 
   Run* r = s.mutable_run();
   if (!r->has_time_scale()) r->set_time_scale(defaults::kTimeScale);

@@ -150,6 +150,29 @@ TEST(AimOptimiser, HoldsFireWithNothingAimableInView) {
   }
 }
 
+TEST(AimOptimiser, HoldWithoutGainRefusesAPulseThatIsWorseThanIdle) {
+  Rig rig(test::box(kHalf));
+  // "abs(Lz) + L": idle (no impulse) scores exactly 0 and every pulse that ablates scores
+  // more, so with the rule on nothing is worth firing.
+  OptimiserConfig strict = config("abs(Lz) + L");
+  strict.hold_without_gain = true;
+  AimOptimiser held(*rig.scene, rig.materials, *rig.tracer, strict);
+  const AimDecision h = held.step(input());
+  EXPECT_TRUE(h.hold_fire);
+  EXPECT_GT(h.candidates_evaluated, 0);  // it looked, and found nothing better than idle
+  EXPECT_GE(h.merit, 0.0);  // the best is at most as good as idle (a non-ablating spot ties)
+  // Without the rule the optimiser fires at the least-bad spot, as the paper does.
+  AimOptimiser fired(*rig.scene, rig.materials, *rig.tracer, config("abs(Lz) + L"));
+  EXPECT_FALSE(fired.step(input()).hold_fire);
+  // FOM_1 with the rule: a decelerating pulse (Lz < 0) beats idle and is fired.
+  OptimiserConfig fom1 = config(kFom1);
+  fom1.hold_without_gain = true;
+  AimOptimiser ok(*rig.scene, rig.materials, *rig.tracer, fom1);
+  const AimDecision d = ok.step(input());
+  ASSERT_FALSE(d.hold_fire);
+  EXPECT_LT(d.predicted.delta_L_B_kgm2_s.z(), 0.0);
+}
+
 TEST(AimOptimiser, DeterministicAndThreadCountIndependent) {
   Rig rig(test::box(kHalf));
   AimOptimiser a(*rig.scene, rig.materials, *rig.tracer, config(kFom2, 48));
