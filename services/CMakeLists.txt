@@ -1,1 +1,6 @@
+add_subdirectory(supervisor)
+add_subdirectory(twin)
+add_subdirectory(jitter)
+add_subdirectory(optimiser)
+add_subdirectory(tracer)
 add_subdirectory(despin)

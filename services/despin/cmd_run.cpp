@@ -1,4 +1,6 @@
-// despin run SCENARIO --mode inproc: the mission run with its outputs in OUT/.
+// despin run SCENARIO --mode inproc|distributed: the mission run with its outputs in OUT/.
+// Both modes write the same summary.json, pulses.csv and plots; distributed adds "mode":
+// "distributed" and a "distributed" block (latencies, deadline misses, services).
 #include <unistd.h>
 
 #include <cstdio>
@@ -9,6 +11,7 @@
 #include "cli_common.hpp"
 #include "mission/inproc_run.hpp"
 #include "mission/mission_outputs.hpp"
+#include "distributed_run.hpp"
 
 namespace despin::cli {
 
@@ -22,6 +25,9 @@ struct RunArgs {
   uint64_t seed = 0;
   std::string out;
   bool no_plots = false;
+  std::string pacing;  // lockstep | realtime | scaled (default: the scenario's)
+  double time_scale = 0.0;
+  services::DistributedOptions distributed;
 };
 
 // A progress bar on a terminal; nothing otherwise.
@@ -44,6 +50,60 @@ class ProgressBar {
   bool tty_;
   int last_ = -1;
 };
+
+// The whole run; throws on any error (services::Interrupted on Ctrl-C in distributed mode).
+int run_mission(const RunArgs& args, CLI::App* cmd) {
+  const RunArgs* a = &args;
+  std::vector<scenario::Override> extra;
+  if (cmd->count("--pulses")) extra.push_back({"run.pulses", std::to_string(a->pulses)});
+  if (cmd->count("--revolutions")) extra.push_back({"run.revolutions", std::to_string(a->revolutions)});
+  if (cmd->count("--duration")) extra.push_back({"run.duration_s", std::to_string(a->duration_s)});
+  if (a->until_capture) extra.push_back({"run.until_capture", "true"});
+  if (cmd->count("--seed")) extra.push_back({"run.seed", std::to_string(a->seed)});
+  if (!a->out.empty()) extra.push_back({"run.output_dir", a->out});
+  if (a->mode == "distributed") extra.push_back({"run.mode", "RUN_MODE_DISTRIBUTED"});
+  if (!a->pacing.empty()) {
+    const std::string p = a->pacing == "lockstep" ? "PACING_LOCKSTEP"
+                          : a->pacing == "realtime" ? "PACING_REALTIME" : "PACING_SCALED";
+    extra.push_back({"run.pacing", p});
+  }
+  if (cmd->count("--time-scale")) extra.push_back({"run.time_scale", std::to_string(a->time_scale)});
+  const auto scn = a->scenario.load(extra);
+  const bool distributed = scn.proto.run().mode() == scenario::RUN_MODE_DISTRIBUTED;
+  const std::string out_dir = scn.proto.run().output_dir();
+  std::filesystem::create_directories(out_dir);
+
+  const mission::StopRule stop = mission::stop_rule(scn);
+  ProgressBar bar;
+  const mission::ProgressFn progress = [&](uint64_t d, uint64_t t) { bar(d, t); };
+  std::vector<mission::PulseRecord> records;
+  mission::SummaryInputs summary_inputs;
+  nlohmann::json distributed_report;
+  if (distributed) {
+    auto result = services::run_distributed(scn, stop, a->distributed, progress);
+    records = std::move(result.records);
+    summary_inputs = result.summary_inputs;
+    distributed_report = std::move(result.report);
+  } else {
+    const mission::TargetModel model(scn);
+    auto result = mission::run_inproc(scn, model, stop, scn.proto.run().seed(), progress);
+    records = std::move(result.records);
+    summary_inputs = result.summary_inputs;
+  }
+  const auto summary = mission::summarise(records, summary_inputs);
+  nlohmann::json j = mission::to_json(summary);
+  j["scenario"] = scn.source_path;
+  j["scenario_hash"] = scn.hash;
+  j["mode"] = distributed ? "distributed" : "inproc";
+  j["seed"] = scn.proto.run().seed();
+  if (distributed) j["distributed"] = distributed_report;
+  mission::write_pulses_csv(records, out_dir + "/pulses.csv");
+  if (!a->no_plots) mission::write_mission_plots(records, out_dir);
+  mission::write_summary_json(j, out_dir + "/summary.json");
+  std::cout << j.dump(2) << std::endl;
+  return 0;
+}
+
 }  // namespace
 
 void add_run_command(CLI::App& app, std::function<int()>& run) {
@@ -61,40 +121,29 @@ void add_run_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--seed", a->seed, "random seed (default: the scenario's)");
   cmd->add_option("--out", a->out, "output folder (default: the scenario's run.output_dir)");
   cmd->add_flag("--no-plots", a->no_plots, "skip the PNG plots");
+  cmd->add_option("--pacing", a->pacing, "distributed: lockstep, realtime or scaled (default: the scenario's run.pacing)")
+      ->check(CLI::IsMember({"lockstep", "realtime", "scaled"}));
+  cmd->add_option("--time-scale", a->time_scale, "scaled pacing: wall-clock speed-up factor (> 0)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--service-dir", a->distributed.service_dir,
+                  "distributed: folder of the despin-* binaries (default: DESPIN_SERVICE_DIR, else beside despin)");
+  cmd->add_option("--dds-profile", a->distributed.dds_profile,
+                  "distributed: Fast DDS profile file (default: FASTRTPS_DEFAULT_PROFILES_FILE, else the loopback profile)");
+  cmd->add_option("--discovery-timeout", a->distributed.discovery_timeout_s,
+                  "distributed: seconds for the services to become ready")->check(CLI::PositiveNumber);
+  cmd->add_option("--replace-grace", a->distributed.replace_grace_s,
+                  "distributed: seconds a dead service may take to be replaced (by hand) before the run fails; 0 = fail at once")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--pid-file", a->distributed.pid_file, "distributed: write 'name pid' of every service here");
   cmd->callback([a, cmd, &run] {
     run = [a, cmd] {
       return guarded("run", [&] {
-        std::vector<scenario::Override> extra;
-        if (cmd->count("--pulses")) extra.push_back({"run.pulses", std::to_string(a->pulses)});
-        if (cmd->count("--revolutions")) extra.push_back({"run.revolutions", std::to_string(a->revolutions)});
-        if (cmd->count("--duration")) extra.push_back({"run.duration_s", std::to_string(a->duration_s)});
-        if (a->until_capture) extra.push_back({"run.until_capture", "true"});
-        if (cmd->count("--seed")) extra.push_back({"run.seed", std::to_string(a->seed)});
-        if (!a->out.empty()) extra.push_back({"run.output_dir", a->out});
-        if (a->mode == "distributed") extra.push_back({"run.mode", "RUN_MODE_DISTRIBUTED"});
-        const auto scn = a->scenario.load(extra);
-        if (scn.proto.run().mode() == scenario::RUN_MODE_DISTRIBUTED) {
-          throw std::runtime_error("--mode distributed: the DDS services are not built yet; use --mode inproc");
+        try {
+          return run_mission(*a, cmd);
+        } catch (const services::Interrupted& e) {
+          std::cerr << "despin run: " << e.what() << std::endl;
+          return 130;
         }
-        const std::string out_dir = scn.proto.run().output_dir();
-        std::filesystem::create_directories(out_dir);
-
-        const mission::TargetModel model(scn);
-        const mission::StopRule stop = mission::stop_rule(scn);
-        ProgressBar bar;
-        const auto result = mission::run_inproc(scn, model, stop, scn.proto.run().seed(),
-                                                [&](uint64_t d, uint64_t t) { bar(d, t); });
-        const auto summary = mission::summarise(result.records, result.summary_inputs);
-        nlohmann::json j = mission::to_json(summary);
-        j["scenario"] = scn.source_path;
-        j["scenario_hash"] = scn.hash;
-        j["mode"] = "inproc";
-        j["seed"] = scn.proto.run().seed();
-        mission::write_pulses_csv(result.records, out_dir + "/pulses.csv");
-        if (!a->no_plots) mission::write_mission_plots(result.records, out_dir);
-        mission::write_summary_json(j, out_dir + "/summary.json");
-        std::cout << j.dump(2) << std::endl;
-        return 0;
       });
     };
   });

@@ -1,0 +1,91 @@
+#include "optimiser_service.hpp"
+
+#include "mission/core_configs.hpp"
+#include "wire_convert.hpp"
+
+namespace despin::services {
+
+OptimiserService::OptimiserService(dds::Participant& participant, ServiceShell& shell,
+                                   const scenario::LoadedScenario& scn, OptimiserOptions options)
+    : state_in_(participant), aim_out_(participant), map_out_(participant), shell_(shell),
+      options_(options), laser_position_N_m_(scn.laser_position_N_m), model_(scn),
+      core_(model_.scene(), scn.materials, model_.tracer(), mission::optimiser_config(scn)) {
+  state_in_.on_data([this] { shell_.wakeup().notify(); });
+}
+
+void OptimiserService::on_state(const despin::TwinState& w) {
+  if (w.target_id() != shell_.target_id() || w.end_of_run()) return;
+  ++counters_.samples_in;
+  if (!last_ || last_->seq() != w.seq()) {
+    const mission::TwinState s = from_wire(w);
+    const optimise::AimDecision aim =
+        core_.step({s.seq, s.q_BN, s.omega_BN_B_rad_s, laser_position_N_m_});
+    last_ = to_wire(aim, s.t_s, shell_.target_id());
+    aim_out_.write(*last_);
+    if (options_.merit_map_every > 0 && s.seq % static_cast<uint64_t>(options_.merit_map_every) == 0) {
+      publish_map(s.seq, s.t_s);
+    }
+  } else {
+    aim_out_.write(*last_);
+  }
+  ++counters_.samples_out;
+  counters_.last_seq = w.seq();
+  counters_.t_s = w.t_s();
+}
+
+void OptimiserService::publish_map(uint64_t seq, double t_s) {
+  const optimise::MeritMaps& m = core_.maps();
+  if (m.n <= 0) return;
+  const auto& merit = m.merit_filtered.empty() ? m.merit : m.merit_filtered;
+  const auto& valid = m.valid_eroded.empty() ? m.valid : m.valid_eroded;
+  if (merit.size() != static_cast<size_t>(m.n) * m.n || valid.size() != merit.size()) return;
+  const int stride = (m.n + options_.merit_map_size - 1) / options_.merit_map_size;
+  const int n = m.n / stride;
+  despin::MeritMap out;
+  out.seq(seq);
+  out.t_s(t_s);
+  out.target_id(shell_.target_id());
+  out.n(static_cast<uint32_t>(n));
+  out.pixel_pitch_rad(m.pixel_pitch_rad * stride);
+  out.merit().resize(static_cast<size_t>(n) * n);
+  out.valid().resize(static_cast<size_t>(n) * n);
+  for (int i = 0; i < n; ++i) {      // row i: image "up" axis (v)
+    for (int j = 0; j < n; ++j) {    // column j: u
+      const int src = m.index(j * stride, i * stride);
+      out.merit()[static_cast<size_t>(i) * n + j] = merit[src];
+      out.valid()[static_cast<size_t>(i) * n + j] = valid[src];
+    }
+  }
+  map_out_.write(out);
+}
+
+int OptimiserService::run() {
+  if (!shell_.wait_until_ready([&] {
+        std::string m = missing_peers("TwinState writer (despin-twin)", state_in_.status().matched_writers, 1);
+        if (m.empty()) m = missing_peers("AimCommand readers (tracer, observers)",
+                                         aim_out_.status().matched_readers, 1 + shell_.options().observers);
+        return m;
+      })) {
+    return 0;
+  }
+  if (!shell_.wait_for_start(counters_)) return 0;
+  last_readers_ = aim_out_.status().matched_readers;
+  while (!shell_.stopping()) {
+    const uint64_t gen = shell_.wakeup().generation();
+    shell_.poll_control();
+    const int readers = aim_out_.status().matched_readers;
+    if (readers > last_readers_ && last_) aim_out_.write(*last_);  // a late reader
+    last_readers_ = readers;
+    bool any = false;
+    while (auto s = state_in_.take()) {
+      on_state(*s);
+      any = true;
+    }
+    shell_.beat(shell_.paused() ? despin::SERVICE_PAUSED : despin::SERVICE_RUNNING, counters_);
+    if (!any) shell_.wakeup().wait(gen, std::chrono::steady_clock::now() + std::chrono::milliseconds(50));
+  }
+  shell_.beat(despin::SERVICE_STOPPING, counters_, {}, true);
+  return 0;
+}
+
+}  // namespace despin::services

@@ -1,0 +1,98 @@
+#include "child_process.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+#include <thread>
+
+#include "stop_signals.hpp"
+
+namespace despin::services {
+
+ChildProcess::ChildProcess(std::string name, std::string path, std::vector<std::string> args)
+    : name_(std::move(name)) {
+  std::vector<char*> argv;
+  argv.push_back(path.data());
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  // exec errors travel back through a close-on-exec pipe: EOF means exec succeeded.
+  int fds[2];
+  if (pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe2: ") + std::strerror(errno));
+  const pid_t parent = getpid();
+  pid_ = fork();
+  if (pid_ < 0) {
+    close(fds[0]);
+    close(fds[1]);
+    throw std::runtime_error("fork for " + name_ + ": " + std::strerror(errno));
+  }
+  if (pid_ == 0) {
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (getppid() != parent) _exit(127);  // the parent died before prctl took effect
+    StopSignals::unblock_in_child();
+    execv(argv[0], argv.data());
+    const int err = errno;
+    (void)!write(fds[1], &err, sizeof err);
+    _exit(127);
+  }
+  close(fds[1]);
+  int err = 0;
+  ssize_t n;
+  do {
+    n = read(fds[0], &err, sizeof err);
+  } while (n < 0 && errno == EINTR);
+  close(fds[0]);
+  if (n == static_cast<ssize_t>(sizeof err)) {
+    waitpid(pid_, &status_, 0);
+    exited_ = true;
+    throw std::runtime_error("cannot start " + name_ + " (" + path + "): " + std::strerror(err));
+  }
+}
+
+ChildProcess::~ChildProcess() {
+  if (pid_ > 0 && running()) {
+    kill(pid_, SIGKILL);
+    waitpid(pid_, &status_, 0);
+  }
+}
+
+bool ChildProcess::running() {
+  if (exited_) return false;
+  const pid_t r = waitpid(pid_, &status_, WNOHANG);
+  if (r == pid_) exited_ = true;
+  return !exited_;
+}
+
+void ChildProcess::signal(int sig) {
+  if (running()) kill(pid_, sig);
+}
+
+bool ChildProcess::wait_exit(std::chrono::milliseconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (running()) {
+    if (std::chrono::steady_clock::now() >= until) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
+std::string ChildProcess::exit_description() const {
+  if (!exited_) return "still running";
+  if (WIFEXITED(status_)) return "exited with status " + std::to_string(WEXITSTATUS(status_));
+  if (WIFSIGNALED(status_)) {
+    const int sig = WTERMSIG(status_);
+    return "killed by signal " + std::to_string(sig) + " (" + strsignal(sig) + ")";
+  }
+  return "ended (wait status " + std::to_string(status_) + ")";
+}
+
+bool ChildProcess::exited_cleanly() const {
+  return exited_ && WIFEXITED(status_) && WEXITSTATUS(status_) == 0;
+}
+
+}  // namespace despin::services

@@ -1,0 +1,192 @@
+#include "service_shell.hpp"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "dds/scenario_hash.hpp"
+#include "scenario/override.hpp"
+
+namespace despin::services {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+std::chrono::nanoseconds seconds(double s) {
+  return std::chrono::nanoseconds(static_cast<int64_t>(s * 1e9));
+}
+}  // namespace
+
+void add_service_flags(CLI::App& app, ServiceOptions& o) {
+  app.add_option("--scenario", o.scenario_path,
+                 "scenario file (.pbtxt); without it the service waits for the latched "
+                 "ScenarioAnnouncement of a front door (despin run --mode distributed)");
+  app.add_option("--set", o.sets, "override a scenario field, path=value (with --scenario; repeatable)");
+  app.add_option("--dds-profile", o.dds_profile,
+                 "Fast DDS profile file (default: FASTRTPS_DEFAULT_PROFILES_FILE, else "
+                 "deploy/dds/fastdds-loopback.xml)");
+  app.add_option("--domain", o.domain_id, "DDS domain id 0..232 (default: DESPIN_DOMAIN_ID, else 0)");
+  app.add_option("--target-id", o.target_id,
+                 "target instance key (default: the announced one, else the scenario's target name)");
+  app.add_option("--observers", o.observers,
+                 "readers besides the pulse-cycle peers to wait for before READY (the "
+                 "supervisor: 1; standalone: 0)")->check(CLI::Range(0, 64));
+  app.add_option("--discovery-timeout", o.discovery_timeout_s,
+                 "seconds to wait for the peers of every topic before failing")->check(CLI::PositiveNumber);
+  app.add_option("--scenario-timeout", o.scenario_timeout_s,
+                 "seconds to wait for a ScenarioAnnouncement before failing")->check(CLI::PositiveNumber);
+  app.add_flag("--dds-allow-lan", o.allow_lan,
+               "accept a non-loopback profile (deploy/dds/fastdds-lan.xml); never in tests");
+}
+
+dds::ParticipantOptions participant_options(const ServiceOptions& o, const std::string& name) {
+  dds::ParticipantOptions p;
+  p.profile_file = o.dds_profile;
+  p.domain_id = o.domain_id;
+  p.name = name;
+  p.allow_non_loopback = o.allow_lan;
+  return p;
+}
+
+int guarded_service(const std::string& name, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const std::exception& e) {
+    std::cerr << name << ": " << e.what() << std::endl;
+    return 1;
+  }
+}
+
+scenario::LoadedScenario load_scenario_text(const std::string& text, uint64_t hash,
+                                            const std::string& service_name) {
+  if (dds::scenario_hash(text) != hash) {
+    throw std::runtime_error("ScenarioAnnouncement: scenario_hash does not match the text (" +
+                             std::to_string(hash) + " announced, " +
+                             std::to_string(dds::scenario_hash(text)) + " computed)");
+  }
+  const auto path = std::filesystem::temp_directory_path() /
+                    (service_name + "-" + std::to_string(getpid()) + "-scenario.pbtxt");
+  {
+    std::ofstream f(path, std::ios::binary | std::ios::trunc);
+    f << text;
+    if (!f) throw std::runtime_error("cannot write " + path.string());
+  }
+  try {
+    auto scn = scenario::load_scenario(path.string());
+    std::filesystem::remove(path);
+    return scn;
+  } catch (const std::exception& e) {
+    std::filesystem::remove(path);
+    throw std::runtime_error(std::string("announced scenario: ") + e.what());
+  }
+}
+
+std::string missing_peers(const std::string& what, int have, int want) {
+  if (have >= want) return {};
+  return what + " (" + std::to_string(have) + " of " + std::to_string(want) + " matched)";
+}
+
+ServiceShell::ServiceShell(dds::Participant& participant, std::string name,
+                           ServiceOptions options, Wakeup& wakeup)
+    : scenario_in_(participant), control_in_(participant), status_out_(participant),
+      name_(std::move(name)), options_(std::move(options)), wakeup_(wakeup) {
+  scenario_in_.on_data([this] { wakeup_.notify(); });
+  control_in_.on_data([this] { wakeup_.notify(); });
+}
+
+scenario::LoadedScenario ServiceShell::obtain_scenario() {
+  if (!options_.scenario_path.empty()) {
+    std::vector<scenario::Override> overrides;
+    for (const auto& s : options_.sets) overrides.push_back(scenario::parse_override(s));
+    auto scn = scenario::load_scenario(options_.scenario_path, overrides);
+    target_id_ = options_.target_id.empty() ? scn.proto.target().name() : options_.target_id;
+    return scn;
+  }
+  if (!options_.sets.empty()) throw std::runtime_error("--set needs --scenario");
+  const auto deadline = Clock::now() + seconds(options_.scenario_timeout_s);
+  while (!stopping()) {
+    const uint64_t gen = wakeup_.generation();
+    beat(despin::SERVICE_STARTING, {}, "waiting for a ScenarioAnnouncement");
+    std::optional<despin::ScenarioAnnouncement> latest;
+    while (auto a = scenario_in_.take()) {
+      if (options_.target_id.empty() || a->target_id() == options_.target_id) latest = std::move(a);
+    }
+    if (latest) {
+      target_id_ = latest->target_id();
+      return load_scenario_text(latest->scenario_text(), latest->scenario_hash(), name_);
+    }
+    if (Clock::now() >= deadline) {
+      throw std::runtime_error("no ScenarioAnnouncement" +
+                               (options_.target_id.empty() ? std::string()
+                                                           : " for target '" + options_.target_id + "'") +
+                               " within " + std::to_string(options_.scenario_timeout_s) +
+                               " s (start despin run --mode distributed, or pass --scenario FILE)");
+    }
+    wakeup_.wait(gen, std::min(deadline, Clock::now() + std::chrono::milliseconds(100)));
+  }
+  throw std::runtime_error("stopped before a scenario arrived");
+}
+
+bool ServiceShell::wait_until_ready(const std::function<std::string()>& missing) {
+  const auto deadline = Clock::now() + seconds(options_.discovery_timeout_s);
+  for (;;) {
+    poll_control();
+    if (stopping()) return false;
+    const std::string m = missing();
+    if (m.empty()) return true;
+    beat(despin::SERVICE_STARTING, {}, "waiting for " + m);
+    if (Clock::now() >= deadline) {
+      throw std::runtime_error("missing peer: " + m + " after " +
+                               std::to_string(options_.discovery_timeout_s) + " s");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
+
+bool ServiceShell::wait_for_start(const ServiceCounters& counters) {
+  beat(despin::SERVICE_READY, counters, {}, true);
+  while (!started_) {
+    const uint64_t gen = wakeup_.generation();
+    poll_control();
+    if (stopping()) return false;
+    if (started_) break;
+    beat(despin::SERVICE_READY, counters);
+    wakeup_.wait(gen, Clock::now() + std::chrono::milliseconds(100));
+  }
+  return !stopping();
+}
+
+void ServiceShell::poll_control() {
+  while (auto c = control_in_.take()) {
+    if (!target_id_.empty() && c->target_id() != target_id_) continue;
+    switch (c->command()) {
+      case despin::RUN_START: started_ = true; paused_ = false; break;
+      case despin::RUN_PAUSE: started_ = true; paused_ = true; break;
+      case despin::RUN_RESUME: started_ = true; paused_ = false; break;
+      case despin::RUN_STOP: wakeup_.request_stop(); break;
+    }
+  }
+}
+
+void ServiceShell::beat(despin::ServiceState state, const ServiceCounters& c,
+                        const std::string& detail, bool force) {
+  const auto now = Clock::now();
+  if (!force && now - last_beat_ < std::chrono::milliseconds(250)) return;
+  last_beat_ = now;
+  despin::ServiceStatus s;
+  s.seq(beat_seq_++);
+  s.t_s(c.t_s);
+  s.service_name(name_);
+  s.target_id(target_id_);
+  s.state(state);
+  s.last_seq(c.last_seq);
+  s.samples_in(c.samples_in);
+  s.samples_out(c.samples_out);
+  s.deadline_misses(c.deadline_misses);
+  s.liveliness_lost(c.liveliness_lost);
+  s.detail("pid " + std::to_string(getpid()) + (detail.empty() ? "" : "; " + detail));
+  status_out_.write(s);
+}
+
+}  // namespace despin::services

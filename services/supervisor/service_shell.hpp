@@ -1,0 +1,103 @@
+// What every despin service process shares (DESIGN §1 adapters): the common flags, the
+// scenario (from --scenario or from the latched ScenarioAnnouncement), RunControl, the
+// ServiceStatus heartbeat and the discovery wait. A service adapter owns its own pulse-cycle
+// readers and writers; the shell owns the control-plane ones below.
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "dds/participant.hpp"
+#include "dds/reader.hpp"
+#include "dds/writer.hpp"
+#include "scenario/scenario_loader.hpp"
+#include "stop_signals.hpp"
+
+namespace despin::services {
+
+struct ServiceOptions {
+  std::string scenario_path;          // --scenario; empty: wait for a ScenarioAnnouncement
+  std::vector<std::string> sets;      // --set path=value (with --scenario only)
+  std::string dds_profile;            // --dds-profile
+  int domain_id = -1;                 // --domain; < 0: DESPIN_DOMAIN_ID (default 0)
+  std::string target_id;              // --target-id; empty: the announced one / scenario target name
+  int observers = 1;                  // --observers: extra readers (supervisor, recorder) to await
+  double discovery_timeout_s = 30.0;  // --discovery-timeout
+  double scenario_timeout_s = 60.0;   // --scenario-timeout
+  bool allow_lan = false;             // --dds-allow-lan
+};
+
+// Adds the flags above to a service's command line (their help text is the service's docs).
+void add_service_flags(CLI::App& app, ServiceOptions& options);
+
+dds::ParticipantOptions participant_options(const ServiceOptions& options, const std::string& name);
+
+// Runs a service's body: any exception becomes "<name>: <message>" on stderr and exit 1.
+int guarded_service(const std::string& name, const std::function<int()>& body);
+
+// Loads scenario text received over DDS (written to a private temporary file, loaded, removed).
+// `hash` is the announcement's FNV-1a 64 of the text; a mismatch throws.
+scenario::LoadedScenario load_scenario_text(const std::string& text, uint64_t hash,
+                                            const std::string& service_name);
+
+struct ServiceCounters {
+  uint64_t last_seq = 0;
+  double t_s = 0.0;
+  uint64_t samples_in = 0;
+  uint64_t samples_out = 0;
+  uint64_t deadline_misses = 0;
+  uint64_t liveliness_lost = 0;
+};
+
+class ServiceShell {
+  dds::Reader<despin::ScenarioAnnouncement> scenario_in_;  // the run's scenario (latched)
+  dds::Reader<despin::RunControl> control_in_;             // START / PAUSE / RESUME / STOP (latched)
+  dds::Writer<despin::ServiceStatus> status_out_;          // heartbeat, 4 Hz, state and counters
+
+ public:
+  ServiceShell(dds::Participant& participant, std::string name, ServiceOptions options,
+               Wakeup& wakeup);
+
+  const std::string& name() const { return name_; }
+  const ServiceOptions& options() const { return options_; }
+  Wakeup& wakeup() { return wakeup_; }
+  // Valid after obtain_scenario().
+  const std::string& target_id() const { return target_id_; }
+
+  // --scenario FILE (with --set), else the latest ScenarioAnnouncement (waits up to
+  // --scenario-timeout; throws naming the timeout). Sets target_id().
+  scenario::LoadedScenario obtain_scenario();
+
+  // Waits until `missing()` returns "" (every endpoint matched), beating STARTING meanwhile;
+  // throws "<what is missing> after N s" at --discovery-timeout. False if stopped first.
+  bool wait_until_ready(const std::function<std::string()>& missing);
+  // Waits for RunControl START (beats READY). False if stopped first.
+  bool wait_for_start(const ServiceCounters& counters);
+
+  // Takes RunControl samples: STOP requests stop, PAUSE / RESUME toggle paused().
+  void poll_control();
+  bool stopping() const { return wakeup_.stop_requested(); }
+  bool paused() const { return paused_; }
+
+  // Publishes a ServiceStatus when 250 ms have passed since the last one (or `force`).
+  void beat(despin::ServiceState state, const ServiceCounters& counters,
+            const std::string& detail = {}, bool force = false);
+
+ private:
+  std::string name_;
+  ServiceOptions options_;
+  Wakeup& wakeup_;
+  std::string target_id_;
+  bool started_ = false, paused_ = false;
+  uint64_t beat_seq_ = 0;
+  std::chrono::steady_clock::time_point last_beat_{};
+};
+
+// "topic (n of m)" style helper for missing(): "" when have >= want.
+std::string missing_peers(const std::string& what, int have, int want);
+
+}  // namespace despin::services

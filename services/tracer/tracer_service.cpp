@@ -1,0 +1,117 @@
+#include "tracer_service.hpp"
+
+#include "mission/inproc_run.hpp"
+#include "wire_convert.hpp"
+
+namespace despin::services {
+
+namespace {
+constexpr size_t kMaxPending = 256;  // inputs kept per topic while waiting for their partners
+
+template <class Map>
+void trim(Map& m) {
+  while (m.size() > kMaxPending) m.erase(m.begin());
+}
+}  // namespace
+
+TracerService::TracerService(dds::Participant& participant, ServiceShell& shell,
+                             const scenario::LoadedScenario& scn)
+    : state_in_(participant), aim_in_(participant), disturbance_in_(participant),
+      pulse_out_(participant), shell_(shell), laser_position_N_m_(scn.laser_position_N_m),
+      model_(scn) {
+  state_in_.on_data([this] { shell_.wakeup().notify(); });
+  aim_in_.on_data([this] { shell_.wakeup().notify(); });
+  disturbance_in_.on_data([this] { shell_.wakeup().notify(); });
+}
+
+void TracerService::repeat_if_done(uint64_t seq) {
+  if (last_ && last_->seq() == seq) {
+    pulse_out_.write(*last_);
+    ++counters_.samples_out;
+  }
+}
+
+bool TracerService::take_inputs() {
+  bool any = false;
+  const std::string& id = shell_.target_id();
+  const auto done = [&](uint64_t seq) { return last_ && seq <= last_->seq(); };
+  while (auto s = state_in_.take()) {
+    any = true;
+    if (s->target_id() != id || s->end_of_run()) continue;
+    ++counters_.samples_in;
+    if (done(s->seq())) repeat_if_done(s->seq());
+    else states_[s->seq()] = std::move(*s);
+  }
+  while (auto a = aim_in_.take()) {
+    any = true;
+    if (a->target_id() != id) continue;
+    ++counters_.samples_in;
+    if (!done(a->seq())) aims_[a->seq()] = std::move(*a);
+  }
+  while (auto d = disturbance_in_.take()) {
+    any = true;
+    if (d->target_id() != id) continue;
+    ++counters_.samples_in;
+    if (!done(d->seq())) disturbances_[d->seq()] = std::move(*d);
+  }
+  trim(states_);
+  trim(aims_);
+  trim(disturbances_);
+  return any;
+}
+
+void TracerService::fire_ready() {
+  // The newest seq with all three inputs; older incomplete ones are stale (real time).
+  for (auto it = states_.rbegin(); it != states_.rend(); ++it) {
+    const uint64_t k = it->first;
+    auto a = aims_.find(k);
+    auto d = disturbances_.find(k);
+    if (a == aims_.end() || d == disturbances_.end()) continue;
+    const mission::TwinState state = from_wire(it->second);
+    const optimise::AimDecision aim = from_wire(a->second);
+    if (aim.hold_fire) {
+      last_ = to_wire(nullptr, k, state.t_s, shell_.target_id());
+    } else {
+      const trace::PulseOutput out = model_.tracer().fire(
+          mission::pulse_input(state, aim, from_wire(d->second), laser_position_N_m_));
+      last_ = to_wire(&out, k, state.t_s, shell_.target_id());
+    }
+    pulse_out_.write(*last_);
+    ++counters_.samples_out;
+    counters_.last_seq = k;
+    counters_.t_s = state.t_s;
+    states_.erase(states_.begin(), states_.upper_bound(k));
+    aims_.erase(aims_.begin(), aims_.upper_bound(k));
+    disturbances_.erase(disturbances_.begin(), disturbances_.upper_bound(k));
+    return;
+  }
+}
+
+int TracerService::run() {
+  const int want = 1 + shell_.options().observers;
+  if (!shell_.wait_until_ready([&] {
+        std::string m = missing_peers("TwinState writer (despin-twin)", state_in_.status().matched_writers, 1);
+        if (m.empty()) m = missing_peers("AimCommand writer (despin-optimiser)", aim_in_.status().matched_writers, 1);
+        if (m.empty()) m = missing_peers("PointingDisturbance writer (despin-jitter)",
+                                         disturbance_in_.status().matched_writers, 1);
+        if (m.empty()) m = missing_peers("PulseResult readers (twin, observers)",
+                                         pulse_out_.status().matched_readers, want);
+        return m;
+      })) {
+    return 0;
+  }
+  if (!shell_.wait_for_start(counters_)) return 0;
+  while (!shell_.stopping()) {
+    const uint64_t gen = shell_.wakeup().generation();
+    shell_.poll_control();
+    const bool any = take_inputs();
+    fire_ready();
+    shell_.beat(shell_.paused() ? despin::SERVICE_PAUSED : despin::SERVICE_RUNNING, counters_);
+    if (!any) shell_.wakeup().wait(gen, std::chrono::steady_clock::now() + std::chrono::milliseconds(50));
+  }
+  shell_.beat(despin::SERVICE_STOPPING, counters_, {}, true);
+  pulse_out_.wait_for_acknowledgments(std::chrono::seconds(1));
+  return 0;
+}
+
+}  // namespace despin::services

@@ -1,0 +1,41 @@
+// despin-tracer adapter: AblationTracer over DDS (DESIGN §1, pulse-cycle step 4).
+#pragma once
+
+#include <map>
+#include <optional>
+
+#include "dds/reader.hpp"
+#include "dds/writer.hpp"
+#include "mission/target_model.hpp"
+#include "service_shell.hpp"
+
+namespace despin::services {
+
+class TracerService {
+  dds::Reader<despin::TwinState> state_in_;                  // TwinState k: attitude at pulse k
+  dds::Reader<despin::AimCommand> aim_in_;                   // AimCommand k: beam axis or hold fire
+  dds::Reader<despin::PointingDisturbance> disturbance_in_;  // PointingDisturbance k: jitter, offsets
+  dds::Writer<despin::PulseResult> pulse_out_;               // PulseResult k: Δp, ΔL, energies
+
+ public:
+  TracerService(dds::Participant& participant, ServiceShell& shell,
+                const scenario::LoadedScenario& scn);
+  int run();
+
+ private:
+  bool take_inputs();      // true if anything arrived
+  void fire_ready();       // fires the newest seq with all three inputs
+  void repeat_if_done(uint64_t seq);
+
+  ServiceShell& shell_;
+  Vec3 laser_position_N_m_;
+  mission::TargetModel model_;
+  ServiceCounters counters_;
+  // Inputs by seq until all three of a pulse are here (matched by seq, not by arrival).
+  std::map<uint64_t, despin::TwinState> states_;
+  std::map<uint64_t, despin::AimCommand> aims_;
+  std::map<uint64_t, despin::PointingDisturbance> disturbances_;
+  std::optional<despin::PulseResult> last_;  // repeated when its inputs come again
+};
+
+}  // namespace despin::services

@@ -1,0 +1,182 @@
+#include "twin_service.hpp"
+
+#include <iostream>
+#include <thread>
+
+#include "wire_convert.hpp"
+
+namespace despin::services {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+constexpr const char* kPeers[] = {"despin-jitter", "despin-optimiser", "despin-tracer"};
+}  // namespace
+
+TwinService::TwinService(dds::Participant& participant, ServiceShell& shell,
+                         const scenario::LoadedScenario& scn, TwinOptions options)
+    : state_out_(participant), pulse_in_(participant), peers_in_(participant),
+      shell_(shell), options_(options), model_(scn), core_(mission::twin_config(scn, model_)),
+      stop_(mission::stop_rule(scn)) {
+  pulse_in_.on_data([this] { shell_.wakeup().notify(); });
+  peers_in_.on_data([this] { shell_.wakeup().notify(); });
+  const auto pacing = scn.proto.run().pacing();
+  if (pacing != scenario::PACING_LOCKSTEP) {
+    pacing_ = Pacing::kRealtime;
+    const double scale = pacing == scenario::PACING_SCALED ? scn.proto.run().time_scale() : 1.0;
+    if (!(scale > 0.0)) throw std::invalid_argument("run.time_scale must be > 0");
+    period_s_ = 1.0 / (scn.rep_rate_hz * scale);
+  }
+}
+
+despin::ServiceState TwinService::service_state() const {
+  if (shell_.paused() || (pacing_ == Pacing::kLockstep && vanished_ > 0)) return despin::SERVICE_PAUSED;
+  return despin::SERVICE_RUNNING;
+}
+
+void TwinService::publish_state(bool repeat) {
+  const mission::TwinState s = core_.state();
+  despin::TwinState w = to_wire(s, shell_.target_id());
+  if (!repeat) {
+    end_of_run_ = s.seq >= stop_.max_pulses ||
+                  (stop_.until_capture && s.omega_BN_B_rad_s.norm() < stop_.capture_rate_rad_s);
+  }
+  w.pulses_applied(pulses_applied_);
+  w.rotational_energy_J(0.5 * s.omega_BN_B_rad_s.dot(core_.config().inertia_B_kgm2 * s.omega_BN_B_rad_s));
+  w.capture_reached(s.omega_BN_B_rad_s.norm() < stop_.capture_rate_rad_s);
+  w.end_of_run(end_of_run_);
+  state_out_.write(w);
+  ++counters_.samples_out;
+  counters_.last_seq = s.seq;
+  counters_.t_s = s.t_s;
+  last_publish_ = Clock::now();
+}
+
+void TwinService::apply(const despin::PulseResult* r) {
+  if (r != nullptr && !r->held()) {
+    const auto& d = r->delta_L_N_kgm2_s();
+    core_.step(Vec3(d[0], d[1], d[2]));
+  } else {
+    core_.step(Vec3::Zero());
+  }
+  if (r != nullptr) ++pulses_applied_;
+}
+
+void TwinService::check_peers() {
+  const auto now = Clock::now();
+  for (const auto& st : peers_in_.take_all()) {
+    if (st.service_name() == shell_.name()) continue;
+    if (!st.target_id().empty() && st.target_id() != shell_.target_id()) continue;
+    Peer& p = peers_[st.service_name()];
+    p.last_beat = now;
+    if (p.vanished) {
+      p.vanished = false;
+      --vanished_;
+      std::cerr << shell_.name() << ": " << st.service_name() << " is back (" << st.detail()
+                << "); continuing at seq " << core_.state().seq << std::endl;
+    }
+  }
+  const auto timeout = std::chrono::duration<double>(options_.peer_timeout_s);
+  for (const char* name : kPeers) {
+    auto it = peers_.find(name);
+    if (it == peers_.end() || it->second.vanished) continue;
+    if (now - it->second.last_beat > timeout) {
+      it->second.vanished = true;
+      ++vanished_;
+      ++counters_.liveliness_lost;
+      std::cerr << shell_.name() << ": " << name << " vanished (no heartbeat for "
+                << options_.peer_timeout_s << " s) at seq " << core_.state().seq
+                << (pacing_ == Pacing::kLockstep ? "; lockstep run paused until a replacement appears"
+                                                 : "; pulses are held and counted as deadline misses")
+                << std::endl;
+    }
+  }
+}
+
+void TwinService::housekeeping() {
+  shell_.poll_control();
+  check_peers();
+  // A reader that matched late (a restarted tracer, the supervisor) missed the volatile
+  // TwinState k: publish it again. Consumers treat a repeated seq as a repeat.
+  const int readers = state_out_.status().matched_readers;
+  const int tracers = pulse_in_.status().alive_writers;
+  if (!end_of_run_ && counters_.samples_out > 0 &&
+      (readers > last_state_readers_ || tracers > last_alive_tracers_)) {
+    publish_state(true);
+  }
+  last_state_readers_ = readers;
+  last_alive_tracers_ = tracers;
+  std::string detail;
+  for (const auto& [name, p] : peers_) {
+    if (p.vanished) detail += (detail.empty() ? "vanished: " : ", ") + name;
+  }
+  shell_.beat(service_state(), counters_, detail);
+}
+
+int TwinService::run() {
+  const int want_readers = 3 + shell_.options().observers;
+  if (!shell_.wait_until_ready([&] {
+        std::string m = missing_peers("TwinState readers (jitter, optimiser, tracer, observers)",
+                                      state_out_.status().matched_readers, want_readers);
+        if (m.empty()) m = missing_peers("PulseResult writer (despin-tracer)",
+                                         pulse_in_.status().matched_writers, 1);
+        return m;
+      })) {
+    return 0;
+  }
+  if (!shell_.wait_for_start(counters_)) return 0;
+  last_state_readers_ = state_out_.status().matched_readers;
+  last_alive_tracers_ = pulse_in_.status().alive_writers;
+
+  publish_state(false);
+  auto slot_end = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                     std::chrono::duration<double>(period_s_));
+  std::optional<despin::PulseResult> result;  // PulseResult of the current seq, when arrived
+  while (!shell_.stopping()) {
+    const uint64_t gen = shell_.wakeup().generation();
+    housekeeping();
+    if (end_of_run_) {
+      shell_.wakeup().wait(gen, Clock::now() + std::chrono::milliseconds(100));
+      continue;
+    }
+    const uint64_t k = core_.state().seq;
+    while (auto r = pulse_in_.take()) {
+      if (r->target_id() != shell_.target_id()) continue;
+      ++counters_.samples_in;
+      if (r->seq() == k && !result) result = std::move(r);
+    }
+    const auto now = Clock::now();
+    if (shell_.paused()) {
+      slot_end = now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period_s_));
+      shell_.wakeup().wait(gen, now + std::chrono::milliseconds(50));
+      continue;
+    }
+    if (pacing_ == Pacing::kLockstep) {
+      if (result) {
+        apply(&*result);
+        result.reset();
+        publish_state(false);
+        continue;
+      }
+      if (now - last_publish_ > std::chrono::duration<double>(options_.resend_after_s)) {
+        publish_state(true);  // a consumer may have missed it (restart): ask again
+      }
+      shell_.wakeup().wait(gen, now + std::chrono::milliseconds(50));
+      continue;
+    }
+    // Real time: pulse k's slot ends at slot_end; whatever arrived by then is applied.
+    if (now >= slot_end) {
+      if (!result) ++counters_.deadline_misses;
+      apply(result ? &*result : nullptr);
+      result.reset();
+      publish_state(false);
+      slot_end += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period_s_));
+      continue;
+    }
+    shell_.wakeup().wait(gen, std::min(slot_end, now + std::chrono::milliseconds(50)));
+  }
+  shell_.beat(despin::SERVICE_STOPPING, counters_, {}, true);
+  state_out_.wait_for_acknowledgments(std::chrono::seconds(1));
+  return 0;
+}
+
+}  // namespace despin::services

@@ -1,0 +1,61 @@
+// despin-twin adapter: TwinCore over DDS (DESIGN §1, pulse-cycle steps 1 and 5).
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+
+#include "dds/reader.hpp"
+#include "dds/writer.hpp"
+#include "mission/core_configs.hpp"
+#include "mission/target_model.hpp"
+#include "mission/twin_core.hpp"
+#include "service_shell.hpp"
+
+namespace despin::services {
+
+struct TwinOptions {
+  double peer_timeout_s = 3.0;  // heartbeat age after which a peer counts as vanished
+  double resend_after_s = 2.0;  // lockstep: republish TwinState k when PulseResult k is this late
+};
+
+class TwinService {
+  dds::Writer<despin::TwinState> state_out_;       // TwinState k: the state just before pulse k
+  dds::Reader<despin::PulseResult> pulse_in_;      // PulseResult k from the tracer: the ΔL to apply
+  dds::Reader<despin::ServiceStatus> peers_in_;    // peers' heartbeats: a vanished service is reported
+
+ public:
+  TwinService(dds::Participant& participant, ServiceShell& shell,
+              const scenario::LoadedScenario& scn, TwinOptions options);
+  int run();  // until RunControl STOP or a signal; 0 on a clean stop
+
+ private:
+  enum class Pacing { kLockstep, kRealtime };
+  void publish_state(bool repeat);
+  void apply(const despin::PulseResult* result);  // nullptr: missed / held, zero ΔL
+  void housekeeping();
+  void check_peers();
+  despin::ServiceState service_state() const;
+
+  ServiceShell& shell_;
+  TwinOptions options_;
+  mission::TargetModel model_;
+  mission::TwinCore core_;
+  mission::StopRule stop_;
+  Pacing pacing_ = Pacing::kLockstep;
+  double period_s_ = 0.02;  // wall-clock pulse period (1 / (f_rep · scale)) in realtime
+  ServiceCounters counters_;
+  uint64_t pulses_applied_ = 0;
+  bool end_of_run_ = false;
+  int last_state_readers_ = 0;
+  int last_alive_tracers_ = 0;
+  struct Peer {
+    std::chrono::steady_clock::time_point last_beat;
+    bool vanished = false;
+  };
+  std::map<std::string, Peer> peers_;
+  int vanished_ = 0;
+  std::chrono::steady_clock::time_point last_publish_{};
+};
+
+}  // namespace despin::services
