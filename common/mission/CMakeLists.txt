@@ -1,9 +1,9 @@
 find_package(nlohmann_json REQUIRED)
 add_library(despin_mission STATIC
   twin_core.cpp jitter_core.cpp target_model.cpp core_configs.cpp inproc_run.cpp
-  mission_summary.cpp mission_outputs.cpp)
+  mission_summary.cpp mission_outputs.cpp campaign.cpp)
 target_include_directories(despin_mission PUBLIC ${DESPIN_SOURCE_DIR}/common)
 target_link_libraries(despin_mission
   PUBLIC despin_physics despin_geometry despin_trace despin_optimise despin_scenario
          nlohmann_json::nlohmann_json
-  PRIVATE despin_plot despin_warnings)
+  PRIVATE despin_plot TBB::tbb despin_warnings)
