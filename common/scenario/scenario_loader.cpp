@@ -153,8 +153,11 @@ LoadedScenario load_scenario(const std::string& path, const std::vector<Override
 }
 
 std::string resolved_text(const LoadedScenario& s) {
+  // UTF-8 kept as is (descriptions use §, µ, ²), so the text stays readable.
+  google::protobuf::TextFormat::Printer printer;
+  printer.SetUseUtf8StringEscaping(true);
   std::string text;
-  google::protobuf::TextFormat::PrintToString(s.proto, &text);
+  printer.PrintToString(s.proto, &text);
   return text;
 }
 
