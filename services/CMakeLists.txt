@@ -4,3 +4,7 @@ add_subdirectory(jitter)
 add_subdirectory(optimiser)
 add_subdirectory(tracer)
 add_subdirectory(despin)
+# Multi-process integration tests of the services (tests/integration/, run by ctest).
+if(DESPIN_BUILD_TESTS AND EXISTS ${DESPIN_SOURCE_DIR}/tests/integration/CMakeLists.txt)
+  add_subdirectory(${DESPIN_SOURCE_DIR}/tests/integration ${CMAKE_BINARY_DIR}/tests/integration)
+endif()

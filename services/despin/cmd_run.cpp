@@ -134,6 +134,9 @@ void add_run_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--replace-grace", a->distributed.replace_grace_s,
                   "distributed: seconds a dead service may take to be replaced (by hand) before the run fails; 0 = fail at once")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--rt-priority", a->distributed.rt_priority,
+                  "distributed: SCHED_FIFO priority 1..99 for the supervisor and the services (0: normal; needs CAP_SYS_NICE)")
+      ->check(CLI::Range(0, 99));
   cmd->add_option("--pid-file", a->distributed.pid_file, "distributed: write 'name pid' of every service here");
   cmd->callback([a, cmd, &run] {
     run = [a, cmd] {

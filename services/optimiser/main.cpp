@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 4096));
   CLI11_PARSE(app, argc, argv);
   return despin::services::guarded_service("despin-optimiser", [&] {
+    despin::services::set_rt_priority(options.rt_priority, "despin-optimiser");
     despin::services::Wakeup wakeup;
     despin::services::StopSignals signals([&](int) { wakeup.request_stop(); });
     despin::dds::Participant participant(despin::services::participant_options(options, "despin-optimiser"));

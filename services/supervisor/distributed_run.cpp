@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <sstream>
 
 #include "child_process.hpp"
 #include "dds/participant.hpp"
@@ -17,6 +18,7 @@
 #include "dds/scenario_hash.hpp"
 #include "dds/writer.hpp"
 #include "latency_stats.hpp"
+#include "service_shell.hpp"
 #include "stop_signals.hpp"
 #include "wire_convert.hpp"
 
@@ -26,6 +28,12 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 namespace fs = std::filesystem;
+
+std::string fmt_s(double s) {
+  std::ostringstream o;
+  o << s << " s";
+  return o.str();
+}
 
 double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
@@ -126,7 +134,8 @@ class Supervisor {
         "--target-id", target_id_,
         "--observers", "1",
         "--discovery-timeout", std::to_string(options_.discovery_timeout_s),
-        "--scenario-timeout", std::to_string(options_.discovery_timeout_s)};
+        "--scenario-timeout", std::to_string(options_.discovery_timeout_s),
+        "--rt-priority", std::to_string(options_.rt_priority)};
     for (const auto& name : service_names()) {
       children_.push_back(std::make_unique<ChildProcess>(name, (fs::path(dir) / name).string(), common));
     }
@@ -188,8 +197,7 @@ class Supervisor {
                            aim_in_.status().matched_writers >= 1 && pulse_in_.status().matched_writers >= 1;
       if (waiting.empty() && matched) return;
       if (Clock::now() >= deadline) {
-        throw std::runtime_error("services not ready after " + std::to_string(options_.discovery_timeout_s) +
-                                 " s: " + (waiting.empty() ? "supervisor readers not matched" : waiting));
+        throw std::runtime_error("services not ready after " + fmt_s(options_.discovery_timeout_s) + ": " + (waiting.empty() ? "supervisor readers not matched" : waiting));
       }
       wakeup_.wait(gen, Clock::now() + std::chrono::milliseconds(50));
     }
@@ -286,10 +294,10 @@ class Supervisor {
       const double quiet = seconds_since(last_progress_);
       if (!dead_.empty() && quiet > options_.replace_grace_s) {
         throw std::runtime_error(dead_.front() + "; no replacement within " +
-                                 std::to_string(options_.replace_grace_s) + " s; the other services were stopped");
+                                 fmt_s(options_.replace_grace_s) + "; the other services were stopped");
       }
       if (quiet > options_.stall_timeout_s) {
-        throw std::runtime_error("no pulse for " + std::to_string(options_.stall_timeout_s) + " s at seq " +
+        throw std::runtime_error("no pulse for " + fmt_s(options_.stall_timeout_s) + " at seq " +
                                  std::to_string(last_seq_) + " (" + missing_description() + ")");
       }
       if (!any) wakeup_.wait(gen, Clock::now() + std::chrono::milliseconds(50));
@@ -310,6 +318,10 @@ class Supervisor {
 
   void stop_services() {
     if (children_.empty()) return;
+    std::vector<ChildProcess*> running;  // those that end now: report an unclean exit
+    for (auto& c : children_) {
+      if (c->running()) running.push_back(c.get());
+    }
     try {
       command(despin::RUN_STOP);
     } catch (const std::exception& e) {
@@ -332,11 +344,12 @@ class Supervisor {
       }
     }
     wait_all(std::chrono::milliseconds(2000));
-    for (auto& c : children_) {
+    for (ChildProcess* c : running) {
       if (!c->running() && !c->exited_cleanly() && started_) {
         std::cerr << "despin run: " << c->name() << " " << c->exit_description() << " while stopping" << std::endl;
       }
     }
+    take_status();      // the services' last heartbeats (final counters)
     children_.clear();  // reaps (SIGKILL for anything still there)
   }
 
@@ -427,6 +440,7 @@ const std::vector<std::string>& service_names() {
 
 DistributedResult run_distributed(const scenario::LoadedScenario& scn, const mission::StopRule& stop,
                                   const DistributedOptions& options, const mission::ProgressFn& progress) {
+  set_rt_priority(options.rt_priority, "despin run");
   Wakeup wakeup;
   StopSignals signals([&](int) { wakeup.request_stop(); });  // before any DDS thread exists
   dds::ParticipantOptions po;

@@ -24,6 +24,7 @@ struct DistributedOptions {
   double discovery_timeout_s = 60;  // services must be READY by then
   double stall_timeout_s = 120;     // lockstep: no new pulse for this long is an error
   double replace_grace_s = 0;       // a dead service may be replaced within this (0: fail at once)
+  int rt_priority = 0;              // SCHED_FIFO priority for the supervisor and the services (0: off)
   std::string pid_file;             // if set: "name pid" per service, one a line
 };
 

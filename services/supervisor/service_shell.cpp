@@ -1,10 +1,14 @@
 #include "service_shell.hpp"
 
+#include <sched.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "dds/scenario_hash.hpp"
 #include "scenario/override.hpp"
@@ -15,6 +19,11 @@ namespace {
 using Clock = std::chrono::steady_clock;
 std::chrono::nanoseconds seconds(double s) {
   return std::chrono::nanoseconds(static_cast<int64_t>(s * 1e9));
+}
+std::string fmt_s(double s) {
+  std::ostringstream o;
+  o << s << " s";
+  return o.str();
 }
 }  // namespace
 
@@ -36,8 +45,21 @@ void add_service_flags(CLI::App& app, ServiceOptions& o) {
                  "seconds to wait for the peers of every topic before failing")->check(CLI::PositiveNumber);
   app.add_option("--scenario-timeout", o.scenario_timeout_s,
                  "seconds to wait for a ScenarioAnnouncement before failing")->check(CLI::PositiveNumber);
+  app.add_option("--rt-priority", o.rt_priority,
+                 "run under SCHED_FIFO with this priority (1..99; 0 = normal scheduling), for "
+                 "real-time pacing on a loaded host; needs CAP_SYS_NICE")->check(CLI::Range(0, 99));
   app.add_flag("--dds-allow-lan", o.allow_lan,
                "accept a non-loopback profile (deploy/dds/fastdds-lan.xml); never in tests");
+}
+
+void set_rt_priority(int priority, const std::string& name) {
+  if (priority <= 0) return;
+  sched_param p{};
+  p.sched_priority = priority;
+  if (sched_setscheduler(0, SCHED_FIFO, &p) != 0) {
+    std::cerr << name << ": --rt-priority " << priority << " not applied (" << std::strerror(errno)
+              << "); running with normal scheduling" << std::endl;
+  }
 }
 
 dds::ParticipantOptions participant_options(const ServiceOptions& o, const std::string& name) {
@@ -120,8 +142,8 @@ scenario::LoadedScenario ServiceShell::obtain_scenario() {
       throw std::runtime_error("no ScenarioAnnouncement" +
                                (options_.target_id.empty() ? std::string()
                                                            : " for target '" + options_.target_id + "'") +
-                               " within " + std::to_string(options_.scenario_timeout_s) +
-                               " s (start despin run --mode distributed, or pass --scenario FILE)");
+                               " within " + fmt_s(options_.scenario_timeout_s) +
+                               " (start despin run --mode distributed, or pass --scenario FILE)");
     }
     wakeup_.wait(gen, std::min(deadline, Clock::now() + std::chrono::milliseconds(100)));
   }
@@ -138,7 +160,7 @@ bool ServiceShell::wait_until_ready(const std::function<std::string()>& missing)
     beat(despin::SERVICE_STARTING, {}, "waiting for " + m);
     if (Clock::now() >= deadline) {
       throw std::runtime_error("missing peer: " + m + " after " +
-                               std::to_string(options_.discovery_timeout_s) + " s");
+                               fmt_s(options_.discovery_timeout_s));
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }

@@ -29,10 +29,15 @@ struct ServiceOptions {
   double discovery_timeout_s = 30.0;  // --discovery-timeout
   double scenario_timeout_s = 60.0;   // --scenario-timeout
   bool allow_lan = false;             // --dds-allow-lan
+  int rt_priority = 0;                // --rt-priority: SCHED_FIFO priority 1..99 (0: normal scheduling)
 };
 
 // Adds the flags above to a service's command line (their help text is the service's docs).
 void add_service_flags(CLI::App& app, ServiceOptions& options);
+
+// Real-time scheduling for the whole process (every thread created afterwards inherits it):
+// call first in main(). Without the privilege (CAP_SYS_NICE) it warns and carries on.
+void set_rt_priority(int priority, const std::string& name);
 
 dds::ParticipantOptions participant_options(const ServiceOptions& options, const std::string& name);
 

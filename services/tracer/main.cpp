@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   despin::services::add_service_flags(app, options);
   CLI11_PARSE(app, argc, argv);
   return despin::services::guarded_service("despin-tracer", [&] {
+    despin::services::set_rt_priority(options.rt_priority, "despin-tracer");
     despin::services::Wakeup wakeup;
     despin::services::StopSignals signals([&](int) { wakeup.request_stop(); });
     despin::dds::Participant participant(despin::services::participant_options(options, "despin-tracer"));

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   return despin::services::guarded_service("despin-twin", [&] {
+    despin::services::set_rt_priority(options.rt_priority, "despin-twin");
     despin::services::Wakeup wakeup;
     despin::services::StopSignals signals([&](int) { wakeup.request_stop(); });
     despin::dds::Participant participant(despin::services::participant_options(options, "despin-twin"));

@@ -1,0 +1,24 @@
+# Multi-process tests over DDS (DESIGN §4): each test starts its own processes on a domain id
+# of its own, over the loopback profile only, and cleans them up whatever happens (lib.sh).
+set(_env
+  "FASTRTPS_DEFAULT_PROFILES_FILE=${DESPIN_SOURCE_DIR}/deploy/dds/fastdds-loopback.xml"
+  "DESPIN_SERVICE_DIR=${CMAKE_BINARY_DIR}/bin")
+set(_bin ${CMAKE_BINARY_DIR}/bin)
+set(_deps despin despin-twin despin-jitter despin-optimiser despin-tracer)
+
+function(despin_integration_test script domain timeout)
+  set(name integration_${script})
+  add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_${script}.sh ${_bin} ${DESPIN_SOURCE_DIR}
+           WORKING_DIRECTORY ${DESPIN_SOURCE_DIR})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${_env};DESPIN_DOMAIN_ID=${domain}"
+                       TIMEOUT ${timeout} LABELS integration)
+  if(ARGN)
+    set_tests_properties(${name} PROPERTIES ${ARGN})
+  endif()
+endfunction()
+
+despin_integration_test(identity 171 300)
+# Wall-clock paced: alone on the machine (RUN_SERIAL) so other tests do not steal its slots.
+despin_integration_test(realtime 172 120 RUN_SERIAL TRUE)
+despin_integration_test(tracer_restart 173 300)
+despin_integration_test(failures 174 180)

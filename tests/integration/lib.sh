@@ -1,0 +1,58 @@
+# Shared helpers of the integration tests (sourced). Usage: lib.sh is sourced by a test run as
+#   test_x.sh BIN_DIR SOURCE_DIR
+# ctest sets DESPIN_DOMAIN_ID (unique per test) and FASTRTPS_DEFAULT_PROFILES_FILE (loopback).
+set -euo pipefail
+BIN="$1"
+SRC="$2"
+: "${DESPIN_DOMAIN_ID:?ctest sets a unique DESPIN_DOMAIN_ID}"
+: "${FASTRTPS_DEFAULT_PROFILES_FILE:?ctest sets the loopback profile}"
+case "$FASTRTPS_DEFAULT_PROFILES_FILE" in
+  */deploy/dds/fastdds-loopback.xml) ;;
+  *) echo "refusing a non-loopback profile: $FASTRTPS_DEFAULT_PROFILES_FILE" >&2; exit 1 ;;
+esac
+SCENARIO="$SRC/deploy/scenarios/dmsp-5d2-f11.pbtxt"
+WORK="$(mktemp -d "${TMPDIR:-/tmp}/despin-it.XXXXXX")"
+PIDS=()   # every process a test starts; killed on exit, whatever happened
+
+cleanup() {
+  local rc=$?
+  for pid in "${PIDS[@]}"; do kill -9 "$pid" 2>/dev/null || true; done
+  if [[ -f "$WORK/services.pid" ]]; then
+    while read -r _ pid; do kill -9 "$pid" 2>/dev/null || true; done <"$WORK/services.pid"
+  fi
+  if [[ $rc -eq 0 ]]; then rm -rf "$WORK"; else echo "work folder kept: $WORK" >&2; fi
+  exit $rc
+}
+trap cleanup EXIT
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# Light settings: every stage runs (jitter 40 µrad exercises the disturbance path).
+LIGHT=(--set optimiser.map_resolution=32 --set laser.rays_per_pulse=2000 --set optimiser.candidates=2
+       --set jitter.angle_1.sigma_urad=40 --set jitter.angle_2.sigma_urad=40)
+
+json() {  # json FILE PYTHON-EXPR-ON-j
+  python3 -c "import json,sys; j=json.load(open(sys.argv[1])); print($2)" "$1"
+}
+
+# Waits until pid ends; fails after $2 seconds.
+wait_pid() {
+  local pid=$1 t=$2 i=0
+  while kill -0 "$pid" 2>/dev/null; do
+    sleep 0.1; i=$((i + 1))
+    [[ $i -lt $((t * 10)) ]] || fail "process $pid still running after $t s"
+  done
+}
+
+# The summary figures of two runs agree except for the mode and its own block.
+same_summary() {
+  python3 - "$1" "$2" <<'PY'
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+for j in (a, b):  # the scenario hash covers run.mode and run.pacing, which differ on purpose
+    for k in ("mode", "distributed", "scenario_hash"): j.pop(k, None)
+diff = [k for k in sorted(set(a) | set(b)) if a.get(k) != b.get(k)]
+if diff:
+    print("summary keys differ:", diff); sys.exit(1)
+PY
+}

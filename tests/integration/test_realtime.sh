@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Real time at 50 Hz for 10 s (500 pulses): the twin paces on the wall clock, and on this
+# machine every PulseResult arrives before the next slot: zero deadline misses. The services run
+# under SCHED_FIFO (--rt-priority), as on a hardware-in-the-loop rig, so that compilers and
+# other tests sharing the two cores do not steal the 20 ms slots.
+source "$(dirname "$0")/lib.sh"
+RT=(--set optimiser.map_resolution=32 --set laser.rays_per_pulse=2000 --set optimiser.candidates=2
+    --set jitter.angle_1.sigma_urad=40 --set jitter.angle_2.sigma_urad=40)
+"$BIN/despin" run "$SCENARIO" "${RT[@]}" --duration 10 --no-plots --out "$WORK/rt" --mode distributed \
+  --pacing realtime --rt-priority 20 >/dev/null
+S="$WORK/rt/summary.json"
+[[ "$(json "$S" 'j["distributed"]["pulses"]')" == 500 ]] || fail "expected 500 pulses"
+misses=$(json "$S" 'j["distributed"]["deadline_misses"]')
+wall=$(json "$S" 'j["distributed"]["wall_time_s"]')
+echo "realtime 50 Hz, 500 pulses in $wall s, deadline misses $misses"
+json "$S" '"\n".join("%s p50 %.3f p99 %.3f max %.3f ms" % (k, v["p50_ms"], v["p99_ms"], v["max_ms"]) for k, v in j["distributed"]["latency_ms"].items())'
+[[ "$misses" == 0 ]] || fail "$misses deadline misses"
+# Paced, not free-running: 500 slots of 20 ms take 10 s of wall time (1 slot of slack).
+python3 -c "import sys; w=float(sys.argv[1]); sys.exit(0 if 9.96 <= w <= 10.1 else 1)" "$wall" \
+  || fail "wall time $wall s is not 10 s: not paced at 50 Hz"
+[[ "$(json "$S" 'j["pulses_held"]')" == 0 ]] || fail "held pulses in a run without misses"
