@@ -133,9 +133,9 @@ void BM_RawEmbreeCycleRays(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_InprocCycle)->Arg(380)->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_OptimiserStep)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_TracerFire)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_InprocCycle)->Arg(380)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_OptimiserStep)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TracerFire)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TwinStep)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_RawEmbreeCycleRays)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RawEmbreeCycleRays)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();
