@@ -1,5 +1,12 @@
 #include "mission/inproc_run.hpp"
 
+#include <memory>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "optimise/map_pictures.hpp"
+
 namespace despin::mission {
 
 trace::PulseInput pulse_input(const TwinState& state, const optimise::AimDecision& aim,
@@ -38,13 +45,37 @@ PulseRecord make_record(const TwinState& state, const optimise::AimDecision& aim
   return r;
 }
 
+void write_map_pictures(const optimise::MeritMaps& maps, bool robust, uint64_t seq,
+                        const std::vector<Vec3>& earlier_aims_B_m,
+                        const optimise::AimDecision& aim, const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  optimise::MapPictureOptions opt;
+  opt.overlay_points_B_m = earlier_aims_B_m;
+  if (!aim.hold_fire) opt.aim_point_B_m = aim.aim_point_B_m;
+  std::vector<optimise::MapKind> kinds{optimise::MapKind::kMerit, optimise::MapKind::kLx,
+                                       optimise::MapKind::kLy, optimise::MapKind::kLz};
+  if (robust) kinds.push_back(optimise::MapKind::kMeritFiltered);
+  for (const auto kind : kinds) {
+    optimise::write_map_png(maps, kind,
+                            dir + "/" + std::to_string(seq) + "_" + optimise::map_name(kind) + ".png", opt);
+  }
+}
+
 InprocResult run_inproc(const scenario::LoadedScenario& scn, const TargetModel& model,
-                        const StopRule& stop, uint64_t seed, const ProgressFn& progress) {
+                        const StopRule& stop, uint64_t seed, const ProgressFn& progress,
+                        const MapPictureRequest* pictures) {
   TwinCore twin(twin_config(scn, model));
   JitterCore jitter(jitter_config(scn, seed));
   optimise::AimOptimiser optimiser(model.scene(), scn.materials, model.tracer(),
                                    optimiser_config(scn));
   const Vec3 laser_N = scn.laser_position_N_m;
+  BeamSteering steering(beam_steering_config(scn));  // commanded aim -> fired aim
+  // A range error fires a beam focused elsewhere than the one the optimiser plans with.
+  std::unique_ptr<trace::AblationTracer> defocused;
+  if (scn.proto.pointing().range_error_m() != 0.0)
+    defocused = std::make_unique<trace::AblationTracer>(model.scene(), scn.materials,
+                                                        fired_beam_config(scn), model.tracer().config());
+  const trace::AblationTracer& tracer = defocused ? *defocused : model.tracer();
 
   InprocResult out;
   out.summary_inputs.initial_omega_BN_B_rad_s = twin.state().omega_BN_B_rad_s;
@@ -58,14 +89,23 @@ InprocResult run_inproc(const scenario::LoadedScenario& scn, const TargetModel& 
     const TwinState state = twin.state();                           // 1. twin state k
     if (stop.until_capture && state.omega_BN_B_rad_s.norm() < stop.capture_rate_rad_s) break;
     const trace::Disturbance dist = jitter.at(state.seq);           // 2. disturbance k
-    const optimise::AimDecision aim = optimiser.step(               // 3. aim k
-        {state.seq, state.q_BN, state.omega_BN_B_rad_s, laser_N});
+    const optimise::AimDecision aim = steering.step(optimiser.step(  // 3. aim k, steered
+        {state.seq, state.q_BN, state.omega_BN_B_rad_s, laser_N})).fired;
+    if (pictures != nullptr &&
+        std::find(pictures->seqs.begin(), pictures->seqs.end(), state.seq) != pictures->seqs.end()) {
+      std::vector<Vec3> earlier;
+      for (const auto& r : out.records) {
+        if (!r.held) earlier.push_back(r.aim_point_B_m);
+      }
+      write_map_pictures(optimiser.maps(), optimiser_config(scn).robust, state.seq, earlier, aim,
+                         pictures->dir);
+    }
     if (aim.hold_fire) {
       out.records.push_back(make_record(state, aim, nullptr));
       twin.step(Vec3::Zero());
     } else {
       const trace::PulseOutput result =                              // 4. pulse k
-          model.tracer().fire(pulse_input(state, aim, dist, laser_N));
+          tracer.fire(pulse_input(state, aim, dist, laser_N));
       out.records.push_back(make_record(state, aim, &result));
       twin.step(result.delta_L_N_kgm2_s);                            // 5. apply, propagate
     }

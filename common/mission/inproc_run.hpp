@@ -18,9 +18,23 @@ struct InprocResult {
 
 using ProgressFn = std::function<void(uint64_t done, uint64_t total)>;
 
+// Merit-map pictures (paper Figs. 2, 6, 8) at chosen pulses: OUT/maps/<seq>_<map>.png for
+// the merit (and the filtered merit in robust mode) and the ΔL_x, ΔL_y, ΔL_z maps, with the
+// earlier pulses' aim points overlaid and the current aim as a red cross.
+struct MapPictureRequest {
+  std::vector<uint64_t> seqs;
+  std::string dir;
+};
+
 // Runs the pulse cycle until `stop` says so.
 InprocResult run_inproc(const scenario::LoadedScenario& scn, const TargetModel& model,
-                        const StopRule& stop, uint64_t seed, const ProgressFn& progress = {});
+                        const StopRule& stop, uint64_t seed, const ProgressFn& progress = {},
+                        const MapPictureRequest* pictures = nullptr);
+
+// Writes the pictures of `maps` for pulse `seq` (used by run_inproc and the services).
+void write_map_pictures(const optimise::MeritMaps& maps, bool robust, uint64_t seq,
+                        const std::vector<Vec3>& earlier_aims_B_m,
+                        const optimise::AimDecision& aim, const std::string& dir);
 
 // One pulse of the cycle, shared with the distributed tracer: the tracer input for
 // twin state + aim + disturbance.
