@@ -88,11 +88,22 @@ void write_png(const LinePlot& plot, const std::string& path) {
   cv::putText(img, plot.title, {(W - title_size.width) / 2, 26}, font, 0.7, black, 1, cv::LINE_AA);
   cv::putText(img, plot.x_label, {left + pw / 2 - 60, H - 20}, font, 0.55, black, 1, cv::LINE_AA);
   cv::putText(img, plot.y_label, {8, top - 12}, font, 0.5, black, 1, cv::LINE_AA);
-  int ly = top + 20;
+  // Legend: top right inside the frame, on a white box sized to the longest label.
+  int label_w = 0;
   for (const auto& s : plot.series) {
-    cv::line(img, {left + pw - 190, ly - 5}, {left + pw - 160, ly - 5}, bgr(s.rgb), 3);
-    cv::putText(img, s.label, {left + pw - 150, ly}, font, 0.5, black, 1, cv::LINE_AA);
-    ly += 22;
+    label_w = std::max(label_w, cv::getTextSize(s.label, font, 0.5, 1, &baseline).width);
+  }
+  if (!plot.series.empty()) {
+    const int box_w = label_w + 56, box_h = 22 * static_cast<int>(plot.series.size()) + 8;
+    const int bx = left + pw - box_w - 8, by = top + 8;
+    cv::rectangle(img, {bx, by}, {bx + box_w, by + box_h}, cv::Scalar(255, 255, 255), cv::FILLED);
+    cv::rectangle(img, {bx, by}, {bx + box_w, by + box_h}, grid, 1);
+    int ly = by + 20;
+    for (const auto& s : plot.series) {
+      cv::line(img, {bx + 8, ly - 5}, {bx + 38, ly - 5}, bgr(s.rgb), 3);
+      cv::putText(img, s.label, {bx + 46, ly}, font, 0.5, black, 1, cv::LINE_AA);
+      ly += 22;
+    }
   }
   if (!cv::imwrite(path, img)) throw std::runtime_error("cannot write plot " + path);
 }
