@@ -1,0 +1,100 @@
+#include "mcap/recover.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <set>
+
+#include "mcap/reader.hpp"
+
+namespace despin::mcap {
+
+RecoverReport recover(std::span<const std::uint8_t> in, MessageSink& out) {
+  RecoverReport rep;
+  rep.input_bytes = in.size();
+  if (in.size() < kMagic.size() || !std::equal(kMagic.begin(), kMagic.end(), in.begin()))
+    throw FormatError("recover: input does not start with the MCAP magic");
+  std::set<std::uint16_t> schemas, channels;
+  auto handle = [&](const RecordView& r) {
+    switch (r.op) {
+      case Op::Schema: {
+        auto s = decode_schema(r.content);
+        if (s.id != 0 && schemas.insert(s.id).second) out.add_schema(s);
+        break;
+      }
+      case Op::Channel: {
+        auto c = decode_channel(r.content);
+        if (c.schema_id != 0 && !schemas.count(c.schema_id)) c.schema_id = 0;
+        if (channels.insert(c.id).second) out.add_channel(c);
+        break;
+      }
+      case Op::Message: {
+        auto m = decode_message(r.content);
+        if (!channels.count(m.channel_id)) {
+          ++rep.messages_orphaned;
+          break;
+        }
+        out.write(MessageRef{m.channel_id, m.sequence, m.log_time_ns, m.publish_time_ns, m.data});
+        ++rep.messages;
+        break;
+      }
+      default: break;
+    }
+  };
+
+  std::size_t p = kMagic.size();
+  rep.bytes_used = p;
+  RecordView rec{};
+  while (true) {
+    const std::size_t at = p;
+    if (!next_record(in, p, rec)) {
+      rep.stop_reason = at == in.size() ? "end of input" : "record at offset " + std::to_string(at) + " runs past the end";
+      break;
+    }
+    if (rec.op == Op::DataEnd || rec.op == Op::Footer) {
+      rep.reached_data_end = rec.op == Op::DataEnd;
+      rep.stop_reason = std::string(op_name(rec.op)) + " at offset " + std::to_string(at);
+      rep.bytes_used = p;
+      break;
+    }
+    try {
+      if (rec.op == Op::Chunk) {
+        const Bytes records = decompress_chunk(decode_chunk(rec.content), at);
+        // Decode the whole chunk first so a damaged one contributes nothing.
+        std::vector<RecordView> inner;
+        std::size_t cp = 0;
+        RecordView r{};
+        while (cp < records.size()) {
+          if (!next_record(records, cp, r)) throw FormatError("record overruns the chunk");
+          inner.push_back(r);
+        }
+        for (const auto& x : inner) handle(x);
+        ++rep.chunks_kept;
+      } else {
+        handle(rec);
+      }
+    } catch (const FormatError&) {
+      if (rec.op == Op::Chunk) ++rep.chunks_dropped;
+    }
+    rep.bytes_used = p;
+  }
+  return rep;
+}
+
+RecoverReport recover_file(const std::string& in_path, const std::string& out_path, WriterOptions options) {
+  std::ifstream f(in_path, std::ios::binary);
+  if (!f) throw std::runtime_error(in_path + ": cannot open");
+  const Bytes in((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  if (in.size() >= kMagic.size() + kRecordPrefix && in[kMagic.size()] == static_cast<std::uint8_t>(Op::Header)) {
+    Cursor c(std::span<const std::uint8_t>(in).subspan(kMagic.size() + kRecordPrefix), "Header");
+    try {
+      options.profile = c.string("profile");
+    } catch (const FormatError&) {
+    }
+  }
+  Writer w(out_path, options);
+  RecoverReport rep = recover(in, w);
+  w.close();
+  return rep;
+}
+
+}  // namespace despin::mcap

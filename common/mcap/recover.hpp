@@ -1,0 +1,32 @@
+// Rebuilds a complete MCAP file from a damaged one (typically cut short by kill -9 or a
+// full disk): walks the data section from the start, keeps every Schema and Channel and
+// every Chunk that is complete with a matching CRC (and any loose Message), stops at the
+// first record that runs past the end of the input, and writes a fresh file with
+// indexes, statistics and summary. Never throws on damaged input past the Header.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+
+#include "mcap/message_sink.hpp"
+#include "mcap/writer.hpp"
+
+namespace despin::mcap {
+
+struct RecoverReport {
+  std::uint64_t input_bytes = 0;
+  std::uint64_t bytes_used = 0;         // input bytes up to the last intact record
+  std::uint64_t chunks_kept = 0;
+  std::uint64_t chunks_dropped = 0;     // complete in length but corrupt (CRC, zstd)
+  std::uint64_t messages = 0;
+  std::uint64_t messages_orphaned = 0;  // on a channel never defined: cannot be kept
+  bool reached_data_end = false;        // input had an intact DataEnd: nothing lost
+  std::string stop_reason;
+};
+
+// Throws FormatError only when the input does not even start with the MCAP magic.
+RecoverReport recover(std::span<const std::uint8_t> input, MessageSink& out);
+RecoverReport recover_file(const std::string& in_path, const std::string& out_path, WriterOptions options = {});
+
+}  // namespace despin::mcap
