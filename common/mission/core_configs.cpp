@@ -38,6 +38,23 @@ optimise::OptimiserConfig optimiser_config(const scenario::LoadedScenario& scn) 
   return c;
 }
 
+BeamSteeringConfig beam_steering_config(const scenario::LoadedScenario& scn) {
+  const auto& p = scn.proto.pointing();
+  constexpr double kUrad = 1e-6;
+  BeamSteeringConfig c;
+  c.boresight_N = (-scn.laser_position_N_m).normalized();
+  c.bias_1_rad = p.bias_1_urad() * kUrad;
+  c.bias_2_rad = p.bias_2_urad() * kUrad;
+  c.resolution_rad = p.resolution_urad() * kUrad;
+  c.max_slew_rad = p.max_slew_urad() * kUrad;
+  c.field_of_regard_rad = p.field_of_regard_deg() * M_PI / 180.0;
+  return c;
+}
+
+physics::BeamConfig fired_beam_config(const scenario::LoadedScenario& scn) {
+  return fired_beam(scn.beam, scn.proto.pointing().range_error_m());
+}
+
 StopRule stop_rule(const scenario::LoadedScenario& scn) {
   const auto& run = scn.proto.run();
   StopRule r;

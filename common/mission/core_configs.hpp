@@ -4,6 +4,7 @@
 
 #include <cstdint>
 
+#include "mission/beam_steering.hpp"
 #include "mission/jitter_core.hpp"
 #include "mission/target_model.hpp"
 #include "mission/twin_core.hpp"
@@ -15,6 +16,11 @@ namespace despin::mission {
 TwinConfig twin_config(const scenario::LoadedScenario& scn, const TargetModel& model);
 JitterConfig jitter_config(const scenario::LoadedScenario& scn, uint64_t seed);
 optimise::OptimiserConfig optimiser_config(const scenario::LoadedScenario& scn);
+
+// Beam steering (scenario `pointing`): boresight = laser → target centre of mass.
+BeamSteeringConfig beam_steering_config(const scenario::LoadedScenario& scn);
+// The beam that fires: scn.beam with the focus shifted by pointing.range_error_m (defocus).
+physics::BeamConfig fired_beam_config(const scenario::LoadedScenario& scn);
 
 // How many pulses a run lasts, resolved from the scenario's stop condition.
 struct StopRule {

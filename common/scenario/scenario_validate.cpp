@@ -208,6 +208,21 @@ void check_run(const Scenario& s, Problems& p) {
   p.check_range("run.max_duration_s", r.max_duration_s(), positive());
 }
 
+// Beam-steering limits (issue 8); every field 0 = off.
+void check_pointing(const Scenario& s, Problems& p) {
+  const Pointing& pt = s.pointing();
+  p.check_range("pointing.resolution_urad", pt.resolution_urad(), non_negative());
+  p.check_range("pointing.max_slew_urad", pt.max_slew_urad(), non_negative());
+  p.check_range("pointing.field_of_regard_deg", pt.field_of_regard_deg(), Interval{0.0, 90.0, false, true},
+                "half-angle about the boresight; 0 = unlimited");
+  const double focus = s.laser().focus_distance_m();
+  if (std::isfinite(pt.range_error_m()) && std::isfinite(focus) && focus > 0.0 &&
+      !(focus + pt.range_error_m() > 0.0))
+    p.add_value("pointing.range_error_m", pt.range_error_m(),
+                "laser.focus_distance_m + range_error_m must be > 0 (focus in front of the "
+                "aperture); laser.focus_distance_m = " + format_number(focus) + " m");
+}
+
 }  // namespace
 
 bool validate_scenario(const Scenario& s, Problems& p, ValidatedInputs& inputs) {
@@ -239,6 +254,7 @@ bool validate_scenario(const Scenario& s, Problems& p, ValidatedInputs& inputs) 
   p.check_range("optimiser.lowpass_jitter_multiple", o.lowpass_jitter_multiple(), non_negative());
 
   check_run(s, p);
+  check_pointing(s, p);
   check_materials(s, p, inputs);
   return p.size() == before;
 }
