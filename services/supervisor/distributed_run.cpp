@@ -97,6 +97,8 @@ class Supervisor {
       wait_until_ready();
       command(despin::RUN_START);
       t_start_ = Clock::now();
+      std::cerr << "despin run: services ready on domain " << participant_.domain_id() << ", run started ("
+                << stop_.max_pulses << " pulses at most)" << std::endl;
       collect(progress);
       const double wall_s = seconds_since(t_start_);
       stop_services();

@@ -56,3 +56,12 @@ if diff:
     print("summary keys differ:", diff); sys.exit(1)
 PY
 }
+
+# Waits until the supervisor writing stderr to $1 reports the run started; fails after $2 s.
+wait_started() {
+  local i=0
+  until grep -q "run started" "$1" 2>/dev/null; do
+    sleep 0.1; i=$((i + 1))
+    [[ $i -lt $(($2 * 10)) ]] || { cat "$1" >&2; fail "the run did not start within $2 s"; }
+  done
+}

@@ -37,7 +37,8 @@ run_and_kill() {  # run_and_kill NAME SIGNAL-TARGET SIGNAL
   local sup=$!
   PIDS+=("$sup")
   for _ in $(seq 300); do [[ -s "$WORK/services.pid" ]] && break; sleep 0.1; done
-  sleep 3
+  wait_started "$WORK/$1.err" 60
+  sleep 1
   kill -0 "$sup" 2>/dev/null || { cat "$WORK/$1.err" >&2; fail "$1: run ended early"; }
   if [[ $2 == supervisor ]]; then kill "-$3" "$sup"
   else kill "-$3" "$(awk -v s="$2" '$1 == s {print $2}' "$WORK/services.pid")"; fi

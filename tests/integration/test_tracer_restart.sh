@@ -16,7 +16,8 @@ PIDS+=("$SUP")
 for _ in $(seq 300); do [[ -s "$WORK/services.pid" ]] && break; sleep 0.1; done
 [[ -s "$WORK/services.pid" ]] || fail "no pid file"
 tracer=$(awk '$1 == "despin-tracer" {print $2}' "$WORK/services.pid")
-sleep 4   # services ready (~2 s) and a part of the run done
+wait_started "$WORK/dist.err" 60
+sleep 2   # a part of the run done
 kill -0 "$SUP" 2>/dev/null || fail "the run ended before the tracer could be killed"
 kill -9 "$tracer"
 sleep 4   # longer than the twin's 3 s peer timeout: the twin reports the loss
