@@ -1,5 +1,7 @@
 #include "mission/inproc_run.hpp"
 
+#include "mission/firing_chain.hpp"
+
 #include <memory>
 
 #include <algorithm>
@@ -69,13 +71,7 @@ InprocResult run_inproc(const scenario::LoadedScenario& scn, const TargetModel& 
   optimise::AimOptimiser optimiser(model.scene(), scn.materials, model.tracer(),
                                    optimiser_config(scn));
   const Vec3 laser_N = scn.laser_position_N_m;
-  BeamSteering steering(beam_steering_config(scn));  // commanded aim -> fired aim
-  // A range error fires a beam focused elsewhere than the one the optimiser plans with.
-  std::unique_ptr<trace::AblationTracer> defocused;
-  if (scn.proto.pointing().range_error_m() != 0.0)
-    defocused = std::make_unique<trace::AblationTracer>(model.scene(), scn.materials,
-                                                        fired_beam_config(scn), model.tracer().config());
-  const trace::AblationTracer& tracer = defocused ? *defocused : model.tracer();
+  FiringChain firing(scn, model);  // commanded aim -> steered, fired beam
 
   InprocResult out;
   out.summary_inputs.initial_omega_BN_B_rad_s = twin.state().omega_BN_B_rad_s;
@@ -89,8 +85,8 @@ InprocResult run_inproc(const scenario::LoadedScenario& scn, const TargetModel& 
     const TwinState state = twin.state();                           // 1. twin state k
     if (stop.until_capture && state.omega_BN_B_rad_s.norm() < stop.capture_rate_rad_s) break;
     const trace::Disturbance dist = jitter.at(state.seq);           // 2. disturbance k
-    const optimise::AimDecision aim = steering.step(optimiser.step(  // 3. aim k, steered
-        {state.seq, state.q_BN, state.omega_BN_B_rad_s, laser_N})).fired;
+    const optimise::AimDecision aim = optimiser.step(               // 3. aim k (commanded)
+        {state.seq, state.q_BN, state.omega_BN_B_rad_s, laser_N});
     if (pictures != nullptr &&
         std::find(pictures->seqs.begin(), pictures->seqs.end(), state.seq) != pictures->seqs.end()) {
       std::vector<Vec3> earlier;
@@ -100,15 +96,9 @@ InprocResult run_inproc(const scenario::LoadedScenario& scn, const TargetModel& 
       write_map_pictures(optimiser.maps(), optimiser_config(scn).robust, state.seq, earlier, aim,
                          pictures->dir);
     }
-    if (aim.hold_fire) {
-      out.records.push_back(make_record(state, aim, nullptr));
-      twin.step(Vec3::Zero());
-    } else {
-      const trace::PulseOutput result =                              // 4. pulse k
-          tracer.fire(pulse_input(state, aim, dist, laser_N));
-      out.records.push_back(make_record(state, aim, &result));
-      twin.step(result.delta_L_N_kgm2_s);                            // 5. apply, propagate
-    }
+    const auto result = firing.fire(state, aim, dist);              // 4. pulse k (or held)
+    out.records.push_back(make_record(state, aim, result ? &*result : nullptr));
+    twin.step(result ? result->delta_L_N_kgm2_s : Vec3::Zero());   // 5. apply, propagate
     if (progress) progress(k + 1, stop.max_pulses);
   }
   out.summary_inputs.final_omega_BN_B_rad_s = twin.state().omega_BN_B_rad_s;

@@ -12,8 +12,8 @@ struct PulseRecord {
   double t_s = 0.0;
   Vec3 omega_BN_B_rad_s = Vec3::Zero();  // before the pulse
   Vec3 L_N_kgm2_s = Vec3::Zero();        // before the pulse
-  bool held = false;                     // optimiser held fire
-  Vec3 aim_dir_N = Vec3::Zero();
+  bool held = false;                     // no pulse: optimiser or field of regard held fire
+  Vec3 aim_dir_N = Vec3::Zero();         // the optimiser's commanded aim (steering may fire elsewhere)
   Vec3 aim_point_B_m = Vec3::Zero();
   Vec3 delta_L_N_kgm2_s = Vec3::Zero();
   Vec3 delta_L_B_kgm2_s = Vec3::Zero();

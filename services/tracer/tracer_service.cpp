@@ -17,8 +17,8 @@ void trim(Map& m) {
 TracerService::TracerService(dds::Participant& participant, ServiceShell& shell,
                              const scenario::LoadedScenario& scn)
     : state_in_(participant), aim_in_(participant), disturbance_in_(participant),
-      pulse_out_(participant), shell_(shell), laser_position_N_m_(scn.laser_position_N_m),
-      model_(scn) {
+      pulse_out_(participant), shell_(shell),
+      model_(scn), firing_(scn, model_) {
   state_in_.on_data([this] { shell_.wakeup().notify(); });
   aim_in_.on_data([this] { shell_.wakeup().notify(); });
   disturbance_in_.on_data([this] { shell_.wakeup().notify(); });
@@ -69,13 +69,8 @@ void TracerService::fire_ready() {
     if (a == aims_.end() || d == disturbances_.end()) continue;
     const mission::TwinState state = from_wire(it->second);
     const optimise::AimDecision aim = from_wire(a->second);
-    if (aim.hold_fire) {
-      last_ = to_wire(nullptr, k, state.t_s, shell_.target_id());
-    } else {
-      const trace::PulseOutput out = model_.tracer().fire(
-          mission::pulse_input(state, aim, from_wire(d->second), laser_position_N_m_));
-      last_ = to_wire(&out, k, state.t_s, shell_.target_id());
-    }
+    const auto out = firing_.fire(state, aim, from_wire(d->second));
+    last_ = to_wire(out ? &*out : nullptr, k, state.t_s, shell_.target_id());
     pulse_out_.write(*last_);
     ++counters_.samples_out;
     counters_.last_seq = k;

@@ -6,6 +6,7 @@
 
 #include "dds/reader.hpp"
 #include "dds/writer.hpp"
+#include "mission/firing_chain.hpp"
 #include "mission/target_model.hpp"
 #include "service_shell.hpp"
 
@@ -28,8 +29,8 @@ class TracerService {
   void repeat_if_done(uint64_t seq);
 
   ServiceShell& shell_;
-  Vec3 laser_position_N_m_;
   mission::TargetModel model_;
+  mission::FiringChain firing_;  // steering + fired beam, exactly as in-process
   ServiceCounters counters_;
   // Inputs by seq until all three of a pulse are here (matched by seq, not by arrival).
   std::map<uint64_t, despin::TwinState> states_;

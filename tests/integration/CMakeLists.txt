@@ -18,6 +18,7 @@ function(despin_integration_test script domain timeout)
 endfunction()
 
 despin_integration_test(identity 171 300)
+despin_integration_test(identity_pointing 175 300)
 # Wall-clock paced: alone on the machine (RUN_SERIAL) so other tests do not steal its slots.
 despin_integration_test(realtime 172 120 RUN_SERIAL TRUE)
 despin_integration_test(tracer_restart 173 300)
