@@ -18,6 +18,7 @@ PACKAGES=(
   libzstd-dev                        # MCAP chunk compression
   libgtest-dev libgmock-dev libbenchmark-dev     # tests and benchmarks
   iproute2 procps                    # ip netns for multi-host tests, pkill/ps
+  python3                            # integration test scripts read summary.json
 )
 
 missing=()
