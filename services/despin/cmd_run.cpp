@@ -3,6 +3,7 @@
 // "distributed" and a "distributed" block (latencies, deadline misses, services).
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -25,6 +26,7 @@ struct RunArgs {
   uint64_t seed = 0;
   std::string out;
   bool no_plots = false;
+  std::vector<double> map_pictures_at_s;  // in-process: merit-map pictures at these times
   std::string pacing;  // lockstep | realtime | scaled (default: the scenario's)
   double time_scale = 0.0;
   services::DistributedOptions distributed;
@@ -79,6 +81,9 @@ int run_mission(const RunArgs& args, CLI::App* cmd) {
   std::vector<mission::PulseRecord> records;
   mission::SummaryInputs summary_inputs;
   nlohmann::json distributed_report;
+  if (distributed && !a->map_pictures_at_s.empty()) {
+    throw std::invalid_argument("--map-pictures-at: in-process runs only (use --mode inproc)");
+  }
   if (distributed) {
     auto result = services::run_distributed(scn, stop, a->distributed, progress);
     records = std::move(result.records);
@@ -86,7 +91,12 @@ int run_mission(const RunArgs& args, CLI::App* cmd) {
     distributed_report = std::move(result.report);
   } else {
     const mission::TargetModel model(scn);
-    auto result = mission::run_inproc(scn, model, stop, scn.proto.run().seed(), progress);
+    mission::MapPictureRequest pictures{{}, out_dir + "/maps"};
+    for (double t : a->map_pictures_at_s) {
+      pictures.seqs.push_back(static_cast<uint64_t>(std::llround(t * scn.rep_rate_hz)));
+    }
+    auto result = mission::run_inproc(scn, model, stop, scn.proto.run().seed(), progress,
+                                      pictures.seqs.empty() ? nullptr : &pictures);
     records = std::move(result.records);
     summary_inputs = result.summary_inputs;
   }
@@ -121,6 +131,10 @@ void add_run_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--seed", a->seed, "random seed (default: the scenario's)");
   cmd->add_option("--out", a->out, "output folder (default: the scenario's run.output_dir)");
   cmd->add_flag("--no-plots", a->no_plots, "skip the PNG plots");
+  cmd->add_option("--map-pictures-at", a->map_pictures_at_s,
+                  "in-process: write merit and ΔL map pictures (paper Figs. 2, 6, 8) at these simulated times [s] "
+                  "into OUT/maps/, e.g. --map-pictures-at 2")
+      ->delimiter(',')->check(CLI::NonNegativeNumber);
   cmd->add_option("--pacing", a->pacing, "distributed: lockstep, realtime or scaled (default: the scenario's run.pacing)")
       ->check(CLI::IsMember({"lockstep", "realtime", "scaled"}));
   cmd->add_option("--time-scale", a->time_scale, "scaled pacing: wall-clock speed-up factor (> 0)")
