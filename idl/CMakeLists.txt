@@ -30,3 +30,4 @@ set_source_files_properties(${_fastdds_out}/despin.cxx ${_fastdds_out}/despinPub
   PROPERTIES COMPILE_OPTIONS "-w")
 target_include_directories(despin_idl_fastdds SYSTEM PUBLIC ${_fastdds_out})
 target_link_libraries(despin_idl_fastdds PUBLIC fastrtps fastcdr)
+add_subdirectory(cyclone)

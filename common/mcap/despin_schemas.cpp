@@ -23,7 +23,7 @@ Channel despin_channel(std::string_view type, std::uint16_t schema_id) {
 std::string_view despin_type_of_topic(std::string_view topic) {
   for (const auto& t : kDespinTypes)
     if (t.topic == topic) return t.type;
-  throw std::invalid_argument("topic \"" + std::string(topic) + "\" is not a despin topic (despin.<Type>)");
+  throw std::invalid_argument("topic \"" + std::string(topic) + "\" is not a despin topic (despin_<Type>)");
 }
 
 }  // namespace despin::mcap

@@ -5,3 +5,11 @@ endif()
 despin_add_test(NAME test_mcap
   SOURCES test_records.cpp test_writer_reader.cpp test_recover.cpp test_split.cpp
   LIBS despin_mcap)
+# services/CMakeLists.txt may not list the ground segment yet: add it from here when not.
+if(NOT TARGET despin-recorder)
+  add_subdirectory(${DESPIN_SOURCE_DIR}/services/recorder ${CMAKE_BINARY_DIR}/services/recorder)
+endif()
+# tests/integration/CMakeLists.txt does not glob subfolders: add the ground-segment tests.
+if(NOT TARGET mcap_dds_peer)
+  add_subdirectory(${DESPIN_SOURCE_DIR}/tests/integration/mcap ${CMAKE_BINARY_DIR}/tests/integration/mcap)
+endif()

@@ -31,8 +31,8 @@ TEST_P(WriterReader, EveryMessageComesBackByteForByte) {
   EXPECT_EQ(rep.messages, n);
   EXPECT_EQ(rep.message_index_entries, n);
   EXPECT_GT(rep.chunks, 10u);
-  EXPECT_EQ(rep.messages_per_topic.at("despin.TwinState"), n / 2);
-  EXPECT_EQ(rep.messages_per_topic.at("despin.PulseResult"), n / 2);
+  EXPECT_EQ(rep.messages_per_topic.at("despin_TwinState"), n / 2);
+  EXPECT_EQ(rep.messages_per_topic.at("despin_PulseResult"), n / 2);
   ASSERT_TRUE(r.statistics());
   EXPECT_EQ(r.statistics()->message_count, n);
   EXPECT_EQ(r.statistics()->message_start_time, 1'000'000'000ull);

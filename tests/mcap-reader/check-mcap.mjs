@@ -1,0 +1,108 @@
+// Independent check of a despin MCAP recording with third-party readers:
+// @mcap/core (indexed reader over the summary and chunk/message indexes, and a streaming
+// reader over every record with CRC validation) and @foxglove/omgidl-serialization
+// (decodes every message with the omgidl schema of its channel).
+//
+// usage: node check-mcap.mjs FILE.mcap [--expect TOPIC=COUNT]... [--min TOPIC=COUNT]...
+// Prints a JSON summary on stdout; exits 1 with a message on the first failed check.
+import { readFileSync } from "node:fs";
+import { McapIndexedReader, McapStreamReader } from "@mcap/core";
+import { parseIDL } from "@foxglove/omgidl-parser";
+import { MessageReader } from "@foxglove/omgidl-serialization";
+import { decompress } from "fzstd";
+
+function fail(msg) {
+  process.stderr.write(`check-mcap: ${msg}\n`);
+  process.exit(1);
+}
+
+const args = process.argv.slice(2);
+if (args.length < 1) fail("usage: node check-mcap.mjs FILE.mcap [--expect TOPIC=COUNT] [--min TOPIC=COUNT]");
+const file = args[0];
+const expect = new Map();
+const atLeast = new Map();
+for (let i = 1; i < args.length; i += 2) {
+  const [topic, count] = (args[i + 1] ?? "").split("=");
+  if (!topic || count === undefined || !/^\d+$/.test(count)) fail(`bad argument ${args[i]} ${args[i + 1]}`);
+  if (args[i] === "--expect") expect.set(topic, BigInt(count));
+  else if (args[i] === "--min") atLeast.set(topic, BigInt(count));
+  else fail(`unknown option ${args[i]}`);
+}
+
+const bytes = new Uint8Array(readFileSync(file));
+const decompressHandlers = { zstd: (data, size) => decompress(data, new Uint8Array(Number(size))) };
+
+// 1. Streaming pass: every record parses, chunk CRCs and the data-section CRC hold.
+const stream = new McapStreamReader({ decompressHandlers, validateCrcs: true });
+stream.append(bytes);
+const linear = new Map();
+let records = 0;
+let sawFooter = false;
+for (let rec; (rec = stream.nextRecord()) !== undefined; ) {
+  records++;
+  if (rec.type === "Message") linear.set(rec.channelId, (linear.get(rec.channelId) ?? 0n) + 1n);
+  if (rec.type === "Footer") sawFooter = true;
+}
+if (!stream.done()) fail("stream reader did not reach the end of the file (truncated?)");
+if (!sawFooter) fail("no Footer record");
+
+// 2. Indexed pass through the summary: statistics, chunk indexes, message indexes.
+const readable = {
+  size: async () => BigInt(bytes.length),
+  read: async (offset, size) => bytes.subarray(Number(offset), Number(offset + size)),
+};
+const reader = await McapIndexedReader.Initialize({ readable, decompressHandlers });
+const stats = reader.statistics;
+if (!stats) fail("no Statistics record in the summary");
+if (BigInt(reader.chunkIndexes.length) !== BigInt(stats.chunkCount))
+  fail(`Statistics chunkCount ${stats.chunkCount} but ${reader.chunkIndexes.length} ChunkIndex records`);
+if (reader.channelsById.size !== stats.channelCount) fail("Statistics channelCount differs from the channels");
+if (reader.schemasById.size !== stats.schemaCount) fail("Statistics schemaCount differs from the schemas");
+
+const decoders = new Map();
+const perTopic = {};
+const perChannel = new Map();
+let total = 0n;
+let previous = -1n;
+for await (const msg of reader.readMessages({ validateCrcs: true })) {
+  const channel = reader.channelsById.get(msg.channelId);
+  if (!channel) fail(`message on unknown channel ${msg.channelId}`);
+  if (channel.messageEncoding !== "cdr") fail(`channel ${channel.topic}: message encoding ${channel.messageEncoding}`);
+  if (msg.logTime < previous) fail("indexed reader returned messages out of log-time order");
+  previous = msg.logTime;
+  let dec = decoders.get(channel.id);
+  if (!dec) {
+    const schema = reader.schemasById.get(channel.schemaId);
+    if (!schema) fail(`channel ${channel.topic}: schema ${channel.schemaId} missing`);
+    if (schema.encoding !== "omgidl") fail(`schema ${schema.name}: encoding ${schema.encoding}`);
+    const text = new TextDecoder().decode(schema.data);
+    dec = new MessageReader(schema.name, parseIDL(text));
+    decoders.set(channel.id, dec);
+  }
+  let value;
+  try {
+    value = dec.readMessage(msg.data);
+  } catch (e) {
+    fail(`${channel.topic} seq ${msg.sequence}: cannot decode: ${e.message}`);
+  }
+  if (typeof value.seq !== "bigint" && typeof value.seq !== "number")
+    fail(`${channel.topic}: decoded message has no seq field`);
+  if (typeof value.t_s !== "number" || !Number.isFinite(value.t_s) && !Number.isNaN(value.t_s))
+    fail(`${channel.topic}: decoded message has no t_s field`);
+  perTopic[channel.topic] = (perTopic[channel.topic] ?? 0n) + 1n;
+  perChannel.set(channel.id, (perChannel.get(channel.id) ?? 0n) + 1n);
+  total++;
+}
+if (total !== stats.messageCount) fail(`Statistics messageCount ${stats.messageCount}, indexes reach ${total}`);
+for (const [id, n] of stats.channelMessageCounts) {
+  if ((perChannel.get(id) ?? 0n) !== n) fail(`channel ${id}: Statistics ${n}, indexed ${perChannel.get(id) ?? 0n}`);
+  if ((linear.get(id) ?? 0n) !== n) fail(`channel ${id}: Statistics ${n}, stream ${linear.get(id) ?? 0n}`);
+}
+for (const [topic, n] of expect)
+  if ((perTopic[topic] ?? 0n) !== n) fail(`${topic}: expected ${n} messages, found ${perTopic[topic] ?? 0n}`);
+for (const [topic, n] of atLeast)
+  if ((perTopic[topic] ?? 0n) < n) fail(`${topic}: expected at least ${n} messages, found ${perTopic[topic] ?? 0n}`);
+
+const out = { file, records, messages: total.toString(), chunks: reader.chunkIndexes.length, topics: {} };
+for (const [t, n] of Object.entries(perTopic)) out.topics[t] = n.toString();
+process.stdout.write(JSON.stringify(out) + "\n");
