@@ -51,14 +51,9 @@ void AimOptimiser::reset() { maps_ = MeritMaps{}; }
 
 MeritVariables AimOptimiser::full_beam_variables(const trace::PulseOutput& out, double cos_i,
                                                  const Vec3& omega) {
-  double e_sum = 0.0, phi_sum = 0.0;
-  for (const trace::HitRecord& h : out.hit_points) {
-    e_sum += h.energy_J;
-    phi_sum += h.energy_J * h.phi_S_J_cm2;
-  }
   const Vec3& L = out.delta_L_B_kgm2_s;
   return MeritVariables{L.x(), L.y(), L.z(), L.norm(), out.energy_on_target_J, cos_i,
-                        e_sum > 0.0 ? phi_sum / e_sum : 0.0, omega.x(), omega.y(), omega.z()};
+                        out.mean_fluence_J_cm2, omega.x(), omega.y(), omega.z()};
 }
 
 AimDecision AimOptimiser::step(const OptimiserInput& in) {
@@ -100,7 +95,6 @@ AimDecision AimOptimiser::step(const OptimiserInput& in) {
     p.q_BN = in.q_BN;
     p.laser_position_N_m = in.laser_position_N_m;
     p.aim_dir_N = maps_.direction_N(u, v);
-    p.record_hits = true;
     trace::PulseOutput out = tracer_.fire(p);
     const double cos_i = maps_.cos_i[static_cast<size_t>(k)];
     const double m = merit_.evaluate(full_beam_variables(out, cos_i, in.omega_BN_B_rad_s));

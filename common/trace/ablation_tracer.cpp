@@ -30,6 +30,7 @@ struct BlockSums {
   double missed_J = 0.0;
   double hit_J = 0.0;
   double cm_E = 0.0;  // Σ c_m E over hit rays
+  double phi_E = 0.0;  // Σ Φ_S E over hit rays [J/cm² · J]
   int hits = 0;
   double peak_J_cm2 = 0.0;
   std::vector<HitRecord> records;
@@ -170,6 +171,7 @@ PulseOutput AblationTracer::fire(const PulseInput& in) const {
         s.dL_B += r_B.cross(dp_B);
         s.cm_E += cm * E;
         s.peak_J_cm2 = std::max(s.peak_J_cm2, phi_S_J_cm2);
+        s.phi_E += phi_S_J_cm2 * E;
       }
       if (in.record_hits) s.records.push_back({r_B, phi_S_J_cm2, E, fd.material});
     }
@@ -189,7 +191,7 @@ PulseOutput AblationTracer::fire(const PulseInput& in) const {
 
   // Fixed-order reduction: block 0, 1, 2, ... whatever thread computed them.
   PulseOutput out;
-  double hit_J = 0.0, cm_E = 0.0;
+  double hit_J = 0.0, cm_E = 0.0, phi_E = 0.0;
   for (const BlockSums& s : slots) {
     out.delta_p_B_Ns += s.dp_B;
     out.delta_L_B_kgm2_s += s.dL_B;
@@ -200,6 +202,7 @@ PulseOutput AblationTracer::fire(const PulseInput& in) const {
     out.peak_fluence_J_cm2 = std::max(out.peak_fluence_J_cm2, s.peak_J_cm2);
     hit_J += s.hit_J;
     cm_E += s.cm_E;
+    phi_E += s.phi_E;
   }
   if (in.record_hits) {
     out.hit_points.reserve(static_cast<size_t>(out.hits));
@@ -210,6 +213,7 @@ PulseOutput AblationTracer::fire(const PulseInput& in) const {
   out.energy_fired_J = bundle_.energy_fired_J();
   out.energy_clipped_J = bundle_.energy_clipped_J();
   out.mean_cm_Ns_J = hit_J > 0.0 ? cm_E / hit_J : 0.0;
+  out.mean_fluence_J_cm2 = hit_J > 0.0 ? phi_E / hit_J : 0.0;
   const Mat3 R_BtoN = in.q_BN.normalized().toRotationMatrix();
   out.delta_p_N_Ns = R_BtoN * out.delta_p_B_Ns;
   out.delta_L_N_kgm2_s = R_BtoN * out.delta_L_B_kgm2_s;

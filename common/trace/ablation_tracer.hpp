@@ -51,6 +51,7 @@ struct PulseOutput {
   int hits = 0;
   double peak_fluence_J_cm2 = 0.0;     // max Φ_S over hit rays
   double mean_cm_Ns_J = 0.0;           // energy-weighted over all hit rays
+  double mean_fluence_J_cm2 = 0.0;     // energy-weighted Φ_S over all hit rays (0 on back faces)
   std::vector<HitRecord> hit_points;   // when record_hits, in bundle ray order
 };
 

@@ -22,7 +22,10 @@ TEST(MapPictures, PngRoundTripsWithTheDocumentedSizeAndGreyInvalidPixels) {
   MapPictureOptions o;
   o.scale = 3;
   o.aim_point_B_m = d.aim_point_B_m;
-  for (const auto& h : d.predicted.hit_points) o.overlay_points_B_m.push_back(h.r_B_m);
+  // Earlier hits (paper Fig. 8): the full beam's hit points at the chosen aim.
+  trace::PulseInput fired{q, Vec3(-80, 0, 0), d.aim_dir_N, {}, true};
+  for (const auto& h : rig.tracer->fire(fired).hit_points) o.overlay_points_B_m.push_back(h.r_B_m);
+  ASSERT_FALSE(o.overlay_points_B_m.empty());
   const std::string path =
       (std::filesystem::temp_directory_path() / "despin_test_merit_map.png").string();
   for (MapKind kind : {MapKind::kLz, MapKind::kMeritFiltered, MapKind::kValid}) {

@@ -156,5 +156,16 @@ TEST(FlatPlate, HitRecordsAddUpToTheTotals) {
   EXPECT_EQ(peak, out.peak_fluence_J_cm2);
 }
 
+TEST(FlatPlate, MeanFluenceIsHalfThePeakForAGaussianAtNormalIncidence) {
+  // Energy-weighted mean of a Gaussian: ∫Φ² dA / ∫Φ dA = Φ_peak / 2 = E / (π w0²) at focus.
+  const physics::BeamConfig beam = paper_beam(80.0);
+  auto rig = Rig::make(make_plate(), beam);
+  const PulseOutput out = rig->tracer->fire(PulseInput{});
+  const double expected_J_cm2 =
+      beam.pulse_energy_J / (M_PI * beam.waist_radius_m * beam.waist_radius_m) * 1e-4;
+  EXPECT_NEAR(out.mean_fluence_J_cm2, expected_J_cm2, 0.01 * expected_J_cm2);
+  EXPECT_NEAR(out.peak_fluence_J_cm2, 2.0 * expected_J_cm2, 0.01 * 2.0 * expected_J_cm2);
+}
+
 }  // namespace
 }  // namespace despin::trace::test
