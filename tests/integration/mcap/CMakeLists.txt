@@ -21,3 +21,5 @@ function(despin_mcap_test script domain)
 endfunction()
 
 despin_mcap_test(cross_vendor 181)
+despin_mcap_test(crash_recover 182)
+despin_mcap_test(replay_roundtrip 183)

@@ -12,7 +12,8 @@
 //                                   byte for byte (--prefix: B may end early, and only
 //                                   B's messages are compared; --padded: B's payload may
 //                                   carry the zero bytes RTPS adds to reach a multiple of
-//                                   4: Fast DDS serializes 205 bytes and sends 208).
+//                                   4: Fast DDS serializes 205 bytes and sends 208;
+//                                   --subset: only A's topics are compared).
 #include <fastdds/rtps/common/SerializedPayload.h>
 
 #include <chrono>
@@ -195,7 +196,7 @@ bool same_payload(const mc::Bytes& a, const mc::Bytes& b, bool padded, std::uint
   return true;
 }
 
-int compare(const std::string& a_path, const std::string& b_path, bool prefix, bool padded) {
+int compare(const std::string& a_path, const std::string& b_path, bool prefix, bool padded, bool subset) {
   const mc::Reader a = mc::Reader::open(a_path), b = mc::Reader::open(b_path);
   a.verify();
   b.verify();
@@ -224,7 +225,7 @@ int compare(const std::string& a_path, const std::string& b_path, bool prefix, b
     }
   }
   for (const auto& [topic, got] : pb)
-    if (!pa.count(topic) && !got.empty()) {
+    if (!subset && !pa.count(topic) && !got.empty()) {
       std::fprintf(stderr, "compare: %s only in %s\n", topic.c_str(), b_path.c_str());
       return 5;
     }
@@ -241,13 +242,14 @@ int main(int argc, char** argv) {
     if (cmd == "publish" && argc == 4) return publish(std::stoull(argv[2]), argv[3]);
     if (cmd == "subscribe" && argc == 5) return subscribe(std::stoull(argv[2]), std::stod(argv[3]), argv[4]);
     if (cmd == "compare" && argc >= 4) {
-      bool prefix = false, padded = false;
+      bool prefix = false, padded = false, subset = false;
       for (int i = 4; i < argc; ++i) {
         if (std::strcmp(argv[i], "--prefix") == 0) prefix = true;
         else if (std::strcmp(argv[i], "--padded") == 0) padded = true;
+        else if (std::strcmp(argv[i], "--subset") == 0) subset = true;
         else throw std::invalid_argument(std::string("compare: unknown flag ") + argv[i]);
       }
-      return compare(argv[2], argv[3], prefix, padded);
+      return compare(argv[2], argv[3], prefix, padded, subset);
     }
     std::fprintf(stderr, "usage: dds_peer publish N REF.mcap | subscribe N SECONDS OUT.mcap | compare A B [--prefix]\n");
     return 64;

@@ -9,6 +9,9 @@ despin_add_test(NAME test_mcap
 if(NOT TARGET despin-recorder)
   add_subdirectory(${DESPIN_SOURCE_DIR}/services/recorder ${CMAKE_BINARY_DIR}/services/recorder)
 endif()
+if(NOT TARGET despin-replay)
+  add_subdirectory(${DESPIN_SOURCE_DIR}/services/replay ${CMAKE_BINARY_DIR}/services/replay)
+endif()
 # tests/integration/CMakeLists.txt does not glob subfolders: add the ground-segment tests.
 if(NOT TARGET mcap_dds_peer)
   add_subdirectory(${DESPIN_SOURCE_DIR}/tests/integration/mcap ${CMAKE_BINARY_DIR}/tests/integration/mcap)
