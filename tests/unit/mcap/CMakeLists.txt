@@ -9,6 +9,9 @@ despin_add_test(NAME test_mcap
 if(NOT TARGET despin-recorder)
   add_subdirectory(${DESPIN_SOURCE_DIR}/services/recorder ${CMAKE_BINARY_DIR}/services/recorder)
 endif()
+# The recorder core over Cyclone DDS in one process (loopback profile, own domain ids).
+despin_add_test(NAME test_ground SOURCES test_recorder.cpp LIBS despin_ground)
+
 if(NOT TARGET despin-replay)
   add_subdirectory(${DESPIN_SOURCE_DIR}/services/replay ${CMAKE_BINARY_DIR}/services/replay)
 endif()

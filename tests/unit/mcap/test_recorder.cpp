@@ -1,0 +1,167 @@
+// The Recorder core over Cyclone DDS in one process, into sinks that need no disk:
+// every sample arrives with its exact CDR bytes and source time; a bounded queue drops
+// and counts, never blocks or grows.
+#include <gtest/gtest.h>
+
+#include <dds/dds.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <cstring>
+#include <cstdlib>
+#include <mutex>
+#include <thread>
+
+#include "despin.h"   // Cyclone (idlc) types
+#include "mcap/reader.hpp"
+#include "mcap/writer.hpp"
+#include "recorder.hpp"
+
+using namespace std::chrono_literals;
+using despin::ground::Recorder;
+using despin::ground::RecorderOptions;
+namespace mc = despin::mcap;
+
+namespace {
+
+void loopback_domain(int domain) {
+  ::setenv("DESPIN_DOMAIN_ID", std::to_string(domain).c_str(), 1);
+  ::setenv("CYCLONEDDS_URI", "file://" DESPIN_SOURCE_DIR "/deploy/dds/cyclonedds-loopback.xml", 1);
+}
+
+// A Cyclone writer of TwinState in its own participant.
+struct TwinPublisher {
+  dds_entity_t pp, topic, wr;
+  TwinPublisher() {
+    pp = dds_create_participant(static_cast<dds_domainid_t>(std::atoi(std::getenv("DESPIN_DOMAIN_ID"))), nullptr, nullptr);
+    topic = dds_create_topic(pp, &despin_TwinState_desc, "despin_TwinState", nullptr, nullptr);
+    dds_qos_t* q = dds_create_qos();
+    dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+    dds_qset_history(q, DDS_HISTORY_KEEP_ALL, 0);
+    wr = dds_create_writer(pp, topic, q, nullptr);
+    dds_delete_qos(q);
+  }
+  ~TwinPublisher() { dds_delete(pp); }
+  bool wait_matched() const {
+    for (int i = 0; i < 500; ++i) {
+      dds_publication_matched_status_t st;
+      dds_get_publication_matched_status(wr, &st);
+      if (st.current_count > 0) return true;
+      std::this_thread::sleep_for(10ms);
+    }
+    return false;
+  }
+  void write(std::uint64_t k, dds_time_t source_time) {
+    despin_TwinState s{};
+    s.seq = k;
+    s.t_s = 0.001 * k;
+    s.target_id = const_cast<char*>("T");
+    s.q_BN_wxyz[0] = 1.0;
+    s.omega_BN_B_rad_s[2] = -0.0;
+    s.pulses_applied = k;
+    ASSERT_EQ(dds_write_ts(wr, &s, source_time), DDS_RETCODE_OK);
+  }
+};
+
+// A sink that holds every message until released: fills the recorder's queue.
+class GateSink : public mc::CountingSink {
+ public:
+  void write(const mc::MessageRef& m) override {
+    std::unique_lock l(mu_);
+    cv_.wait(l, [&] { return open_; });
+    mc::CountingSink::write(m);
+  }
+  void open() {
+    std::lock_guard l(mu_);
+    open_ = true;
+    cv_.notify_all();
+  }
+
+ private:
+  std::mutex mu_;
+  std::condition_variable cv_;
+  bool open_ = false;
+};
+
+}  // namespace
+
+TEST(Recorder, RecordsEverySampleWithItsCdrBytesAndSourceTime) {
+  loopback_domain(185);
+  auto sink = std::make_unique<mc::MemorySink>();
+  mc::MemorySink* mem = sink.get();
+  mc::Writer writer(std::move(sink), mc::WriterOptions{});
+  const dds_time_t t_src = DDS_SECS(1'700'000'000);
+  {
+    RecorderOptions o;
+    o.topics = "despin_TwinState";
+    Recorder rec(writer, o);
+    TwinPublisher pub;
+    ASSERT_TRUE(pub.wait_matched());
+    ASSERT_TRUE(rec.wait_for_writers("despin_TwinState", 1, 5s));
+    for (std::uint64_t k = 0; k < 500; ++k) pub.write(k, t_src + static_cast<dds_time_t>(k) * DDS_MSECS(1));
+    ASSERT_EQ(dds_wait_for_acks(pub.wr, DDS_SECS(10)), DDS_RETCODE_OK);
+    std::this_thread::sleep_for(200ms);
+    rec.stop();
+    const auto c = rec.counters().at("despin_TwinState");
+    EXPECT_EQ(c.received, 500u);
+    EXPECT_EQ(c.written, 500u);
+    EXPECT_EQ(c.dropped, 0u);
+  }
+  writer.close();
+  mc::Reader r(mem->bytes());
+  EXPECT_EQ(r.verify().messages, 500u);
+  std::uint64_t k = 0;
+  r.for_each_message([&](const mc::Channel& ch, const mc::Message& m) {
+    EXPECT_EQ(ch.topic, "despin_TwinState");
+    // XCDR1 little endian: encapsulation 00 01 00 00, then seq (u64) and t_s (f64).
+    ASSERT_GE(m.data.size(), 20u);
+    EXPECT_EQ(m.data[0], 0x00);
+    EXPECT_EQ(m.data[1], 0x01);
+    std::uint64_t seq = 0;
+    std::memcpy(&seq, m.data.data() + 4, 8);
+    EXPECT_EQ(seq, k);
+    EXPECT_EQ(m.publish_time_ns, static_cast<std::uint64_t>(t_src + static_cast<dds_time_t>(k) * DDS_MSECS(1)));
+    EXPECT_GE(m.log_time_ns, m.publish_time_ns);   // received after it was stamped (source time in the past)
+    EXPECT_EQ(m.sequence, k);
+    ++k;
+  });
+  EXPECT_EQ(k, 500u);
+}
+
+TEST(Recorder, FullQueueDropsAndCountsEverySampleItCannotHold) {
+  loopback_domain(186);
+  GateSink sink;
+  RecorderOptions o;
+  o.topics = "despin_TwinState";
+  o.max_queue_bytes = 10 * 1024;   // about 100 TwinState samples of ~100 bytes
+  Recorder rec(sink, o);
+  TwinPublisher pub;
+  ASSERT_TRUE(pub.wait_matched());
+  ASSERT_TRUE(rec.wait_for_writers("despin_TwinState", 1, 5s));
+  const int n = 1000;
+  for (int k = 0; k < n; ++k) pub.write(static_cast<std::uint64_t>(k), dds_time());
+  ASSERT_EQ(dds_wait_for_acks(pub.wr, DDS_SECS(10)), DDS_RETCODE_OK);
+  std::this_thread::sleep_for(300ms);
+  sink.open();
+  rec.stop();
+  const auto c = rec.counters().at("despin_TwinState");
+  EXPECT_EQ(c.received, static_cast<std::uint64_t>(n));
+  EXPECT_EQ(c.written + c.dropped, c.received);   // nothing silent
+  EXPECT_EQ(sink.messages(), c.written);
+  EXPECT_GT(c.dropped, 0u);
+  // The queue held at most its bound: one batch in the writer plus max_queue_bytes.
+  EXPECT_LT(c.written, 300u);
+  EXPECT_EQ(rec.dropped(), c.dropped);
+}
+
+TEST(Recorder, UnknownTopicIsRefusedWithTheAllowedList) {
+  mc::CountingSink sink;
+  RecorderOptions o;
+  o.topics = "despin.TwinState";
+  try {
+    Recorder rec(sink, o);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("despin_TwinState"), std::string::npos) << e.what();
+  }
+}
