@@ -15,6 +15,8 @@ despin_add_test(NAME test_ground SOURCES test_recorder.cpp LIBS despin_ground)
 if(NOT TARGET despin-replay)
   add_subdirectory(${DESPIN_SOURCE_DIR}/services/replay ${CMAKE_BINARY_DIR}/services/replay)
 endif()
+# despin report's logic (services/replay/mission_report.*), over Fast DDS-serialized CDR.
+despin_add_test(NAME test_mission_report SOURCES test_mission_report.cpp LIBS despin_mission_report)
 # tests/integration/CMakeLists.txt does not glob subfolders: add the ground-segment tests.
 if(NOT TARGET mcap_dds_peer)
   add_subdirectory(${DESPIN_SOURCE_DIR}/tests/integration/mcap ${CMAKE_BINARY_DIR}/tests/integration/mcap)
