@@ -7,6 +7,7 @@
 //   dds_peer subscribe N SECONDS OUT.mcap
 //                                   receive TwinState and PulseResult until N of each or
 //                                   the timeout; OUT.mcap holds them re-serialized.
+//   dds_peer span FILE.mcap         log-time span of a recording in seconds
 //   dds_peer compare A.mcap B.mcap [--prefix] [--padded]
 //                                   same topics, same messages in the same order, payload
 //                                   byte for byte (--prefix: B may end early, and only
@@ -250,6 +251,12 @@ int main(int argc, char** argv) {
         else throw std::invalid_argument(std::string("compare: unknown flag ") + argv[i]);
       }
       return compare(argv[2], argv[3], prefix, padded, subset);
+    }
+    if (cmd == "span" && argc == 3) {   // log-time span of a recording [s]
+      const mc::Reader r = mc::Reader::open(argv[2]);
+      const auto& st = *r.statistics();
+      std::printf("%.6f\n", static_cast<double>(st.message_end_time - st.message_start_time) * 1e-9);
+      return 0;
     }
     std::fprintf(stderr, "usage: dds_peer publish N REF.mcap | subscribe N SECONDS OUT.mcap | compare A B [--prefix]\n");
     return 64;

@@ -18,6 +18,13 @@ sleep 0.5
 stop_recorder "$WORK/rec2.mcap"
 [[ $(json "$WORK/replay1.json" "j['published']") == $((2 * N + 4)) ]] || fail "replay did not publish every message"
 "$BIN/mcap_dds_peer" compare "$WORK/rec1.mcap" "$WORK/rec2.mcap" || fail "replayed recording differs"
+# Pacing: the replayed span is the recorded span / 8 (loose bound: scheduling on a busy
+# machine adds delay, never removes it: at least 90 % of span/8, at most span/8 + 0.5 s).
+span1=$("$BIN/mcap_dds_peer" span "$WORK/rec1.mcap")
+span2=$("$BIN/mcap_dds_peer" span "$WORK/rec2.mcap")
+echo "recorded span $span1 s, replayed at rate 8: $span2 s"
+python3 -c "import sys; a,b=float(sys.argv[1]),float(sys.argv[2]); sys.exit(0 if 0.9*a/8 <= b <= a/8+0.5 else 1)" \
+  "$span1" "$span2" || fail "replay pacing: span $span2 s, want $span1/8 s"
 node_check "$WORK/rec2.mcap" --expect despin_TwinState=$N --expect despin_PulseResult=$N --expect despin_MeritMap=3
 
 # Cyclone replay -> Fast DDS subscriber; --topics and --start/--end select what is sent.
