@@ -1,7 +1,8 @@
 // Independent check of a despin MCAP recording with third-party readers:
 // @mcap/core (indexed reader over the summary and chunk/message indexes, and a streaming
-// reader over every record with CRC validation) and @foxglove/omgidl-serialization
-// (decodes every message with the omgidl schema of its channel).
+// reader over every record with chunk CRC validation), @foxglove/crc (the data-section
+// CRC) and @foxglove/omgidl-serialization (decodes every message with the omgidl schema
+// of its channel).
 //
 // usage: node check-mcap.mjs FILE.mcap [--expect TOPIC=COUNT]... [--min TOPIC=COUNT]...
 // Prints a JSON summary on stdout; exits 1 with a message on the first failed check.
@@ -10,6 +11,7 @@ import { McapIndexedReader, McapStreamReader } from "@mcap/core";
 import { parseIDL } from "@foxglove/omgidl-parser";
 import { MessageReader } from "@foxglove/omgidl-serialization";
 import { decompress } from "fzstd";
+import { crc32 } from "@foxglove/crc";
 
 function fail(msg) {
   process.stderr.write(`check-mcap: ${msg}\n`);
@@ -58,6 +60,11 @@ if (BigInt(reader.chunkIndexes.length) !== BigInt(stats.chunkCount))
   fail(`Statistics chunkCount ${stats.chunkCount} but ${reader.chunkIndexes.length} ChunkIndex records`);
 if (reader.channelsById.size !== stats.channelCount) fail("Statistics channelCount differs from the channels");
 if (reader.schemasById.size !== stats.schemaCount) fail("Statistics schemaCount differs from the schemas");
+// The DataEnd CRC covers every byte before the DataEnd record (schemas and channels
+// outside chunks included, which no chunk CRC protects).
+if (reader.dataSectionCrc === undefined) fail("no DataEnd record before the summary");
+if (reader.dataSectionCrc !== 0 && crc32(bytes.subarray(0, Number(reader.dataEndOffset))) !== reader.dataSectionCrc)
+  fail("DataEnd data_section_crc does not match the data section");
 
 const decoders = new Map();
 const perTopic = {};

@@ -14,6 +14,13 @@ cat "$WORK/rec.mcap.json"
 "$BIN/mcap_dds_peer" compare "$WORK/ref.mcap" "$WORK/rec.mcap" --padded || fail "recording differs from what was published"
 node_check "$WORK/rec.mcap" --expect despin_TwinState=$N --expect despin_PulseResult=$N \
   --expect despin_ScenarioAnnouncement=1 --expect despin_MeritMap=3
+# The independent reader is not a rubber stamp: one flipped bit in the data section
+# (inside the first Schema record, which no chunk CRC covers) is refused.
+if [[ -n "${DESPIN_NODE_CHECK:-}" ]]; then
+  python3 -c "import sys; b=bytearray(open(sys.argv[1],'rb').read()); b[600]^=1; open(sys.argv[2],'wb').write(b)" \
+    "$WORK/rec.mcap" "$WORK/bad.mcap"
+  if $DESPIN_NODE_CHECK "$WORK/bad.mcap" 2>/dev/null; then fail "independent reader accepted a corrupted file"; fi
+fi
 # The same recording uncompressed is read the same way.
 start_recorder "$WORK/plain.mcap" --compression none
 "$BIN/mcap_dds_peer" publish 20 "$WORK/ref2.mcap" >/dev/null || fail "publisher failed"
