@@ -1,6 +1,7 @@
 #include "jitter_service.hpp"
 
 #include "mission/core_configs.hpp"
+#include "state_driven_loop.hpp"
 #include "wire_convert.hpp"
 
 namespace despin::services {
@@ -26,33 +27,9 @@ void JitterService::on_state(const despin::TwinState& s) {
 }
 
 int JitterService::run() {
-  if (!shell_.wait_until_ready([&] {
-        std::string m = missing_peers("TwinState writer (despin-twin)", state_in_.status().matched_writers, 1);
-        if (m.empty()) m = missing_peers("PointingDisturbance readers (tracer, observers)",
-                                         disturbance_out_.status().matched_readers,
-                                         1 + shell_.options().observers);
-        return m;
-      })) {
-    return 0;
-  }
-  if (!shell_.wait_for_start(counters_)) return 0;
-  last_readers_ = disturbance_out_.status().matched_readers;
-  while (!shell_.stopping()) {
-    const uint64_t gen = shell_.wakeup().generation();
-    shell_.poll_control();
-    const int readers = disturbance_out_.status().matched_readers;
-    if (readers > last_readers_ && last_) disturbance_out_.write(*last_);  // a late reader
-    last_readers_ = readers;
-    bool any = false;
-    while (auto s = state_in_.take()) {
-      on_state(*s);
-      any = true;
-    }
-    shell_.beat(shell_.paused() ? despin::SERVICE_PAUSED : despin::SERVICE_RUNNING, counters_);
-    if (!any) shell_.wakeup().wait(gen, std::chrono::steady_clock::now() + std::chrono::milliseconds(50));
-  }
-  shell_.beat(despin::SERVICE_STOPPING, counters_, {}, true);
-  return 0;
+  return run_state_driven(shell_, state_in_, disturbance_out_, last_, counters_,
+                          "PointingDisturbance readers (tracer, observers)",
+                          [this](const despin::TwinState& s) { on_state(s); });
 }
 
 }  // namespace despin::services

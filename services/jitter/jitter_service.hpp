@@ -26,7 +26,6 @@ class JitterService {
   mission::JitterCore core_;
   ServiceCounters counters_;
   std::optional<despin::PointingDisturbance> last_;  // repeated for a repeated seq / a late reader
-  int last_readers_ = 0;
 };
 
 }  // namespace despin::services

@@ -37,7 +37,6 @@ class OptimiserService {
   optimise::AimOptimiser core_;
   ServiceCounters counters_;
   std::optional<despin::AimCommand> last_;  // repeated for a repeated seq / a late reader
-  int last_readers_ = 0;
 };
 
 }  // namespace despin::services
