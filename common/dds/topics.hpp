@@ -1,6 +1,7 @@
 // Topic names and QoS profile names of despin, one place (docs/dds.md explains them).
 //
-// Topic names are plain "despin.<Type>" (no ROS 2 "rt/" prefix: despin is not a ROS graph).
+// Topic names are plain "despin_<Type>" (no ROS 2 "rt/" prefix: despin is not a ROS graph; no
+// "." either: Cyclone DDS 0.10, the ground segment, accepts only [A-Za-z0-9_/] in topic names).
 // Profile names refer to <data_writer>/<data_reader> profiles of deploy/dds/*.xml; QoS
 // lives in those files, never in code.
 #pragma once
@@ -13,15 +14,15 @@
 namespace despin::dds {
 
 namespace topic {
-inline constexpr std::string_view kTwinState = "despin.TwinState";
-inline constexpr std::string_view kPointingDisturbance = "despin.PointingDisturbance";
-inline constexpr std::string_view kAimCommand = "despin.AimCommand";
-inline constexpr std::string_view kPulseResult = "despin.PulseResult";
-inline constexpr std::string_view kMeritMap = "despin.MeritMap";
-inline constexpr std::string_view kRotationMeasurement = "despin.RotationMeasurement";
-inline constexpr std::string_view kServiceStatus = "despin.ServiceStatus";
-inline constexpr std::string_view kScenarioAnnouncement = "despin.ScenarioAnnouncement";
-inline constexpr std::string_view kRunControl = "despin.RunControl";
+inline constexpr std::string_view kTwinState = "despin_TwinState";
+inline constexpr std::string_view kPointingDisturbance = "despin_PointingDisturbance";
+inline constexpr std::string_view kAimCommand = "despin_AimCommand";
+inline constexpr std::string_view kPulseResult = "despin_PulseResult";
+inline constexpr std::string_view kMeritMap = "despin_MeritMap";
+inline constexpr std::string_view kRotationMeasurement = "despin_RotationMeasurement";
+inline constexpr std::string_view kServiceStatus = "despin_ServiceStatus";
+inline constexpr std::string_view kScenarioAnnouncement = "despin_ScenarioAnnouncement";
+inline constexpr std::string_view kRunControl = "despin_RunControl";
 }  // namespace topic
 
 namespace profile {

@@ -1,7 +1,7 @@
 // Writer<T>: a DataWriter of one despin type, QoS from a profile by name.
 //
 //   dds::Participant p;                       // loopback guard + DESPIN_DOMAIN_ID
-//   dds::Writer<despin::TwinState> w(p);      // topic despin.TwinState, profile despin_pulse_cycle
+//   dds::Writer<despin::TwinState> w(p);      // topic despin_TwinState, profile despin_pulse_cycle
 //   w.write(state);
 #pragma once
 
