@@ -81,4 +81,68 @@ StopRule stop_rule(const scenario::LoadedScenario& scn) {
   return r;
 }
 
+ResyncPolicy resync_policy(const scenario::LoadedScenario& scn) {
+  if (!scn.proto.has_resync()) return ResyncPolicy::kNone;
+  switch (scn.proto.resync().policy()) {
+    case scenario::RESYNC_RESET: return ResyncPolicy::kReset;
+    case scenario::RESYNC_FILTER: return ResyncPolicy::kFilter;
+    default: return ResyncPolicy::kNone;
+  }
+}
+
+EstimatorConfig estimator_config(const scenario::LoadedScenario& scn, const TargetModel& model) {
+  const TwinConfig t = twin_config(scn, model);
+  EstimatorConfig c;
+  c.policy = resync_policy(scn);
+  c.inertia_B_kgm2 = t.inertia_B_kgm2;
+  c.initial = t.initial;
+  c.rep_rate_hz = t.rep_rate_hz;
+  c.max_step_angle_rad = t.max_step_angle_rad;
+  if (scn.proto.has_resync()) {
+    const auto& e = scn.proto.resync().ekf();
+    c.initial_coupling_scale = e.initial_coupling_scale();
+    c.sigma_attitude_rad = e.sigma_attitude_rad();
+    c.sigma_omega_rad_s = e.sigma_omega_rad_s();
+    c.sigma_coupling_scale = e.sigma_coupling_scale();
+    c.q_attitude_rad_sqrt_s = e.q_attitude_rad_sqrt_s();
+    c.q_omega_rad_s_sqrt_s = e.q_omega_rad_s_sqrt_s();
+    c.q_coupling_scale_sqrt_s = e.q_coupling_scale_sqrt_s();
+    c.gate_probability = e.gate_probability();
+    c.history_s = e.history_s();
+  }
+  return c;
+}
+
+PlantConfig plant_config(const scenario::LoadedScenario& scn, const TargetModel& model, uint64_t seed) {
+  PlantConfig c;
+  c.truth = twin_config(scn, model);
+  c.seed = seed;
+  if (!scn.proto.has_resync()) return c;
+  const auto& r = scn.proto.resync();
+  const auto& p = r.plant();
+  c.coupling_scale = p.coupling_scale();
+  if (p.has_inertia_b_kgm2()) {
+    const auto& t = p.inertia_b_kgm2();
+    c.truth.inertia_B_kgm2 << t.ixx(), t.ixy(), t.ixz(), t.ixy(), t.iyy(), t.iyz(), t.ixz(), t.iyz(), t.izz();
+  } else {
+    c.truth.inertia_B_kgm2 *= p.inertia_scale();
+  }
+  const auto& o = p.initial_omega_offset_b_rad_s();
+  c.truth.initial.omega_BN_B = (1.0 + p.initial_rate_error_fraction()) * c.truth.initial.omega_BN_B +
+                               Vec3(o.x(), o.y(), o.z());
+  c.rate.rate_hz = r.rate().rate_hz();
+  c.rate.sigma = r.rate().sigma_rad_s();
+  c.rate.latency_s = r.rate().latency_s();
+  c.rate.bias = Vec3(r.rate().bias_b_rad_s().x(), r.rate().bias_b_rad_s().y(), r.rate().bias_b_rad_s().z());
+  c.rate.outlier_probability = r.rate().outlier_probability();
+  c.rate.outlier_sigma_multiple = r.rate().outlier_sigma_multiple();
+  c.attitude.rate_hz = r.attitude().rate_hz();
+  c.attitude.sigma = r.attitude().sigma_rad();
+  c.attitude.latency_s = r.attitude().latency_s();
+  c.spin_period.rate_hz = r.spin_period().rate_hz();
+  c.spin_period.sigma = r.spin_period().sigma_s();
+  c.spin_period.latency_s = r.spin_period().latency_s();
+  return c;
+}
+
 }  // namespace despin::mission

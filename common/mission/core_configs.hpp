@@ -6,8 +6,10 @@
 
 #include "mission/beam_steering.hpp"
 #include "mission/jitter_core.hpp"
+#include "mission/plant_core.hpp"
 #include "mission/target_model.hpp"
 #include "mission/twin_core.hpp"
+#include "mission/twin_estimator.hpp"
 #include "optimise/aim_optimiser.hpp"
 #include "scenario/scenario_loader.hpp"
 
@@ -29,5 +31,13 @@ struct StopRule {
   double capture_rate_rad_s = 0.0;
 };
 StopRule stop_rule(const scenario::LoadedScenario& scn);
+
+// Resynchronisation (scenario `resync`, issue 7). kNone when the block is absent.
+ResyncPolicy resync_policy(const scenario::LoadedScenario& scn);
+// The twin's estimator: the twin's model and initial state, the scenario's EKF tuning.
+EstimatorConfig estimator_config(const scenario::LoadedScenario& scn, const TargetModel& model);
+// The truth world: the twin's configuration with the plant overrides (inertia, initial rate,
+// coupling scale) and the sensors; noise seeded from `seed`.
+PlantConfig plant_config(const scenario::LoadedScenario& scn, const TargetModel& model, uint64_t seed);
 
 }  // namespace despin::mission

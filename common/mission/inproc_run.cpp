@@ -5,6 +5,7 @@
 #include <memory>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "optimise/map_pictures.hpp"
@@ -63,9 +64,81 @@ void write_map_pictures(const optimise::MeritMaps& maps, bool robust, uint64_t s
   }
 }
 
+namespace {
+
+// The closed loop of issue 7: the optimiser aims with the twin's estimate; the twin predicts
+// the pulse's ΔL on its own state (its tracer); the plant fires the same steered aim and
+// disturbance on the true state with ΔL × true k; the plant's sensors measure the truth and
+// the estimator corrects the twin with what has arrived by each pulse instant.
+InprocResult run_closed_loop(const scenario::LoadedScenario& scn, const TargetModel& model,
+                             const StopRule& stop, uint64_t seed, const ProgressFn& progress) {
+  TwinEstimator twin(estimator_config(scn, model));
+  PlantCore plant(plant_config(scn, model, seed));
+  JitterCore jitter(jitter_config(scn, seed));
+  optimise::AimOptimiser optimiser(model.scene(), scn.materials, model.tracer(), optimiser_config(scn));
+  const Vec3 laser_N = scn.laser_position_N_m;
+  FiringChain twin_chain(scn, model);   // the onboard prediction
+  FiringChain plant_chain(scn, model);  // the same mirror commands, fired on the truth
+  const double k_true = plant.config().coupling_scale;
+
+  InprocResult out;
+  out.summary_inputs.initial_omega_BN_B_rad_s = plant.state().omega_BN_B_rad_s;
+  out.summary_inputs.initial_L_N_kgm2_s = plant.state().L_N_kgm2_s;
+  out.summary_inputs.rep_rate_hz = scn.rep_rate_hz;
+  out.summary_inputs.efficiency_total = scn.efficiency_total;
+  out.summary_inputs.capture_rate_rad_s = stop.capture_rate_rad_s;
+  out.resync_stats.true_coupling_scale = k_true;
+
+  for (uint64_t k = 0; k < stop.max_pulses; ++k) {
+    const TwinState truth = plant.state();
+    if (stop.until_capture && truth.omega_BN_B_rad_s.norm() < stop.capture_rate_rad_s) break;
+    plant.sample();                                                  // sensors see the truth
+    const auto arrived = plant.deliver(truth.t_s);
+    if (!arrived.empty()) twin.add(arrived);                         // resynchronise
+    const TwinState state = twin.twin_state();                       // 1. twin estimate k
+    const Estimate est = twin.estimate();
+    ResyncRecord rr;
+    rr.seq = state.seq;
+    rr.t_s = state.t_s;
+    rr.omega_true_B_rad_s = truth.omega_BN_B_rad_s;
+    rr.omega_twin_B_rad_s = state.omega_BN_B_rad_s;
+    rr.rate_error_rel = (state.omega_BN_B_rad_s - truth.omega_BN_B_rad_s).norm() /
+                        truth.omega_BN_B_rad_s.norm();
+    rr.attitude_error_rad = state.q_BN.angularDistance(truth.q_BN);
+    rr.coupling_scale = est.coupling_scale;
+    rr.coupling_scale_sigma = std::sqrt(std::max(0.0, est.P(6, 6)));
+    rr.omega_sigma_rad_s = std::sqrt(std::max(0.0, est.P.block<3, 3>(3, 3).trace() / 3.0));
+    rr.measurements = static_cast<uint32_t>(arrived.size());
+    out.resync.push_back(rr);
+
+    const trace::Disturbance dist = jitter.at(state.seq);            // 2. disturbance k
+    const optimise::AimDecision aim = optimiser.step(                // 3. aim k
+        {state.seq, state.q_BN, state.omega_BN_B_rad_s, laser_N});
+    const auto predicted = twin_chain.fire(state, aim, dist);        // 4. predicted pulse
+    const auto real = plant_chain.fire(truth, aim, dist);            //    and the real one
+    PulseRecord rec = make_record(truth, aim, real ? &*real : nullptr);
+    rec.delta_L_N_kgm2_s *= k_true;
+    rec.delta_L_B_kgm2_s *= k_true;
+    rec.delta_p_N_Ns *= k_true;
+    rec.mean_cm_Ns_J *= k_true;
+    out.records.push_back(rec);
+    twin.step(predicted ? predicted->delta_L_N_kgm2_s : Vec3::Zero());  // 5. twin prediction
+    plant.step(real ? real->delta_L_N_kgm2_s : Vec3::Zero());           //    truth (× k_true)
+    if (progress) progress(k + 1, stop.max_pulses);
+  }
+  out.summary_inputs.final_omega_BN_B_rad_s = plant.state().omega_BN_B_rad_s;
+  out.summary_inputs.final_L_N_kgm2_s = plant.state().L_N_kgm2_s;
+  out.resync_stats.estimator = twin.counters();
+  out.resync_stats.plant = plant.counters();
+  return out;
+}
+
+}  // namespace
+
 InprocResult run_inproc(const scenario::LoadedScenario& scn, const TargetModel& model,
                         const StopRule& stop, uint64_t seed, const ProgressFn& progress,
                         const MapPictureRequest* pictures) {
+  if (resync_policy(scn) != ResyncPolicy::kNone) return run_closed_loop(scn, model, stop, seed, progress);
   TwinCore twin(twin_config(scn, model));
   JitterCore jitter(jitter_config(scn, seed));
   optimise::AimOptimiser optimiser(model.scene(), scn.materials, model.tracer(),

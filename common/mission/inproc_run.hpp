@@ -11,9 +11,32 @@
 
 namespace despin::mission {
 
+// Closed-loop runs (scenario `resync` with a policy other than none, issue 7): the twin's
+// estimate against the plant's truth, one row per pulse (the state just before it).
+struct ResyncRecord {
+  uint64_t seq = 0;
+  double t_s = 0.0;
+  Vec3 omega_true_B_rad_s = Vec3::Zero();
+  Vec3 omega_twin_B_rad_s = Vec3::Zero();
+  double rate_error_rel = 0.0;        // |ω_twin − ω_true| / |ω_true|
+  double attitude_error_rad = 0.0;    // angle of q_twin⁻¹ q_true
+  double coupling_scale = 1.0;        // k̂
+  double coupling_scale_sigma = 0.0;  // √P_kk
+  double omega_sigma_rad_s = 0.0;     // √(trace P_ωω / 3)
+  uint32_t measurements = 0;          // delivered at this pulse
+};
+
+struct ResyncStats {
+  EstimatorCounters estimator;
+  PlantCounters plant;
+  double true_coupling_scale = 1.0;
+};
+
 struct InprocResult {
-  std::vector<PulseRecord> records;
+  std::vector<PulseRecord> records;  // closed loop: the plant's truth (what really happened)
   SummaryInputs summary_inputs;
+  std::vector<ResyncRecord> resync;  // closed loop only
+  ResyncStats resync_stats;          // closed loop only
 };
 
 using ProgressFn = std::function<void(uint64_t done, uint64_t total)>;

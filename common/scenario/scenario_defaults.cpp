@@ -13,6 +13,24 @@ void default_tau(JitterAngle* a, double tau_s) {
   if (!a->has_tau_s()) a->set_tau_s(tau_s);
 }
 
+// Resync defaults (issue 7), filled only when the scenario has a `resync` block so scenarios
+// without one resolve (and hash) exactly as before.
+void fill_resync_defaults(Resync* r) {
+  PlantTruth* t = r->mutable_plant();
+  if (!t->has_coupling_scale()) t->set_coupling_scale(1.0);
+  if (!t->has_inertia_scale()) t->set_inertia_scale(1.0);
+  Ekf* e = r->mutable_ekf();
+  if (!e->has_sigma_attitude_rad()) e->set_sigma_attitude_rad(0.1);
+  if (!e->has_sigma_omega_rad_s()) e->set_sigma_omega_rad_s(0.2);
+  if (!e->has_sigma_coupling_scale()) e->set_sigma_coupling_scale(0.5);
+  if (!e->has_initial_coupling_scale()) e->set_initial_coupling_scale(1.0);
+  if (!e->has_q_attitude_rad_sqrt_s()) e->set_q_attitude_rad_sqrt_s(1e-9);
+  if (!e->has_q_omega_rad_s_sqrt_s()) e->set_q_omega_rad_s_sqrt_s(1e-10);
+  if (!e->has_q_coupling_scale_sqrt_s()) e->set_q_coupling_scale_sqrt_s(0.0);
+  if (!e->has_gate_probability()) e->set_gate_probability(0.9999);
+  if (!e->has_history_s()) e->set_history_s(5.0);
+}
+
 }  // namespace
 
 void fill_defaults(Scenario& s, const std::string& source_path) {
@@ -63,6 +81,8 @@ void fill_defaults(Scenario& s, const std::string& source_path) {
   if (!o->has_lowpass_jitter_multiple())
     o->set_lowpass_jitter_multiple(defaults::kLowpassJitterMultiple);
   if (!o->has_hold_without_gain()) o->set_hold_without_gain(false);
+
+  if (s.has_resync()) fill_resync_defaults(s.mutable_resync());
 
   Run* r = s.mutable_run();
   if (!r->has_time_scale()) r->set_time_scale(defaults::kTimeScale);

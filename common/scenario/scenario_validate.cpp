@@ -44,8 +44,8 @@ void check_file(Problems& p, const std::string& path_field, const std::string& r
     p.add(path_field + " = '" + resolved + "': not a regular file");
 }
 
-void check_inertia(Problems& p, const InertiaTensor& t) {
-  const std::string at = "target.inertia_B_kgm2";
+void check_inertia(Problems& p, const InertiaTensor& t,
+                   const std::string& at = "target.inertia_B_kgm2") {
   const double v[6] = {t.ixx(), t.iyy(), t.izz(), t.ixy(), t.ixz(), t.iyz()};
   for (double x : v)
     if (!std::isfinite(x)) return;  // reported by the finiteness walk
@@ -223,6 +223,49 @@ void check_pointing(const Scenario& s, Problems& p) {
                 "aperture); laser.focus_distance_m = " + format_number(focus) + " m");
 }
 
+// Resynchronisation (issue 7): only when the block is present.
+void check_sensor_rate(Problems& p, const std::string& path, double rate_hz, double sigma,
+                       const std::string& sigma_name, double latency_s, double rep_rate_hz) {
+  const double f = std::isfinite(rep_rate_hz) && rep_rate_hz > 0.0 ? rep_rate_hz : 1e5;
+  p.check_range(path + ".rate_hz", rate_hz, closed(0.0, f),
+                "0 = off; sampled at pulse instants, so at most laser.rep_rate_hz");
+  p.check_range(path + "." + sigma_name, sigma, non_negative());
+  if (rate_hz > 0.0 && sigma == 0.0)
+    p.add_value(path + "." + sigma_name, sigma, "must be > 0 when the sensor is on (rate_hz > 0)");
+  p.check_range(path + ".latency_s", latency_s, non_negative());
+}
+
+void check_resync(const Scenario& s, Problems& p) {
+  if (!s.has_resync()) return;
+  const Resync& r = s.resync();
+  const double f = s.laser().rep_rate_hz();
+  check_sensor_rate(p, "resync.rate", r.rate().rate_hz(), r.rate().sigma_rad_s(), "sigma_rad_s",
+                    r.rate().latency_s(), f);
+  p.check_range("resync.rate.outlier_probability", r.rate().outlier_probability(),
+                Interval{0.0, 1.0, false, true});
+  p.check_range("resync.rate.outlier_sigma_multiple", r.rate().outlier_sigma_multiple(), non_negative());
+  check_sensor_rate(p, "resync.attitude", r.attitude().rate_hz(), r.attitude().sigma_rad(), "sigma_rad",
+                    r.attitude().latency_s(), f);
+  check_sensor_rate(p, "resync.spin_period", r.spin_period().rate_hz(), r.spin_period().sigma_s(),
+                    "sigma_s", r.spin_period().latency_s(), f);
+  const PlantTruth& t = r.plant();
+  p.check_range("resync.plant.coupling_scale", t.coupling_scale(), positive());
+  p.check_range("resync.plant.inertia_scale", t.inertia_scale(), positive());
+  if (t.has_inertia_b_kgm2()) check_inertia(p, t.inertia_b_kgm2(), "resync.plant.inertia_B_kgm2");
+  p.check_range("resync.plant.initial_rate_error_fraction", t.initial_rate_error_fraction(),
+                Interval{-1.0, 10.0, true, false});
+  const Ekf& e = r.ekf();
+  p.check_range("resync.ekf.sigma_attitude_rad", e.sigma_attitude_rad(), positive());
+  p.check_range("resync.ekf.sigma_omega_rad_s", e.sigma_omega_rad_s(), positive());
+  p.check_range("resync.ekf.sigma_coupling_scale", e.sigma_coupling_scale(), positive());
+  p.check_range("resync.ekf.initial_coupling_scale", e.initial_coupling_scale(), positive());
+  p.check_range("resync.ekf.q_attitude_rad_sqrt_s", e.q_attitude_rad_sqrt_s(), non_negative());
+  p.check_range("resync.ekf.q_omega_rad_s_sqrt_s", e.q_omega_rad_s_sqrt_s(), non_negative());
+  p.check_range("resync.ekf.q_coupling_scale_sqrt_s", e.q_coupling_scale_sqrt_s(), non_negative());
+  p.check_range("resync.ekf.gate_probability", e.gate_probability(), Interval{0.0, 1.0, true, true});
+  p.check_range("resync.ekf.history_s", e.history_s(), positive());
+}
+
 }  // namespace
 
 bool validate_scenario(const Scenario& s, Problems& p, ValidatedInputs& inputs) {
@@ -255,6 +298,7 @@ bool validate_scenario(const Scenario& s, Problems& p, ValidatedInputs& inputs) 
 
   check_run(s, p);
   check_pointing(s, p);
+  check_resync(s, p);
   check_materials(s, p, inputs);
   return p.size() == before;
 }
