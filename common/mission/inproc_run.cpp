@@ -1,6 +1,7 @@
 #include "mission/inproc_run.hpp"
 
 #include "mission/firing_chain.hpp"
+#include "mission/measurement_csv.hpp"
 
 #include <memory>
 
@@ -80,6 +81,10 @@ InprocResult run_closed_loop(const scenario::LoadedScenario& scn, const TargetMo
   FiringChain twin_chain(scn, model);   // the onboard prediction
   FiringChain plant_chain(scn, model);  // the same mirror commands, fired on the truth
   const double k_true = plant.config().coupling_scale;
+  std::vector<TimedMeasurement> file;  // real measurements, sorted by arrival
+  if (!scn.proto.resync().measurement_csv_path().empty())
+    file = read_measurement_csv(scn.proto.resync().measurement_csv_path());
+  size_t next_file = 0;
 
   InprocResult out;
   out.summary_inputs.initial_omega_BN_B_rad_s = plant.state().omega_BN_B_rad_s;
@@ -93,7 +98,9 @@ InprocResult run_closed_loop(const scenario::LoadedScenario& scn, const TargetMo
     const TwinState truth = plant.state();
     if (stop.until_capture && truth.omega_BN_B_rad_s.norm() < stop.capture_rate_rad_s) break;
     plant.sample();                                                  // sensors see the truth
-    const auto arrived = plant.deliver(truth.t_s);
+    auto arrived = plant.deliver(truth.t_s);
+    while (next_file < file.size() && file[next_file].arrival_s <= truth.t_s + 1e-9)
+      arrived.push_back(file[next_file++].m);
     if (!arrived.empty()) twin.add(arrived);                         // resynchronise
     const TwinState state = twin.twin_state();                       // 1. twin estimate k
     const Estimate est = twin.estimate();
@@ -130,6 +137,7 @@ InprocResult run_closed_loop(const scenario::LoadedScenario& scn, const TargetMo
   out.summary_inputs.final_L_N_kgm2_s = plant.state().L_N_kgm2_s;
   out.resync_stats.estimator = twin.counters();
   out.resync_stats.plant = plant.counters();
+  out.resync_stats.file_delivered = next_file;
   return out;
 }
 

@@ -29,6 +29,7 @@ struct ResyncRecord {
 struct ResyncStats {
   EstimatorCounters estimator;
   PlantCounters plant;
+  uint64_t file_delivered = 0;  // from resync.measurement_csv_path
   double true_coupling_scale = 1.0;
 };
 

@@ -76,6 +76,7 @@ nlohmann::json resync_json(const std::vector<ResyncRecord>& rows, const ResyncSt
   j["measurements_sampled"] = s.plant.sampled;
   j["measurements_delivered"] = s.plant.delivered;
   j["outliers_injected"] = s.plant.outliers_injected;
+  j["file_measurements_delivered"] = s.file_delivered;
   j["accepted"] = s.estimator.accepted;
   j["rejected"] = s.estimator.rejected;
   j["too_old"] = s.estimator.too_old;

@@ -15,7 +15,9 @@ void default_tau(JitterAngle* a, double tau_s) {
 
 // Resync defaults (issue 7), filled only when the scenario has a `resync` block so scenarios
 // without one resolve (and hash) exactly as before.
-void fill_resync_defaults(Resync* r) {
+void fill_resync_defaults(Resync* r, const std::string& dir) {
+  if (!r->measurement_csv_path().empty())
+    r->set_measurement_csv_path(resolve_against(dir, r->measurement_csv_path()));
   PlantTruth* t = r->mutable_plant();
   if (!t->has_coupling_scale()) t->set_coupling_scale(1.0);
   if (!t->has_inertia_scale()) t->set_inertia_scale(1.0);
@@ -82,7 +84,7 @@ void fill_defaults(Scenario& s, const std::string& source_path) {
     o->set_lowpass_jitter_multiple(defaults::kLowpassJitterMultiple);
   if (!o->has_hold_without_gain()) o->set_hold_without_gain(false);
 
-  if (s.has_resync()) fill_resync_defaults(s.mutable_resync());
+  if (s.has_resync()) fill_resync_defaults(s.mutable_resync(), dir);
 
   Run* r = s.mutable_run();
   if (!r->has_time_scale()) r->set_time_scale(defaults::kTimeScale);

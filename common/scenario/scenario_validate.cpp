@@ -264,6 +264,8 @@ void check_resync(const Scenario& s, Problems& p) {
   p.check_range("resync.ekf.q_coupling_scale_sqrt_s", e.q_coupling_scale_sqrt_s(), non_negative());
   p.check_range("resync.ekf.gate_probability", e.gate_probability(), Interval{0.0, 1.0, true, true});
   p.check_range("resync.ekf.history_s", e.history_s(), positive());
+  if (!r.measurement_csv_path().empty())
+    check_file(p, "resync.measurement_csv_path", r.measurement_csv_path());
 }
 
 }  // namespace
