@@ -15,11 +15,17 @@ PACKAGES=(
   nlohmann-json3-dev libcli11-dev    # JSON output, command-line parsing
   libfastrtps-dev libfastcdr-dev fastddsgen      # onboard services (Fast DDS)
   cyclonedds-dev cyclonedds-tools    # ground segment (Cyclone DDS, idlc)
-  libzstd-dev                        # MCAP chunk compression
+  libzstd-dev zlib1g-dev             # MCAP chunk compression and CRC-32
   libgtest-dev libgmock-dev libbenchmark-dev     # tests and benchmarks
   iproute2 procps                    # ip netns for multi-host tests, pkill/ps
   python3                            # integration test scripts read summary.json
 )
+
+# Node.js runs the independent MCAP reader test (tests/mcap-reader); Debian's packages only
+# when the machine has no node of its own.
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  PACKAGES+=(nodejs npm)
+fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do
@@ -30,11 +36,19 @@ done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#PACKAGES[@]} packages present"
-  exit 0
+else
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+  echo "install-deps: installing ${missing[*]}"
+  $SUDO apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
 
-SUDO=""
-if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
-echo "install-deps: installing ${missing[*]}"
-$SUDO apt-get update -q
-DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+# npm packages of the independent MCAP reader (@mcap/core, @foxglove/omgidl-serialization),
+# pinned by tests/mcap-reader/package-lock.json; only when they are not there yet.
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+if [ ! -d "$here/tests/mcap-reader/node_modules/@mcap/core" ]; then
+  if ! npm ci --prefix "$here/tests/mcap-reader" --no-audit --no-fund --loglevel=error; then
+    echo "install-deps: WARNING: npm ci failed; the independent MCAP reader test will be skipped" >&2
+  fi
+fi

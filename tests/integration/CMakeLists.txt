@@ -23,3 +23,5 @@ despin_integration_test(identity_pointing 175 300)
 despin_integration_test(realtime 172 120 RUN_SERIAL TRUE)
 despin_integration_test(tracer_restart 173 300)
 despin_integration_test(failures 174 180)
+# Ground segment (Cyclone DDS recorder/replay, MCAP) tests.
+add_subdirectory(mcap)
