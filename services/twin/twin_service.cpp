@@ -1,8 +1,10 @@
 #include "twin_service.hpp"
 
+#include <cmath>
 #include <iostream>
 #include <thread>
 
+#include "measurement_wire.hpp"
 #include "wire_convert.hpp"
 
 namespace despin::services {
@@ -19,6 +21,11 @@ TwinService::TwinService(dds::Participant& participant, ServiceShell& shell,
       stop_(mission::stop_rule(scn)) {
   pulse_in_.on_data([this] { shell_.wakeup().notify(); });
   peers_in_.on_data([this] { shell_.wakeup().notify(); });
+  if (mission::resync_policy(scn) != mission::ResyncPolicy::kNone) {
+    estimator_.emplace(mission::estimator_config(scn, model_));
+    measurements_in_.emplace(participant);
+    measurements_in_->on_data([this] { shell_.wakeup().notify(); });
+  }
   const auto pacing = scn.proto.run().pacing();
   if (pacing != scenario::PACING_LOCKSTEP) {
     pacing_ = Pacing::kRealtime;
@@ -33,9 +40,25 @@ despin::ServiceState TwinService::service_state() const {
   return despin::SERVICE_RUNNING;
 }
 
+mission::TwinState TwinService::current() const {
+  return estimator_ ? estimator_->twin_state() : core_.state();
+}
+
+void TwinService::take_measurements() {
+  if (!measurements_in_) return;
+  std::vector<mission::RotationMeasurement> batch;
+  for (const auto& m : measurements_in_->take_all()) {
+    if (m.target_id() != shell_.target_id()) continue;
+    ++counters_.samples_in;
+    batch.push_back(from_wire(m));
+  }
+  if (!batch.empty()) estimator_->add(batch);  // late ones are applied at their stamps
+}
+
 void TwinService::publish_state(bool repeat) {
-  const mission::TwinState s = core_.state();
+  const mission::TwinState s = current();
   despin::TwinState w = to_wire(s, shell_.target_id());
+  if (estimator_) w.coupling_scale(estimator_->estimate().coupling_scale);
   if (!repeat) {
     end_of_run_ = s.seq >= stop_.max_pulses ||
                   (stop_.until_capture && s.omega_BN_B_rad_s.norm() < stop_.capture_rate_rad_s);
@@ -54,7 +77,12 @@ void TwinService::publish_state(bool repeat) {
 void TwinService::apply(const despin::PulseResult* r) {
   if (r != nullptr && !r->held()) {
     const auto& d = r->delta_L_N_kgm2_s();
-    core_.step(Vec3(d[0], d[1], d[2]));
+    // With an estimator the tracer's ΔL (traced on the twin's state) is the prediction it
+    // scales by k̂.
+    if (estimator_) estimator_->step(Vec3(d[0], d[1], d[2]));
+    else core_.step(Vec3(d[0], d[1], d[2]));
+  } else if (estimator_) {
+    estimator_->step(Vec3::Zero());
   } else {
     core_.step(Vec3::Zero());
   }
@@ -72,7 +100,7 @@ void TwinService::check_peers() {
       p.vanished = false;
       --vanished_;
       std::cerr << shell_.name() << ": " << st.service_name() << " is back (" << st.detail()
-                << "); continuing at seq " << core_.state().seq << std::endl;
+                << "); continuing at seq " << current().seq << std::endl;
     }
   }
   const auto timeout = std::chrono::duration<double>(options_.peer_timeout_s);
@@ -84,7 +112,7 @@ void TwinService::check_peers() {
       ++vanished_;
       ++counters_.liveliness_lost;
       std::cerr << shell_.name() << ": " << name << " vanished (no heartbeat for "
-                << options_.peer_timeout_s << " s) at seq " << core_.state().seq
+                << options_.peer_timeout_s << " s) at seq " << current().seq
                 << (pacing_ == Pacing::kLockstep ? "; lockstep run paused until a replacement appears"
                                                  : "; pulses are held and counted as deadline misses")
                 << std::endl;
@@ -119,6 +147,9 @@ int TwinService::run() {
                                       state_out_.status().matched_readers, want_readers);
         if (m.empty()) m = missing_peers("PulseResult writer (despin-tracer)",
                                          pulse_in_.status().matched_writers, 1);
+        if (m.empty() && measurements_in_)
+          m = missing_peers("RotationMeasurement writer (despin-plant or a feeder; resync is on)",
+                            measurements_in_->status().matched_writers, 1);
         return m;
       })) {
     return 0;
@@ -138,7 +169,8 @@ int TwinService::run() {
       shell_.wakeup().wait(gen, Clock::now() + std::chrono::milliseconds(100));
       continue;
     }
-    const uint64_t k = core_.state().seq;
+    take_measurements();
+    const uint64_t k = current().seq;
     while (auto r = pulse_in_.take()) {
       if (r->target_id() != shell_.target_id()) continue;
       ++counters_.samples_in;
@@ -173,6 +205,13 @@ int TwinService::run() {
       continue;
     }
     shell_.wakeup().wait(gen, std::min(slot_end, now + std::chrono::milliseconds(50)));
+  }
+  if (estimator_) {
+    const auto& c = estimator_->counters();
+    const auto e = estimator_->estimate();
+    std::cerr << shell_.name() << ": resync: " << c.accepted << " measurements accepted, " << c.rejected
+              << " rejected (gate), " << c.late << " late, " << c.too_old << " too old; k = "
+              << e.coupling_scale << " +- " << std::sqrt(e.P(6, 6)) << " at seq " << e.seq << std::endl;
   }
   shell_.beat(despin::SERVICE_STOPPING, counters_, {}, true);
   state_out_.wait_for_acknowledgments(std::chrono::seconds(1));

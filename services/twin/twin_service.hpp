@@ -10,6 +10,7 @@
 #include "mission/core_configs.hpp"
 #include "mission/target_model.hpp"
 #include "mission/twin_core.hpp"
+#include "mission/twin_estimator.hpp"
 #include "service_shell.hpp"
 
 namespace despin::services {
@@ -23,6 +24,9 @@ class TwinService {
   dds::Writer<despin::TwinState> state_out_;       // TwinState k: the state just before pulse k
   dds::Reader<despin::PulseResult> pulse_in_;      // PulseResult k from the tracer: the ΔL to apply
   dds::Reader<despin::ServiceStatus> peers_in_;    // peers' heartbeats: a vanished service is reported
+  // Resync (scenario resync.policy != none, issue 7): measured rotation states (despin-plant,
+  // a measurement file) correct the twin through its estimator. Absent otherwise.
+  std::optional<dds::Reader<despin::RotationMeasurement>> measurements_in_;
 
  public:
   TwinService(dds::Participant& participant, ServiceShell& shell,
@@ -35,12 +39,15 @@ class TwinService {
   void apply(const despin::PulseResult* result);  // nullptr: missed / held, zero ΔL
   void housekeeping();
   void check_peers();
+  mission::TwinState current() const;  // the twin core's state, or the estimator's
+  void take_measurements();
   despin::ServiceState service_state() const;
 
   ServiceShell& shell_;
   TwinOptions options_;
   mission::TargetModel model_;
   mission::TwinCore core_;
+  std::optional<mission::TwinEstimator> estimator_;  // resync policy != none
   mission::StopRule stop_;
   Pacing pacing_ = Pacing::kLockstep;
   double period_s_ = 0.02;  // wall-clock pulse period (1 / (f_rep · scale)) in realtime

@@ -25,3 +25,4 @@ despin_integration_test(tracer_restart 173 300)
 despin_integration_test(failures 174 180)
 # Ground segment (Cyclone DDS recorder/replay, MCAP) tests.
 add_subdirectory(mcap)
+despin_integration_test(closed_loop 196 300)

@@ -1,0 +1,141 @@
+#include "plant_service.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "../twin/measurement_wire.hpp"
+#include "wire_convert.hpp"
+
+namespace despin::services {
+
+PlantService::PlantService(dds::Participant& participant, ServiceShell& shell,
+                           const scenario::LoadedScenario& scn, PlantOptions options)
+    : aim_in_(participant), disturbance_in_(participant), twin_in_(participant),
+      measurement_out_(participant), shell_(shell), options_(std::move(options)), model_(scn),
+      plant_([&] {
+        auto c = mission::plant_config(scn, model_, scn.proto.run().seed());
+        if (options_.no_sensors) c.rate.rate_hz = c.attitude.rate_hz = c.spin_period.rate_hz = 0.0;
+        return c;
+      }()),
+      firing_(scn, model_) {
+  aim_in_.on_data([this] { shell_.wakeup().notify(); });
+  disturbance_in_.on_data([this] { shell_.wakeup().notify(); });
+  twin_in_.on_data([this] { shell_.wakeup().notify(); });
+  if (!options_.feed_csv.empty()) file_ = mission::read_measurement_csv(options_.feed_csv);
+}
+
+void PlantService::take_inputs() {
+  const std::string& id = shell_.target_id();
+  const uint64_t now = plant_.state().seq;
+  for (auto& a : aim_in_.take_all()) {
+    if (a.target_id() != id || a.seq() < now) continue;
+    ++counters_.samples_in;
+    aims_[a.seq()] = std::move(a);
+  }
+  for (auto& d : disturbance_in_.take_all()) {
+    if (d.target_id() != id || d.seq() < now) continue;
+    ++counters_.samples_in;
+    disturbances_[d.seq()] = std::move(d);
+  }
+  for (auto& s : twin_in_.take_all()) {
+    if (s.target_id() != id) continue;
+    if (!have_twin_ || s.seq() >= last_twin_.seq()) last_twin_ = std::move(s);
+    have_twin_ = true;
+  }
+}
+
+void PlantService::measure() {
+  const mission::TwinState truth = plant_.state();
+  truth_[truth.seq] = truth;
+  while (truth_.size() > 4096) truth_.erase(truth_.begin());
+  plant_.sample();
+  auto due = plant_.deliver(truth.t_s);
+  while (next_file_ < file_.size() && file_[next_file_].arrival_s <= truth.t_s + 1e-9)
+    due.push_back(file_[next_file_++].m);
+  for (const auto& m : due) {
+    measurement_out_.write(to_wire(m, shell_.target_id()));
+    ++counters_.samples_out;
+    ++published_;
+  }
+  counters_.last_seq = truth.seq;
+  counters_.t_s = truth.t_s;
+}
+
+void PlantService::advance() {
+  for (;;) {
+    const mission::TwinState truth = plant_.state();
+    auto a = aims_.find(truth.seq);
+    auto d = disturbances_.find(truth.seq);
+    if (a == aims_.end() || d == disturbances_.end()) return;
+    // The onboard chain's commanded aim and disturbance, fired on the true attitude.
+    const auto out = firing_.fire(truth, from_wire(a->second), from_wire(d->second));
+    plant_.step(out ? out->delta_L_N_kgm2_s : Vec3::Zero());
+    aims_.erase(aims_.begin(), std::next(a));
+    disturbances_.erase(disturbances_.begin(), std::next(d));
+    measure();
+  }
+}
+
+void PlantService::write_report() const {
+  nlohmann::json j;
+  j["plant_seq"] = plant_.state().seq;
+  j["measurements_published"] = published_;
+  j["outliers_injected"] = plant_.counters().outliers_injected;
+  j["true_coupling_scale"] = plant_.config().coupling_scale;
+  if (have_twin_) {
+    const auto it = truth_.find(last_twin_.seq());
+    j["twin_seq"] = last_twin_.seq();
+    j["twin_coupling_scale"] = last_twin_.coupling_scale();
+    if (it != truth_.end()) {
+      const Vec3 w_twin(last_twin_.omega_BN_B_rad_s()[0], last_twin_.omega_BN_B_rad_s()[1],
+                        last_twin_.omega_BN_B_rad_s()[2]);
+      const Vec3 w_true = it->second.omega_BN_B_rad_s;
+      j["rate_error_rel"] = (w_twin - w_true).norm() / w_true.norm();
+      j["true_rate_rad_s"] = w_true.norm();
+      j["twin_rate_rad_s"] = w_twin.norm();
+    }
+  }
+  std::ofstream f(options_.report);
+  f << j.dump(2) << "\n";
+  if (!f) throw std::runtime_error("cannot write the report " + options_.report);
+}
+
+int PlantService::run() {
+  if (!shell_.wait_until_ready([&] {
+        std::string m = missing_peers("AimCommand writer (despin-optimiser)", aim_in_.status().matched_writers, 1);
+        if (m.empty()) m = missing_peers("PointingDisturbance writer (despin-jitter)",
+                                         disturbance_in_.status().matched_writers, 1);
+        if (m.empty()) m = missing_peers("RotationMeasurement reader (despin-twin)",
+                                         measurement_out_.status().matched_readers, 1);
+        return m;
+      })) {
+    return 0;
+  }
+  if (!shell_.wait_for_start(counters_)) return 0;
+  measure();  // the state before pulse 0
+  while (!shell_.stopping()) {
+    const uint64_t gen = shell_.wakeup().generation();
+    shell_.poll_control();
+    take_inputs();
+    advance();
+    shell_.beat(shell_.paused() ? despin::SERVICE_PAUSED : despin::SERVICE_RUNNING, counters_);
+    if (have_twin_ && last_twin_.end_of_run() && plant_.state().seq >= last_twin_.seq() &&
+        !options_.report.empty()) {
+      write_report();
+      options_.report.clear();  // once
+    }
+    shell_.wakeup().wait(gen, std::chrono::steady_clock::now() + std::chrono::milliseconds(50));
+  }
+  if (!options_.report.empty()) write_report();
+  std::cerr << shell_.name() << ": " << published_ << " measurements published, plant at seq "
+            << plant_.state().seq << ", " << plant_.counters().outliers_injected << " outliers injected"
+            << std::endl;
+  shell_.beat(despin::SERVICE_STOPPING, counters_, {}, true);
+  measurement_out_.wait_for_acknowledgments(std::chrono::seconds(1));
+  return 0;
+}
+
+}  // namespace despin::services
