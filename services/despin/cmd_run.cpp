@@ -26,6 +26,7 @@ struct RunArgs {
   uint64_t seed = 0;
   std::string out;
   bool no_plots = false;
+  bool no_record = false;  // distributed: skip OUT/run.mcap
   std::vector<double> map_pictures_at_s;  // in-process: merit-map pictures at these times
   std::string pacing;  // lockstep | realtime | scaled (default: the scenario's)
   double time_scale = 0.0;
@@ -85,7 +86,9 @@ int run_mission(const RunArgs& args, CLI::App* cmd) {
     throw std::invalid_argument("--map-pictures-at: in-process runs only (use --mode inproc)");
   }
   if (distributed) {
-    auto result = services::run_distributed(scn, stop, a->distributed, progress);
+    services::DistributedOptions options = a->distributed;
+    if (!a->no_record) options.record_path = out_dir + "/run.mcap";
+    auto result = services::run_distributed(scn, stop, options, progress);
     records = std::move(result.records);
     summary_inputs = result.summary_inputs;
     distributed_report = std::move(result.report);
@@ -131,6 +134,8 @@ void add_run_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--seed", a->seed, "random seed (default: the scenario's)");
   cmd->add_option("--out", a->out, "output folder (default: the scenario's run.output_dir)");
   cmd->add_flag("--no-plots", a->no_plots, "skip the PNG plots");
+  cmd->add_flag("--no-record", a->no_record,
+                "distributed: do not record the run (default: despin-recorder writes OUT/run.mcap)");
   cmd->add_option("--map-pictures-at", a->map_pictures_at_s,
                   "in-process: write merit and ΔL map pictures (paper Figs. 2, 6, 8) at these simulated times [s] "
                   "into OUT/maps/, e.g. --map-pictures-at 2")

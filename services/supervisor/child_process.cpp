@@ -15,8 +15,14 @@
 
 namespace despin::services {
 
-ChildProcess::ChildProcess(std::string name, std::string path, std::vector<std::string> args)
+ChildProcess::ChildProcess(std::string name, std::string path, std::vector<std::string> args,
+                           const std::string& stdout_path)
     : name_(std::move(name)) {
+  int out_fd = -1;
+  if (!stdout_path.empty()) {
+    out_fd = open(stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (out_fd < 0) throw std::runtime_error("cannot write " + stdout_path + ": " + std::strerror(errno));
+  }
   std::vector<char*> argv;
   argv.push_back(path.data());
   for (auto& a : args) argv.push_back(a.data());
@@ -29,18 +35,21 @@ ChildProcess::ChildProcess(std::string name, std::string path, std::vector<std::
   if (pid_ < 0) {
     close(fds[0]);
     close(fds[1]);
+    if (out_fd >= 0) close(out_fd);
     throw std::runtime_error("fork for " + name_ + ": " + std::strerror(errno));
   }
   if (pid_ == 0) {
     prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (getppid() != parent) _exit(127);  // the parent died before prctl took effect
     StopSignals::unblock_in_child();
+    if (out_fd >= 0 && dup2(out_fd, STDOUT_FILENO) < 0) _exit(127);  // dup2 clears CLOEXEC
     execv(argv[0], argv.data());
     const int err = errno;
     (void)!write(fds[1], &err, sizeof err);
     _exit(127);
   }
   close(fds[1]);
+  if (out_fd >= 0) close(out_fd);
   int err = 0;
   ssize_t n;
   do {

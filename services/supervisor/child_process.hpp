@@ -14,7 +14,9 @@ namespace despin::services {
 class ChildProcess {
  public:
   // Starts `path` with `args` (argv[1..]); throws naming the path if it cannot be executed.
-  ChildProcess(std::string name, std::string path, std::vector<std::string> args);
+  // A non-empty `stdout_path` receives the child's standard output (truncated first).
+  ChildProcess(std::string name, std::string path, std::vector<std::string> args,
+               const std::string& stdout_path = "");
   ~ChildProcess();  // a child still running is killed (SIGKILL) and reaped
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;

@@ -91,8 +91,16 @@ class Supervisor {
                                  " (build it, or set --service-dir / DESPIN_SERVICE_DIR)");
       }
     }
+    if (!options_.record_path.empty()) {
+      const fs::path rec = fs::path(dir) / "despin-recorder";
+      if (access(rec.c_str(), X_OK) != 0) {
+        throw std::runtime_error("despin-recorder not found or not executable: " + rec.string() +
+                                 " (build it, or run with --no-record)");
+      }
+    }
     announce();
     try {
+      start_recorder(dir);
       start_services(dir);
       wait_until_ready();
       command(despin::RUN_START);
@@ -102,9 +110,13 @@ class Supervisor {
       collect(progress);
       const double wall_s = seconds_since(t_start_);
       stop_services();
-      return result(wall_s);
+      stop_recorder();
+      DistributedResult out = result(wall_s);
+      if (!options_.record_path.empty()) out.report["recording"] = recording_report();
+      return out;
     } catch (...) {
       stop_services();
+      stop_recorder();
       throw;
     }
   }
@@ -129,12 +141,54 @@ class Supervisor {
     control_out_.write(rc);
   }
 
+  // The ground-segment recorder (Cyclone DDS) joins first, as one more observer of every
+  // topic: the services wait for its readers too, so nothing of the run escapes the file.
+  void start_recorder(const std::string& dir) {
+    if (options_.record_path.empty()) return;
+    ::setenv("DESPIN_DOMAIN_ID", std::to_string(participant_.domain_id()).c_str(), 1);
+    recorder_ = std::make_unique<ChildProcess>("despin-recorder", (fs::path(dir) / "despin-recorder").string(),
+                                               std::vector<std::string>{"-o", options_.record_path},
+                                               options_.record_path + ".counters.json");
+  }
+
+  // After the services have stopped (their writers waited for acknowledgements): SIGINT
+  // lets the recorder close its last chunk and write the summary.
+  void stop_recorder() {
+    if (!recorder_) return;
+    recorder_->signal(SIGINT);
+    if (!recorder_->wait_exit(std::chrono::milliseconds(15000))) {
+      std::cerr << "despin run: despin-recorder did not stop within 15 s; killing it (run "
+                   "'despin-recorder recover' on the file)" << std::endl;
+      recorder_->signal(SIGKILL);
+      recorder_->wait_exit(std::chrono::milliseconds(2000));
+    }
+    recorder_ok_ = recorder_->exited_cleanly();
+    if (!recorder_ok_) {
+      std::cerr << "despin run: despin-recorder " << recorder_->exit_description() << std::endl;
+    }
+    recorder_.reset();
+  }
+
+  nlohmann::json recording_report() const {
+    nlohmann::json r{{"path", options_.record_path}, {"recorder_exited_cleanly", recorder_ok_}};
+    std::ifstream f(options_.record_path + ".counters.json");
+    std::string line;
+    if (std::getline(f, line)) {
+      try {
+        r["counters"] = nlohmann::json::parse(line);
+      } catch (const std::exception&) {
+        r["counters"] = line;
+      }
+    }
+    return r;
+  }
+
   void start_services(const std::string& dir) {
     const std::vector<std::string> common = {
         "--domain", std::to_string(participant_.domain_id()),
         "--dds-profile", participant_.profile_file().path,
         "--target-id", target_id_,
-        "--observers", "1",
+        "--observers", options_.record_path.empty() ? "1" : "2",
         "--discovery-timeout", std::to_string(options_.discovery_timeout_s),
         "--scenario-timeout", std::to_string(options_.discovery_timeout_s),
         "--rt-priority", std::to_string(options_.rt_priority)};
@@ -151,6 +205,10 @@ class Supervisor {
   // A child that ended during the run: an error naming it, unless a replacement may come.
   void check_children() {
     if (wakeup_.stop_requested()) throw Interrupted("interrupted at seq " + std::to_string(last_seq_) + "; services stopped");
+    if (recorder_ && !recorder_->running()) {
+      throw std::runtime_error("despin-recorder (pid " + std::to_string(recorder_->pid()) + ") " +
+                               recorder_->exit_description() + "; the services were stopped");
+    }
     for (auto it = children_.begin(); it != children_.end();) {
       if ((*it)->running()) {
         ++it;
@@ -423,6 +481,8 @@ class Supervisor {
   std::string target_id_;
   uint64_t command_seq_ = 0;
   std::vector<std::unique_ptr<ChildProcess>> children_;
+  std::unique_ptr<ChildProcess> recorder_;  // despin-recorder, when recording
+  bool recorder_ok_ = false;
   std::vector<std::string> dead_;
   std::map<std::string, despin::ServiceStatus> status_;
   std::vector<PulseSlot> slots_;

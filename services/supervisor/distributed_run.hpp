@@ -26,6 +26,7 @@ struct DistributedOptions {
   double replace_grace_s = 0;       // a dead service may be replaced within this (0: fail at once)
   int rt_priority = 0;              // SCHED_FIFO priority for the supervisor and the services (0: off)
   std::string pid_file;             // if set: "name pid" per service, one a line
+  std::string record_path;          // if set: despin-recorder records every topic into this MCAP
 };
 
 // Ctrl-C / SIGTERM during the run: the services were stopped; exit status 130.

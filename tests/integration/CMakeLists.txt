@@ -2,9 +2,14 @@
 # of its own, over the loopback profile only, and cleans them up whatever happens (lib.sh).
 set(_env
   "FASTRTPS_DEFAULT_PROFILES_FILE=${DESPIN_SOURCE_DIR}/deploy/dds/fastdds-loopback.xml"
-  "DESPIN_SERVICE_DIR=${CMAKE_BINARY_DIR}/bin")
+  "DESPIN_SERVICE_DIR=${CMAKE_BINARY_DIR}/bin"
+  "CYCLONEDDS_URI=file://${DESPIN_SOURCE_DIR}/deploy/dds/cyclonedds-loopback.xml")
+find_program(NODE node)
+if(NODE AND EXISTS ${DESPIN_SOURCE_DIR}/tests/mcap-reader/node_modules/@mcap/core)
+  list(APPEND _env "DESPIN_NODE_CHECK=${NODE} ${DESPIN_SOURCE_DIR}/tests/mcap-reader/check-mcap.mjs")
+endif()
 set(_bin ${CMAKE_BINARY_DIR}/bin)
-set(_deps despin despin-twin despin-jitter despin-optimiser despin-tracer)
+set(_deps despin despin-twin despin-jitter despin-optimiser despin-tracer despin-recorder)
 
 function(despin_integration_test script domain timeout)
   set(name integration_${script})
@@ -19,6 +24,7 @@ endfunction()
 
 despin_integration_test(identity 171 300)
 despin_integration_test(identity_pointing 175 300)
+despin_integration_test(record_report 176 300)
 # Wall-clock paced: alone on the machine (RUN_SERIAL) so other tests do not steal its slots.
 despin_integration_test(realtime 172 120 RUN_SERIAL TRUE)
 despin_integration_test(tracer_restart 173 300)

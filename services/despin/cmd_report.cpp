@@ -1,0 +1,66 @@
+// despin report FILE.mcap --out DIR: summary.json, pulses.csv and plots rebuilt from a
+// recording (a replayed or archived mission analysed later).
+#include <google/protobuf/text_format.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "cli_common.hpp"
+#include "mcap/reader.hpp"
+#include "mission_report.hpp"
+#include "scenario/scenario.pb.h"
+
+namespace despin::cli {
+
+namespace {
+struct ReportArgs {
+  std::string file;
+  std::string out = "out/report";
+  std::string target_id;
+};
+}  // namespace
+
+void add_report_command(CLI::App& app, std::function<int()>& run) {
+  auto a = std::make_shared<ReportArgs>();
+  auto* cmd = app.add_subcommand("report", "rebuild summary.json, pulses.csv and plots from an MCAP recording");
+  cmd->add_option("FILE", a->file, "recording (.mcap) of a distributed run")->required();
+  cmd->add_option("--out", a->out, "output folder")->capture_default_str();
+  cmd->add_option("--target-id", a->target_id, "target to report (default: the first recorded)");
+  cmd->callback([a, &run] {
+    run = [a] {
+      return guarded("report", [&] {
+        const auto reader = mcap::Reader::open(a->file);
+        const ground::RecordedMission m = ground::mission_from_recording(reader, a->target_id);
+        if (m.scenario_text.empty()) {
+          throw std::runtime_error(a->file + ": no ScenarioAnnouncement recorded for target '" + m.target_id +
+                                   "': the repetition rate and efficiency are unknown");
+        }
+        // Only numbers are needed from the scenario: parse the announced (resolved) text
+        // without re-validating files that an archive may no longer have.
+        scenario::Scenario scn;
+        if (!google::protobuf::TextFormat::ParseFromString(m.scenario_text, &scn)) {
+          throw std::runtime_error(a->file + ": the recorded ScenarioAnnouncement does not parse");
+        }
+        mission::SummaryInputs in;
+        in.rep_rate_hz = scn.laser().rep_rate_hz();
+        in.efficiency_total = scn.laser().efficiency_total();
+        in.capture_rate_rad_s = scn.run().capture_rate_deg_s() * M_PI / 180.0;
+        if (!(in.rep_rate_hz > 0.0) || !(in.efficiency_total > 0.0)) {
+          throw std::runtime_error(a->file + ": recorded scenario has no valid laser.rep_rate_hz / efficiency_total");
+        }
+        std::filesystem::create_directories(a->out);
+        ground::write_recorded_report(m, in, a->out);
+        std::printf("%s: %zu pulses of %s (%llu TwinState, %llu AimCommand, %llu PulseResult) -> %s/summary.json\n",
+                    a->file.c_str(), m.records.size(), m.target_id.c_str(),
+                    static_cast<unsigned long long>(m.twin_states), static_cast<unsigned long long>(m.aim_commands),
+                    static_cast<unsigned long long>(m.pulse_results), a->out.c_str());
+        return 0;
+      });
+    };
+  });
+}
+
+}  // namespace despin::cli
