@@ -247,8 +247,7 @@ bool TwinEstimator::update(const RotationMeasurement& m, Stored& st, X& x, Cov7&
   }
 }
 
-void TwinEstimator::apply_measurements_at(uint64_t slot, bool at_start, double t_lo, double,
-                                          X& x, Cov7& P) {
+void TwinEstimator::apply_measurements_at(uint64_t slot, bool at_start, double t_lo, X& x, Cov7& P) {
   double t = t_lo;
   for (Stored& st : meas_) {
     if (st.slot != slot || st.at_start != at_start) continue;
@@ -269,9 +268,9 @@ void TwinEstimator::apply_measurements_at(uint64_t slot, bool at_start, double t
 
 // Interval [t_s, t_s+1): (measurements at t_s were applied by the caller) kick, measurements
 // inside the interval in time order, propagation to t_s+1.
-void TwinEstimator::run_interval(const Slot& s, X& x, Cov7& P, bool) {
+void TwinEstimator::run_interval(const Slot& s, X& x, Cov7& P) {
   kick(x, P, s.dL_N);
-  apply_measurements_at(s.seq, false, t_of(s.seq), t_of(s.seq + 1), x, P);
+  apply_measurements_at(s.seq, false, t_of(s.seq), x, P);
 }
 
 void TwinEstimator::step(const Vec3& predicted_delta_L_N_kgm2_s) {
@@ -279,9 +278,9 @@ void TwinEstimator::step(const Vec3& predicted_delta_L_N_kgm2_s) {
   cur.dL_N = predicted_delta_L_N_kgm2_s;
   X x = x_;
   Cov7 P = P_;
-  run_interval(cur, x, P, true);
+  run_interval(cur, x, P);
   hist_.push_back(Slot{cur.seq + 1, x, P, Vec3::Zero()});
-  apply_measurements_at(hist_.back().seq, true, t_of(hist_.back().seq), 0.0, x, P);
+  apply_measurements_at(hist_.back().seq, true, t_of(hist_.back().seq), x, P);
   x_ = x;
   P_ = P;
   trim();
@@ -297,8 +296,8 @@ void TwinEstimator::replay_from(uint64_t seq) {
       hist_[i].x = x;
       hist_[i].P = P;
     }
-    apply_measurements_at(hist_[i].seq, true, t_of(hist_[i].seq), 0.0, x, P);
-    if (i + 1 < hist_.size()) run_interval(hist_[i], x, P, true);
+    apply_measurements_at(hist_[i].seq, true, t_of(hist_[i].seq), x, P);
+    if (i + 1 < hist_.size()) run_interval(hist_[i], x, P);
   }
   x_ = x;
   P_ = P;
@@ -354,7 +353,7 @@ std::vector<MeasurementOutcome> TwinEstimator::add(const std::vector<RotationMea
     // Only measurements at the current instant: re-apply this instant's set in order.
     X x = hist_.back().x;
     Cov7 P = hist_.back().P;
-    apply_measurements_at(now, true, t_of(now), 0.0, x, P);
+    apply_measurements_at(now, true, t_of(now), x, P);
     x_ = x;
     P_ = P;
   }

@@ -110,8 +110,11 @@ class TwinEstimator {
   };
 
   double t_of(uint64_t seq) const { return static_cast<double>(seq) / cfg_.rep_rate_hz; }
-  void run_interval(const Slot& s, X& x, Cov7& P, bool kick_and_propagate);
-  void apply_measurements_at(uint64_t slot, bool at_start, double t_lo, double t_hi, X& x, Cov7& P);
+  // Interval [t_s, t_s+1) after the measurements at t_s: kick, the measurements inside it in
+  // time order (propagating to each stamp), propagation to t_s+1.
+  void run_interval(const Slot& s, X& x, Cov7& P);
+  // The measurements of `slot` stamped at its instant (at_start) or inside its interval.
+  void apply_measurements_at(uint64_t slot, bool at_start, double t_lo, X& x, Cov7& P);
   void propagate(X& x, Cov7& P, double dt_s);
   void kick(X& x, Cov7& P, const Vec3& dL_N);
   bool update(const RotationMeasurement& m, Stored& st, X& x, Cov7& P);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include <Eigen/Eigenvalues>
@@ -277,4 +278,40 @@ TEST(TwinEstimator, ResetPolicyTakesTheMeasurement) {
   c.policy = mission::ResyncPolicy::kNone;
   mission::TwinEstimator none(c);
   EXPECT_EQ(none.add(m), MeasurementOutcome::kIgnored);
+}
+
+// A measurement stamped between two pulses is applied at its stamp: the interval is split
+// there (kick, propagate to the stamp, update, propagate on). Taking it at the pulse instant
+// instead is wrong by the rotation of the transverse rates over the gap.
+TEST(TwinEstimator, MidIntervalStampsAreAppliedAtTheirTime) {
+  const uint64_t pulses = 400;
+  const Truth truth = simulate(pulses, 0.7);
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> g(0.0, 1.0);
+  physics::RigidBody body(physics::RigidBodyConfig{dmsp_inertia(), 0.01});
+  std::vector<RotationMeasurement> mid, at_pulse;
+  const double sigma = 1e-6;
+  for (size_t j = 0; j < pulses; j += 5) {
+    // Truth 0.6 of an interval after pulse j's kick.
+    body.reset({truth.states[j].q_BN, truth.states[j].omega_BN_B_rad_s});
+    body.apply_delta_L_N(0.7 * predicted_dL(j));
+    body.propagate(0.6 / kRep);
+    RotationMeasurement m;
+    m.t_s = (j + 0.6) / kRep;
+    m.has_omega = true;
+    m.omega_BN_B_rad_s = body.state().omega_BN_B + sigma * Vec3(g(rng), g(rng), g(rng));
+    m.omega_cov_rad2_s2 = Mat3::Identity() * sigma * sigma;
+    mid.push_back(m);
+    m.t_s = static_cast<double>(j) / kRep;  // the same sample, stamped at the pulse instant
+    at_pulse.push_back(m);
+  }
+  const auto right = run(config(0.2), pulses, mid, 0.0);
+  const auto wrong = run(config(0.2), pulses, at_pulse, 0.0);
+  EXPECT_EQ(right.counters().rejected, 0u);
+  EXPECT_LT(rate_error(right, truth), 1e-5);
+  EXPECT_NEAR(right.estimate().coupling_scale, 0.7, 0.03);
+  // Mis-stamped by 0.012 s the samples disagree with the dynamics: gated out or biased.
+  EXPECT_TRUE(wrong.counters().rejected > 0 || rate_error(wrong, truth) > 10 * rate_error(right, truth))
+      << "right " << rate_error(right, truth) << " wrong " << rate_error(wrong, truth) << " rejected " << wrong.counters().rejected;
+  std::printf("mid-interval: right %.3e, mis-stamped %.3e (%llu rejected)\n", rate_error(right, truth), rate_error(wrong, truth), static_cast<unsigned long long>(wrong.counters().rejected));
 }
