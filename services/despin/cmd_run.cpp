@@ -12,6 +12,7 @@
 #include "cli_common.hpp"
 #include "mission/inproc_run.hpp"
 #include "mission/mission_outputs.hpp"
+#include "mission/resync_outputs.hpp"
 #include "distributed_run.hpp"
 
 namespace despin::cli {
@@ -82,6 +83,7 @@ int run_mission(const RunArgs& args, CLI::App* cmd) {
   std::vector<mission::PulseRecord> records;
   mission::SummaryInputs summary_inputs;
   nlohmann::json distributed_report;
+  nlohmann::json resync_report;  // closed loop (scenario resync policy other than none)
   if (distributed && !a->map_pictures_at_s.empty()) {
     throw std::invalid_argument("--map-pictures-at: in-process runs only (use --mode inproc)");
   }
@@ -102,6 +104,13 @@ int run_mission(const RunArgs& args, CLI::App* cmd) {
                                       pictures.seqs.empty() ? nullptr : &pictures);
     records = std::move(result.records);
     summary_inputs = result.summary_inputs;
+    if (!result.resync.empty()) {
+      mission::write_resync_csv(result.resync, out_dir + "/resync.csv");
+      if (!a->no_plots) {
+        mission::write_resync_plots(result.resync, scn.proto.resync().plant().coupling_scale(), out_dir);
+      }
+      resync_report = mission::resync_json(result.resync, result.resync_stats);
+    }
   }
   const auto summary = mission::summarise(records, summary_inputs);
   nlohmann::json j = mission::to_json(summary);
@@ -110,6 +119,7 @@ int run_mission(const RunArgs& args, CLI::App* cmd) {
   j["mode"] = distributed ? "distributed" : "inproc";
   j["seed"] = scn.proto.run().seed();
   if (distributed) j["distributed"] = distributed_report;
+  if (!resync_report.is_null()) j["resync"] = resync_report;
   mission::write_pulses_csv(records, out_dir + "/pulses.csv");
   if (!a->no_plots) mission::write_mission_plots(records, out_dir);
   mission::write_summary_json(j, out_dir + "/summary.json");
