@@ -13,6 +13,21 @@
 
 namespace despin::mission {
 
+namespace {
+// What the summary needs from the start of a run: the true initial state and the scenario's
+// rate, efficiency and capture rate.
+SummaryInputs initial_summary_inputs(const scenario::LoadedScenario& scn, const StopRule& stop,
+                                     const TwinState& initial) {
+  SummaryInputs in;
+  in.initial_omega_BN_B_rad_s = initial.omega_BN_B_rad_s;
+  in.initial_L_N_kgm2_s = initial.L_N_kgm2_s;
+  in.rep_rate_hz = scn.rep_rate_hz;
+  in.efficiency_total = scn.efficiency_total;
+  in.capture_rate_rad_s = stop.capture_rate_rad_s;
+  return in;
+}
+}  // namespace
+
 trace::PulseInput pulse_input(const TwinState& state, const optimise::AimDecision& aim,
                               const trace::Disturbance& dist, const Vec3& laser_position_N_m) {
   trace::PulseInput in;
@@ -87,11 +102,7 @@ InprocResult run_closed_loop(const scenario::LoadedScenario& scn, const TargetMo
   size_t next_file = 0;
 
   InprocResult out;
-  out.summary_inputs.initial_omega_BN_B_rad_s = plant.state().omega_BN_B_rad_s;
-  out.summary_inputs.initial_L_N_kgm2_s = plant.state().L_N_kgm2_s;
-  out.summary_inputs.rep_rate_hz = scn.rep_rate_hz;
-  out.summary_inputs.efficiency_total = scn.efficiency_total;
-  out.summary_inputs.capture_rate_rad_s = stop.capture_rate_rad_s;
+  out.summary_inputs = initial_summary_inputs(scn, stop, plant.state());
   out.resync_stats.true_coupling_scale = k_true;
 
   for (uint64_t k = 0; k < stop.max_pulses; ++k) {
@@ -155,11 +166,7 @@ InprocResult run_inproc(const scenario::LoadedScenario& scn, const TargetModel& 
   FiringChain firing(scn, model);  // commanded aim -> steered, fired beam
 
   InprocResult out;
-  out.summary_inputs.initial_omega_BN_B_rad_s = twin.state().omega_BN_B_rad_s;
-  out.summary_inputs.initial_L_N_kgm2_s = twin.state().L_N_kgm2_s;
-  out.summary_inputs.rep_rate_hz = scn.rep_rate_hz;
-  out.summary_inputs.efficiency_total = scn.efficiency_total;
-  out.summary_inputs.capture_rate_rad_s = stop.capture_rate_rad_s;
+  out.summary_inputs = initial_summary_inputs(scn, stop, twin.state());
   out.records.reserve(static_cast<size_t>(std::min<uint64_t>(stop.max_pulses, 1u << 22)));
 
   for (uint64_t k = 0; k < stop.max_pulses; ++k) {
