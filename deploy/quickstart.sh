@@ -2,13 +2,14 @@
 # Installs the dependencies, builds despin and its four services and runs the main job: the
 # DMSP 5D-2 F11 de-spin (paper §5) for one revolution as five processes over Fast DDS
 # (despin run --mode distributed: twin, jitter, optimiser and tracer services plus the
-# supervisor, loopback only), printing the laser budget and the mission summary.
-# Outputs land in out/quickstart/ (summary.json, pulses.csv, plots).
+# supervisor, loopback only; despin-recorder writes the MCAP recording), printing the laser
+# budget and the mission summary.
+# Outputs land in out/quickstart/ (summary.json, pulses.csv, plots, run.mcap).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$here/deploy/install-deps.sh"
 DESPIN_CMAKE_ARGS="${DESPIN_CMAKE_ARGS:-}" "$here/deploy/build.sh" \
-  --target despin despin-twin despin-jitter despin-optimiser despin-tracer
+  --target despin despin-twin despin-jitter despin-optimiser despin-tracer despin-recorder
 bin="${DESPIN_BUILD_DIR:-$here/build}/bin"
 scenario="$here/deploy/scenarios/dmsp-5d2-f11.pbtxt"
 out="${DESPIN_OUT:-$here/out/quickstart}"
@@ -21,4 +22,4 @@ echo
 echo "== DMSP 5D-2 F11 de-spin, one revolution, distributed (5 processes over DDS, lockstep) =="
 "$bin/despin" run "$scenario" --mode distributed --pacing lockstep --revolutions 1 --out "$out" "$@"
 echo
-echo "outputs: $out/summary.json $out/pulses.csv $out/omega.png $out/delta_L.png"
+echo "outputs: $out/summary.json $out/pulses.csv $out/omega.png $out/delta_L.png $out/run.mcap"
