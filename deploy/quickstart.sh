@@ -15,6 +15,7 @@ scenario="$here/deploy/scenarios/dmsp-5d2-f11.pbtxt"
 out="${DESPIN_OUT:-$here/out/quickstart}"
 # Every process loads the loopback-only profile (DESIGN §4).
 export FASTRTPS_DEFAULT_PROFILES_FILE="${FASTRTPS_DEFAULT_PROFILES_FILE:-$here/deploy/dds/fastdds-loopback.xml}"
+export CYCLONEDDS_URI="${CYCLONEDDS_URI:-file://$here/deploy/dds/cyclonedds-loopback.xml}"
 
 echo "== laser budget (paper §3) =="
 "$bin/despin" laser-budget
