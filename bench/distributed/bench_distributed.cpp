@@ -1,8 +1,8 @@
 // bench/distributed: the cost of running the pulse cycle as five processes over Fast DDS.
 //
-// BM_Inproc / BM_Distributed: the same light DMSP scenario (map 32, 2000 rays, 2 candidates,
-// jitter 40 µrad) run in-process and distributed lockstep; the figure of merit is their ratio
-// of pulses/s (goal >= 0.8), printed at the end. BM_Distributed also reports the supervisor's
+// BM_Inproc / BM_Distributed: the same DMSP scenario (arg 0: light, map 32, 2000 rays, 2
+// candidates; arg 1: the reference settings; jitter 40 µrad) run in-process and distributed
+// lockstep; the figure of merit is their ratio of pulses/s (goal >= 0.8), printed at the end. BM_Distributed also reports the supervisor's
 // per-stage latencies. BM_PingPong<T>: a bare Fast DDS round trip of one sample of each
 // pulse-cycle type to an echo process (this binary re-executed with --echo-peer), the same
 // profile and transport; one hop = half the round trip, the baseline for the stage latencies.
@@ -38,20 +38,25 @@ using namespace despin;
 using Clock = std::chrono::steady_clock;
 
 constexpr uint64_t kPulses = 400;
-double g_inproc_pps = 0.0, g_distributed_pps = 0.0;
+// Index 0: the light test settings; 1: the reference DMSP settings (128² map, 20k rays,
+// 8 candidates), where a pulse costs milliseconds and the DDS hops matter less.
+double g_inproc_pps[2] = {0.0, 0.0}, g_distributed_pps[2] = {0.0, 0.0};
 
-scenario::LoadedScenario light_scenario() {
-  return scenario::load_scenario(DESPIN_SOURCE_DIR "/deploy/scenarios/dmsp-5d2-f11.pbtxt",
-                                 {{"optimiser.map_resolution", "32"},
-                                  {"laser.rays_per_pulse", "2000"},
-                                  {"optimiser.candidates", "2"},
-                                  {"jitter.angle_1.sigma_urad", "40"},
-                                  {"jitter.angle_2.sigma_urad", "40"},
-                                  {"run.pulses", std::to_string(kPulses)}});
+scenario::LoadedScenario bench_scenario(bool reference) {
+  std::vector<scenario::Override> ov{{"jitter.angle_1.sigma_urad", "40"},
+                                     {"jitter.angle_2.sigma_urad", "40"},
+                                     {"run.pulses", std::to_string(kPulses)}};
+  if (!reference) {
+    ov.push_back({"optimiser.map_resolution", "32"});
+    ov.push_back({"laser.rays_per_pulse", "2000"});
+    ov.push_back({"optimiser.candidates", "2"});
+  }
+  return scenario::load_scenario(DESPIN_SOURCE_DIR "/deploy/scenarios/dmsp-5d2-f11.pbtxt", ov);
 }
 
 void BM_Inproc(benchmark::State& st) {
-  const auto scn = light_scenario();
+  const int v = static_cast<int>(st.range(0));
+  const auto scn = bench_scenario(v == 1);
   const mission::TargetModel model(scn);
   const auto stop = mission::stop_rule(scn);
   for (auto _ : st) {
@@ -59,24 +64,25 @@ void BM_Inproc(benchmark::State& st) {
     auto r = mission::run_inproc(scn, model, stop, scn.proto.run().seed());
     const double s = std::chrono::duration<double>(Clock::now() - t0).count();
     benchmark::DoNotOptimize(r.records.data());
-    g_inproc_pps = static_cast<double>(r.records.size()) / s;
+    g_inproc_pps[v] = static_cast<double>(r.records.size()) / s;
   }
-  st.counters["pulses_per_s"] = g_inproc_pps;
+  st.counters["pulses_per_s"] = g_inproc_pps[v];
 }
 
 void BM_Distributed(benchmark::State& st) {
-  const auto scn = light_scenario();
+  const int v = static_cast<int>(st.range(0));
+  const auto scn = bench_scenario(v == 1);
   const auto stop = mission::stop_rule(scn);
   services::DistributedOptions opt;
   opt.service_dir = DESPIN_BIN_DIR;
   for (auto _ : st) {
     auto r = services::run_distributed(scn, stop, opt);
-    g_distributed_pps = r.report["pulses_per_s"].get<double>();  // START to end_of_run
+    g_distributed_pps[v] = r.report["pulses_per_s"].get<double>();  // START to end_of_run
     for (const char* stage : {"state_to_disturbance", "state_to_aim", "inputs_to_result", "state_to_result"}) {
       st.counters[std::string(stage) + "_p50_ms"] = r.report["latency_ms"][stage]["p50_ms"].get<double>();
     }
   }
-  st.counters["pulses_per_s"] = g_distributed_pps;
+  st.counters["pulses_per_s"] = g_distributed_pps[v];
 }
 
 // Echo peer: takes T on "despin.bench.ping.<T>", writes it back on "despin.bench.pong.<T>".
@@ -130,8 +136,8 @@ void BM_PingPong(benchmark::State& st, const std::string& name) {
 
 }  // namespace
 
-BENCHMARK(BM_Inproc)->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK(BM_Distributed)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_Inproc)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+BENCHMARK(BM_Distributed)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 void BM_PingPong_TwinState(benchmark::State& st) { BM_PingPong<despin::TwinState>(st, "TwinState"); }
 void BM_PingPong_PointingDisturbance(benchmark::State& st) {
   BM_PingPong<despin::PointingDisturbance>(st, "PointingDisturbance");
@@ -156,9 +162,13 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  if (g_inproc_pps > 0 && g_distributed_pps > 0) {
-    std::cout << "distributed / in-process pulses/s = " << g_distributed_pps << " / " << g_inproc_pps
-              << " = " << g_distributed_pps / g_inproc_pps << " (goal >= 0.8)" << std::endl;
+  const char* names[2] = {"light settings", "reference settings"};
+  for (int v = 0; v < 2; ++v) {
+    if (g_inproc_pps[v] > 0 && g_distributed_pps[v] > 0) {
+      std::cout << names[v] << ": distributed / in-process pulses/s = " << g_distributed_pps[v] << " / "
+                << g_inproc_pps[v] << " = " << g_distributed_pps[v] / g_inproc_pps[v] << " (goal >= 0.8)"
+                << std::endl;
+    }
   }
   return 0;
 }
