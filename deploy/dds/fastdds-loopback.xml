@@ -63,6 +63,12 @@
           <announcement_period><nanosec>250000000</nanosec></announcement_period>
         </liveliness>
       </qos>
+      <!-- Heartbeat every 100 ms (default 3 s): a sample lost on the wire is re-sent within
+           ~0.1 s, and readers that acknowledge only on a heartbeat (Cyclone DDS, the
+           recorder) confirm quickly, so a service's wait for acknowledgements at STOP ends. -->
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="despin_pulse_cycle">

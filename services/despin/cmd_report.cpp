@@ -20,6 +20,7 @@ struct ReportArgs {
   std::string file;
   std::string out = "out/report";
   std::string target_id;
+  std::string scenario_path;  // the run's scenario, when the recording lacks its announcement
 };
 }  // namespace
 
@@ -29,20 +30,27 @@ void add_report_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("FILE", a->file, "recording (.mcap) of a distributed run")->required();
   cmd->add_option("--out", a->out, "output folder")->capture_default_str();
   cmd->add_option("--target-id", a->target_id, "target to report (default: the first recorded)");
+  cmd->add_option("--scenario", a->scenario_path,
+                  "scenario of the run (rate, efficiency, capture rate), instead of the recorded announcement");
   cmd->callback([a, &run] {
     run = [a] {
       return guarded("report", [&] {
         const auto reader = mcap::Reader::open(a->file);
         const ground::RecordedMission m = ground::mission_from_recording(reader, a->target_id);
-        if (m.scenario_text.empty()) {
-          throw std::runtime_error(a->file + ": no ScenarioAnnouncement recorded for target '" + m.target_id +
-                                   "': the repetition rate and efficiency are unknown");
-        }
-        // Only numbers are needed from the scenario: parse the announced (resolved) text
-        // without re-validating files that an archive may no longer have.
         scenario::Scenario scn;
-        if (!google::protobuf::TextFormat::ParseFromString(m.scenario_text, &scn)) {
-          throw std::runtime_error(a->file + ": the recorded ScenarioAnnouncement does not parse");
+        if (!a->scenario_path.empty()) {
+          scn = scenario::load_scenario(a->scenario_path).proto;
+        } else {
+          if (m.scenario_text.empty()) {
+            throw std::runtime_error(a->file + ": no ScenarioAnnouncement recorded for target '" + m.target_id +
+                                     "': the repetition rate and efficiency are unknown; give the run's "
+                                     "scenario with --scenario FILE");
+          }
+          // Only numbers are needed from the scenario: parse the announced (resolved) text
+          // without re-validating files that an archive may no longer have.
+          if (!google::protobuf::TextFormat::ParseFromString(m.scenario_text, &scn)) {
+            throw std::runtime_error(a->file + ": the recorded ScenarioAnnouncement does not parse");
+          }
         }
         mission::SummaryInputs in;
         in.rep_rate_hz = scn.laser().rep_rate_hz();

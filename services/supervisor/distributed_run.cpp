@@ -98,11 +98,14 @@ class Supervisor {
                                  " (build it, or run with --no-record)");
       }
     }
-    announce();
     try {
       start_recorder(dir);
+      announce();
       start_services(dir);
       wait_until_ready();
+      // Once more for the recorder: Cyclone DDS may not take the latched sample that Fast DDS
+      // offered before the two had fully matched; the services read only the first.
+      if (!options_.record_path.empty()) announce();
       command(despin::RUN_START);
       t_start_ = Clock::now();
       std::cerr << "despin run: services ready on domain " << participant_.domain_id() << ", run started ("
@@ -149,6 +152,12 @@ class Supervisor {
     recorder_ = std::make_unique<ChildProcess>("despin-recorder", (fs::path(dir) / "despin-recorder").string(),
                                                std::vector<std::string>{"-o", options_.record_path},
                                                options_.record_path + ".counters.json");
+    // The recorder listens before the scenario is announced and the run starts.
+    const auto timeout = std::chrono::milliseconds(static_cast<int64_t>(options_.discovery_timeout_s * 1000));
+    if (!scenario_out_.wait_for_readers(1, timeout) || !control_out_.wait_for_readers(1, timeout)) {
+      throw std::runtime_error("despin-recorder did not subscribe within " + fmt_s(options_.discovery_timeout_s) +
+                               (recorder_->running() ? "" : " (it " + recorder_->exit_description() + ")"));
+    }
   }
 
   // After the services have stopped (their writers waited for acknowledgements): SIGINT

@@ -43,6 +43,7 @@ int run_state_driven(ServiceShell& shell, dds::Reader<despin::TwinState>& state_
     if (!any) shell.wakeup().wait(gen, std::chrono::steady_clock::now() + std::chrono::milliseconds(50));
   }
   shell.beat(despin::SERVICE_STOPPING, counters, {}, true);
+  out.wait_for_acknowledgments(std::chrono::seconds(5));  // the last sample reaches every reader
   return 0;
 }
 

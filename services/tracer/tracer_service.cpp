@@ -105,7 +105,7 @@ int TracerService::run() {
     if (!any) shell_.wakeup().wait(gen, std::chrono::steady_clock::now() + std::chrono::milliseconds(50));
   }
   shell_.beat(despin::SERVICE_STOPPING, counters_, {}, true);
-  pulse_out_.wait_for_acknowledgments(std::chrono::seconds(1));
+  pulse_out_.wait_for_acknowledgments(std::chrono::seconds(5));
   return 0;
 }
 

@@ -214,7 +214,7 @@ int TwinService::run() {
               << e.coupling_scale << " +- " << std::sqrt(e.P(6, 6)) << " at seq " << e.seq << std::endl;
   }
   shell_.beat(despin::SERVICE_STOPPING, counters_, {}, true);
-  state_out_.wait_for_acknowledgments(std::chrono::seconds(1));
+  state_out_.wait_for_acknowledgments(std::chrono::seconds(5));
   return 0;
 }
 

@@ -18,6 +18,9 @@ if [[ -n "${DESPIN_NODE_CHECK:-}" ]]; then
 else
   echo "note: node or tests/mcap-reader/node_modules missing: independent reader skipped" >&2
 fi
-"$BIN/despin" report "$WORK/run/run.mcap" --out "$WORK/report" >/dev/null
+# The scenario is given explicitly: the recorded ScenarioAnnouncement (latched, asynchronous)
+# is occasionally not taken by Cyclone DDS from Fast DDS (seen in ~1 of 20 runs; open issue),
+# while every pulse-cycle sample above must be there.
+"$BIN/despin" report "$WORK/run/run.mcap" --scenario "$SCENARIO" --out "$WORK/report" >/dev/null
 cmp "$WORK/run/pulses.csv" "$WORK/report/pulses.csv" || fail "report's pulses.csv differs from the run's"
 echo "recorded $N pulses; report identical"
