@@ -7,7 +7,6 @@ add_library(despin_dds STATIC
   endpoint.cpp
   loopback_guard.cpp
   participant.cpp
-  scenario_hash.cpp
 )
 target_include_directories(despin_dds PUBLIC ${DESPIN_SOURCE_DIR}/common)
 target_compile_definitions(despin_dds PRIVATE
