@@ -40,6 +40,7 @@ if(DESPIN_BUILD_TESTS)
 endif()
 
 include(cmake/despin_helpers.cmake)
+include(cmake/install_layout.cmake)
 
 add_subdirectory(idl)
 add_subdirectory(common)

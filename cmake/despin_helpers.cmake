@@ -9,3 +9,26 @@ function(despin_add_test)
   gtest_discover_tests(${T_NAME} WORKING_DIRECTORY ${DESPIN_SOURCE_DIR}
                        PROPERTIES TIMEOUT 600)
 endfunction()
+
+# despin_add_service(NAME twin SOURCES ... [LIBS ...])
+# A service process: its adapter as a library despin_<name>_service (so the kit's tester
+# drives it in one process) and the executable despin-<name> of main.cpp, in bin/.
+function(despin_add_service)
+  cmake_parse_arguments(S "" "NAME" "SOURCES;LIBS" ${ARGN})
+  add_library(despin_${S_NAME}_service STATIC ${S_SOURCES})
+  target_include_directories(despin_${S_NAME}_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(despin_${S_NAME}_service PUBLIC despin_service_kit ${S_LIBS} PRIVATE despin_warnings)
+  add_executable(despin-${S_NAME} main.cpp)
+  target_link_libraries(despin-${S_NAME} PRIVATE despin_${S_NAME}_service despin_warnings)
+  set_target_properties(despin-${S_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+  install(TARGETS despin-${S_NAME} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endfunction()
+
+# despin_add_program(NAME despin-recorder SOURCES main.cpp LIBS ...): a program in bin/, installed.
+function(despin_add_program)
+  cmake_parse_arguments(P "" "NAME" "SOURCES;LIBS" ${ARGN})
+  add_executable(${P_NAME} ${P_SOURCES})
+  target_link_libraries(${P_NAME} PRIVATE ${P_LIBS} despin_warnings)
+  set_target_properties(${P_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+  install(TARGETS ${P_NAME} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endfunction()

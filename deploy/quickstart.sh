@@ -13,7 +13,7 @@ DESPIN_CMAKE_ARGS="${DESPIN_CMAKE_ARGS:-}" "$here/deploy/build.sh" \
 bin="${DESPIN_BUILD_DIR:-$here/build}/bin"
 scenario="$here/deploy/scenarios/dmsp-5d2-f11.pbtxt"
 out="${DESPIN_OUT:-$here/out/quickstart}"
-# Every process loads the loopback-only profile (DESIGN §4).
+# Every process loads the loopback-only profile (docs/architecture.md).
 export FASTRTPS_DEFAULT_PROFILES_FILE="${FASTRTPS_DEFAULT_PROFILES_FILE:-$here/deploy/dds/fastdds-loopback.xml}"
 export CYCLONEDDS_URI="${CYCLONEDDS_URI:-file://$here/deploy/dds/cyclonedds-loopback.xml}"
 

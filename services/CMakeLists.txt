@@ -1,3 +1,4 @@
+add_subdirectory(kit)
 add_subdirectory(supervisor)
 add_subdirectory(twin)
 add_subdirectory(jitter)

@@ -1,5 +1,5 @@
 add_executable(bench_distributed bench_distributed.cpp)
-target_link_libraries(bench_distributed PRIVATE despin_supervisor despin_service_kit despin_mission
+target_link_libraries(bench_distributed PRIVATE despin_supervisor despin_service_kit despin_runs
                       benchmark::benchmark despin_warnings)
 target_compile_definitions(bench_distributed PRIVATE DESPIN_SOURCE_DIR="${DESPIN_SOURCE_DIR}"
                            DESPIN_BIN_DIR="${CMAKE_BINARY_DIR}/bin")

@@ -26,9 +26,9 @@
 #include "dds/participant.hpp"
 #include "dds/reader.hpp"
 #include "dds/writer.hpp"
-#include "stop_signals.hpp"
+#include "kit/stop_signals.hpp"
 #include "distributed_run.hpp"
-#include "mission/inproc_run.hpp"
+#include "mission/runs/inproc_run.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "latency_stats.hpp"
 

@@ -1,6 +1,3 @@
-if(NOT TARGET despin_ground)
-  add_subdirectory(${DESPIN_SOURCE_DIR}/services/recorder ${CMAKE_BINARY_DIR}/services/recorder)
-endif()
 add_executable(bench_mcap bench_mcap.cpp)
-target_link_libraries(bench_mcap PRIVATE despin_ground despin_mcap benchmark::benchmark despin_warnings)
+target_link_libraries(bench_mcap PRIVATE despin_recorder despin_mcap despin_paths benchmark::benchmark despin_warnings)
 target_compile_definitions(bench_mcap PRIVATE DESPIN_SOURCE_DIR="${DESPIN_SOURCE_DIR}")

@@ -10,7 +10,8 @@
 #include <chrono>
 #include <cmath>
 
-#include "mission/inproc_run.hpp"
+#include "mission/cores/firing_chain.hpp"
+#include "mission/runs/inproc_run.hpp"
 
 using namespace despin;
 

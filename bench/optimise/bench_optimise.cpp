@@ -1,6 +1,6 @@
 // Aim optimiser throughput: AimOptimiser::step at 128² (pulses/s), split into the map
 // (n² one-ray casts + merit) and the full-beam candidates, against the raw Embree
-// rtcIntersect1 cost of the same n² rays measured in the same run (DESIGN §4: figures are
+// rtcIntersect1 cost of the same n² rays measured in the same run (docs/architecture.md: figures are
 // ratios against a baseline). Target: meshes/dmsp-5d2 in its principal frame, else a box.
 #include <benchmark/benchmark.h>
 #include <embree3/rtcore.h>

@@ -1,4 +1,4 @@
-// Tracer throughput against raw Embree over the same rays, in the same run (DESIGN §4).
+// Tracer throughput against raw Embree over the same rays, in the same run (docs/architecture.md).
 //
 // BM_TracePulse/<rays>/<threads>/<query>: one full pulse per iteration (ray generation,
 // Embree, shading, reduction) on the DMSP 5D-2 model, the target spinning 0.95° per pulse
@@ -145,7 +145,7 @@ double percentile(std::vector<double> v, double p) {
 
 void BM_TracePulse(benchmark::State& state) {
   Target& t = target();
-  physics::BeamConfig beam;  // DESIGN reference: 420 mJ, w0 1.43 mm at 80 m
+  physics::BeamConfig beam;  // reference beam (docs/physics.md): 420 mJ, w0 1.43 mm at 80 m
   beam.rays_per_pulse = static_cast<int>(state.range(0));
   beam.focus_distance_m = 70.0;  // w ≈ 2.8 mm at the target: footprints cross several faces
   trace::TracerConfig cfg;

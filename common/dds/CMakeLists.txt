@@ -9,6 +9,4 @@ add_library(despin_dds STATIC
   participant.cpp
 )
 target_include_directories(despin_dds PUBLIC ${DESPIN_SOURCE_DIR}/common)
-target_compile_definitions(despin_dds PRIVATE
-  DESPIN_DDS_DEFAULT_PROFILE="${DESPIN_SOURCE_DIR}/deploy/dds/fastdds-loopback.xml")
-target_link_libraries(despin_dds PUBLIC despin_idl_fastdds fastrtps fastcdr PRIVATE despin_warnings)
+target_link_libraries(despin_dds PUBLIC despin_idl_fastdds despin_topology fastrtps fastcdr PRIVATE despin_paths despin_warnings)

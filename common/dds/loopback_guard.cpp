@@ -1,5 +1,7 @@
 #include "dds/loopback_guard.hpp"
 
+#include "paths/share_dir.hpp"
+
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -61,12 +63,8 @@ void check_locators(const eprosima::fastdds::rtps::LocatorList& list, std::strin
 }  // namespace
 
 std::string default_profile_path() {
-#ifdef DESPIN_DDS_DEFAULT_PROFILE
-  const std::string p = DESPIN_DDS_DEFAULT_PROFILE;
-  return readable(p) ? p : std::string();
-#else
-  return {};
-#endif
+  const std::string p = paths::share_file("dds/fastdds-loopback.xml");
+  return (!p.empty() && readable(p)) ? p : std::string();
 }
 
 ProfileFile resolve_profile_file(std::string_view explicit_path) {
@@ -76,7 +74,7 @@ ProfileFile resolve_profile_file(std::string_view explicit_path) {
   } else if (const char* env = std::getenv(kEnvProfile); env != nullptr && *env != '\0') {
     out = {env, kEnvProfile};
   } else if (std::string def = default_profile_path(); !def.empty()) {
-    out = {def, "built-in default"};
+    out = {def, "default (share/despin/dds)"};
   } else {
     throw LoopbackGuardError(
         std::string("no DDS profile: pass --dds-profile <file> or export ") + kEnvProfile +

@@ -1,9 +1,9 @@
 // Loopback guard: despin programs and tests only ever talk over 127.0.0.1 unless a user
-// explicitly asks for a multi-host profile (DESIGN §4).
+// explicitly asks for a multi-host profile (docs/architecture.md).
 //
 // Three checks, all before the first DomainParticipant exists:
 //   1. a profile file is known: --dds-profile, else FASTRTPS_DEFAULT_PROFILES_FILE, else the
-//      source tree's deploy/dds/fastdds-loopback.xml; none of them -> LoopbackGuardError;
+//      data directory's dds/fastdds-loopback.xml (paths/share_dir.hpp); none of them -> LoopbackGuardError;
 //   2. the file is exported as FASTRTPS_DEFAULT_PROFILES_FILE so that Fast DDS itself (and
 //      any participant created behind our back) uses it;
 //   3. the participant QoS of the chosen profile is loopback only (check_loopback_only).
@@ -28,14 +28,14 @@ class LoopbackGuardError : public std::runtime_error {
 
 struct ProfileFile {
   std::string path;
-  std::string origin;  // "--dds-profile", "FASTRTPS_DEFAULT_PROFILES_FILE" or "built-in default"
+  std::string origin;  // "--dds-profile", "FASTRTPS_DEFAULT_PROFILES_FILE" or "default (share/despin/dds)"
 };
 
 // Resolves the profile file (rule 1 above); the file must exist and be readable.
 // explicit_path: the value of a --dds-profile flag, empty when not given.
 ProfileFile resolve_profile_file(std::string_view explicit_path = {});
 
-// The source tree's loopback profile (compiled in), "" if the file is not there.
+// The data directory's loopback profile (share/despin/dds/fastdds-loopback.xml), "" if absent.
 std::string default_profile_path();
 
 // Throws LoopbackGuardError naming the first offending setting unless every way the

@@ -18,8 +18,8 @@ template <class T>
 class Reader {
  public:
   explicit Reader(Participant& participant,
-                  std::string_view topic_name = TopicTraits<T>::topic,
-                  std::string_view profile = TopicTraits<T>::profile)
+                  std::string_view topic_name = ::despin::dds::topic_name<T>(),
+                  std::string_view profile = ::despin::dds::profile_name<T>())
       : base_(participant.core(), participant.topic<T>(topic_name), profile) {}
 
   // The next sample, waiting up to timeout; std::nullopt ("no data") after the timeout.

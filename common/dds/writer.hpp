@@ -16,8 +16,8 @@ template <class T>
 class Writer {
  public:
   explicit Writer(Participant& participant,
-                  std::string_view topic_name = TopicTraits<T>::topic,
-                  std::string_view profile = TopicTraits<T>::profile)
+                  std::string_view topic_name = ::despin::dds::topic_name<T>(),
+                  std::string_view profile = ::despin::dds::profile_name<T>())
       : base_(participant.core(), participant.topic<T>(topic_name), profile) {}
 
   void write(const T& sample) { base_.write_raw(&sample); }

@@ -21,4 +21,4 @@ add_library(despin_mcap STATIC
 )
 target_include_directories(despin_mcap PUBLIC ${DESPIN_SOURCE_DIR}/common
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(despin_mcap PUBLIC ZLIB::ZLIB PkgConfig::ZSTD PRIVATE despin_warnings)
+target_link_libraries(despin_mcap PUBLIC ZLIB::ZLIB PkgConfig::ZSTD PRIVATE despin_topology despin_warnings)

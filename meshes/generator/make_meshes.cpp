@@ -149,7 +149,7 @@ geo::TargetMesh make_sphere() {
   return m;
 }
 
-// ---- Catalogue targets (issue 8; every figure and its source: docs/targets.md) -----------
+// ---- Catalogue targets (docs/targets.md; every figure and its source: docs/targets.md) -----------
 
 // Appends `part` rotated by R then shifted by t (both solids stay closed on their own).
 void append_moved(geo::TargetMesh& m, geo::TargetMesh part, const Mat3& R, const Vec3& t) {
@@ -315,7 +315,7 @@ int main(int argc, char** argv) {
   const std::filesystem::path root = argv[2];
   try {
     geo::TargetMesh dmsp = make_dmsp();
-    // Homogeneous density, then the principal frame with z = smallest moment (DESIGN §3).
+    // Homogeneous density, then the principal frame with z = smallest moment (docs/physics.md).
     const geo::MassProperties dmsp_built = geo::compute_mass_properties(dmsp, 800.0);
     if (!check)
       std::cout << "dmsp-5d2 construction frame (z = 0 at the bus aft face): centre of mass ("

@@ -35,5 +35,6 @@ void add_run_command(CLI::App& app, std::function<int()>& run);
 void add_campaign_command(CLI::App& app, std::function<int()>& run);
 void add_compare_command(CLI::App& app, std::function<int()>& run);
 void add_report_command(CLI::App& app, std::function<int()>& run);
+void add_topology_command(CLI::App& app, std::function<int()>& run);
 
 }  // namespace despin::cli

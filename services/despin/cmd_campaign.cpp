@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "cli_common.hpp"
-#include "mission/campaign.hpp"
+#include "mission/studies/campaign.hpp"
 
 namespace despin::cli {
 

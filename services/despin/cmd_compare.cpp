@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "cli_common.hpp"
-#include "mission/compare.hpp"
+#include "mission/studies/compare.hpp"
 
 namespace despin::cli {
 

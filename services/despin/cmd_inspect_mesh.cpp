@@ -5,13 +5,14 @@
 #include "cli_common.hpp"
 #include "geometry/mesh_loader.hpp"
 #include "geometry/mesh_report.hpp"
+#include "paths/share_dir.hpp"
 
 namespace despin::cli {
 
 namespace {
 struct InspectArgs {
   std::string mesh;
-  std::string materials = std::string(DESPIN_SOURCE_DIR) + "/deploy/materials.pbtxt";
+  std::string materials = paths::share_file("materials.pbtxt");  // the installed library
   double mass_kg = 0.0;
   double scale = 1.0;
   std::string default_material;

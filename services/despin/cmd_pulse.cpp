@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
-#include "mission/target_model.hpp"
+#include "mission/cores/target_model.hpp"
 
 namespace despin::cli {
 

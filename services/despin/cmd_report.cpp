@@ -10,7 +10,7 @@
 
 #include "cli_common.hpp"
 #include "mcap/reader.hpp"
-#include "mission_report.hpp"
+#include "recorded_mission.hpp"
 #include "scenario/scenario.pb.h"
 
 namespace despin::cli {
@@ -65,6 +65,12 @@ void add_report_command(CLI::App& app, std::function<int()>& run) {
                     a->file.c_str(), m.records.size(), m.target_id.c_str(),
                     static_cast<unsigned long long>(m.twin_states), static_cast<unsigned long long>(m.aim_commands),
                     static_cast<unsigned long long>(m.pulse_results), a->out.c_str());
+        if (m.truncated)
+          std::fprintf(stderr, "despin report: %s has no end-of-run state (cut short): the report ends at seq %zu\n",
+                       a->file.c_str(), m.records.size());
+        if (m.deadline_misses > 0)
+          std::fprintf(stderr, "despin report: %llu pulses were deadline misses (not applied by the twin)\n",
+                       static_cast<unsigned long long>(m.deadline_misses));
         return 0;
       });
     };

@@ -10,9 +10,10 @@
 #include <memory>
 
 #include "cli_common.hpp"
-#include "mission/inproc_run.hpp"
-#include "mission/mission_outputs.hpp"
-#include "mission/resync_outputs.hpp"
+#include "mission/runs/inproc_run.hpp"
+#include "mission/outputs/mission_outputs.hpp"
+#include "mission/outputs/mission_summary.hpp"
+#include "mission/outputs/resync_outputs.hpp"
 #include "distributed_run.hpp"
 
 namespace despin::cli {
@@ -80,37 +81,33 @@ int run_mission(const RunArgs& args, CLI::App* cmd) {
   const mission::StopRule stop = mission::stop_rule(scn);
   ProgressBar bar;
   const mission::ProgressFn progress = [&](uint64_t d, uint64_t t) { bar(d, t); };
-  std::vector<mission::PulseRecord> records;
-  mission::SummaryInputs summary_inputs;
-  nlohmann::json distributed_report;
-  nlohmann::json resync_report;  // closed loop (scenario resync policy other than none)
   if (distributed && !a->map_pictures_at_s.empty()) {
     throw std::invalid_argument("--map-pictures-at: in-process runs only (use --mode inproc)");
   }
+  mission::RunResult result;
+  nlohmann::json distributed_report;
   if (distributed) {
     services::DistributedOptions options = a->distributed;
     if (!a->no_record) options.record_path = out_dir + "/run.mcap";
-    auto result = services::run_distributed(scn, stop, options, progress);
-    records = std::move(result.records);
-    summary_inputs = result.summary_inputs;
-    distributed_report = std::move(result.report);
+    auto d = services::run_distributed(scn, stop, options, progress);
+    result = std::move(d.run);
+    distributed_report = std::move(d.report);
   } else {
     const mission::TargetModel model(scn);
     mission::MapPictureRequest pictures{{}, out_dir + "/maps"};
     for (double t : a->map_pictures_at_s) {
       pictures.seqs.push_back(static_cast<uint64_t>(std::llround(t * scn.rep_rate_hz)));
     }
-    auto result = mission::run_inproc(scn, model, stop, scn.proto.run().seed(), progress,
-                                      pictures.seqs.empty() ? nullptr : &pictures);
-    records = std::move(result.records);
-    summary_inputs = result.summary_inputs;
-    if (!result.resync.empty()) {
-      mission::write_resync_csv(result.resync, out_dir + "/resync.csv");
-      if (!a->no_plots) {
-        mission::write_resync_plots(result.resync, scn.proto.resync().plant().coupling_scale(), out_dir);
-      }
-      resync_report = mission::resync_json(result.resync, result.resync_stats);
-    }
+    result = mission::run_inproc(scn, model, stop, scn.proto.run().seed(), progress,
+                                 pictures.seqs.empty() ? nullptr : &pictures);
+  }
+  const std::vector<mission::PulseRecord>& records = result.records;
+  const mission::SummaryInputs& summary_inputs = result.summary_inputs;
+  nlohmann::json resync_report;  // closed loop (scenario resync policy other than none), both modes
+  if (!result.resync.empty()) {
+    mission::write_resync_csv(result.resync, out_dir + "/resync.csv");
+    if (!a->no_plots) mission::write_resync_plots(result.resync, result.resync_stats.true_coupling_scale, out_dir);
+    resync_report = mission::resync_json(result.resync, result.resync_stats);
   }
   const auto summary = mission::summarise(records, summary_inputs);
   nlohmann::json j = mission::to_json(summary);
@@ -158,9 +155,11 @@ void add_run_command(CLI::App& app, std::function<int()>& run) {
                   "distributed: folder of the despin-* binaries (default: DESPIN_SERVICE_DIR, else beside despin)");
   cmd->add_option("--dds-profile", a->distributed.dds_profile,
                   "distributed: Fast DDS profile file (default: FASTRTPS_DEFAULT_PROFILES_FILE, else the loopback profile)");
-  cmd->add_option("--discovery-timeout", a->distributed.discovery_timeout_s,
+  cmd->add_option("--discovery-timeout", a->distributed.timeouts.discovery_s,
                   "distributed: seconds for the services to become ready")->check(CLI::PositiveNumber);
-  cmd->add_option("--replace-grace", a->distributed.replace_grace_s,
+  cmd->add_option("--stall-timeout", a->distributed.timeouts.stall_s,
+                  "distributed: seconds without a new pulse after which the run fails")->check(CLI::PositiveNumber);
+  cmd->add_option("--replace-grace", a->distributed.timeouts.replace_grace_s,
                   "distributed: seconds a dead service may take to be replaced (by hand) before the run fails; 0 = fail at once")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--rt-priority", a->distributed.rt_priority,

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   despin::cli::add_campaign_command(app, run);
   despin::cli::add_compare_command(app, run);
   despin::cli::add_report_command(app, run);
+  despin::cli::add_topology_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

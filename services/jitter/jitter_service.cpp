@@ -1,13 +1,25 @@
 #include "jitter_service.hpp"
 
-#include "mission/core_configs.hpp"
-#include "state_driven_loop.hpp"
-#include "wire_convert.hpp"
+#include "mission/cores/core_configs.hpp"
+#include "kit/state_driven_loop.hpp"
+#include "wire/wire_convert.hpp"
 
 namespace despin::services {
 
+const char* const JitterService::kHelp = R"(despin-jitter: pointing and position disturbances of the pulse cycle (docs/architecture.md).
+
+On TwinState k publishes PointingDisturbance k: the two beam-jitter angles (OU processes) and
+the servicer and target position errors of pulse k. Every value is a pure function of the
+scenario seed and k (counter-based noise), never of timing, so a repeated or late TwinState
+gives the same disturbance; the last one is published again for a reader that matches late.)";
+
+void JitterService::add_flags(CLI::App& app, Options& options) {
+  (void)app;
+  (void)options;
+}
+
 JitterService::JitterService(dds::Participant& participant, ServiceShell& shell,
-                             const scenario::LoadedScenario& scn)
+                             const scenario::LoadedScenario& scn, Options)
     : state_in_(participant), disturbance_out_(participant), shell_(shell),
       core_(mission::jitter_config(scn, scn.proto.run().seed())) {
   state_in_.on_data([this] { shell_.wakeup().notify(); });
@@ -28,7 +40,7 @@ void JitterService::on_state(const despin::TwinState& s) {
 
 int JitterService::run() {
   return run_state_driven(shell_, state_in_, disturbance_out_, last_, counters_,
-                          "PointingDisturbance readers (tracer, observers)",
+                          
                           [this](const despin::TwinState& s) { on_state(s); });
 }
 

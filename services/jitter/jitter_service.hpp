@@ -1,12 +1,15 @@
-// despin-jitter adapter: JitterCore over DDS (DESIGN §1, pulse-cycle step 2).
+// despin-jitter adapter: JitterCore over DDS (docs/architecture.md, pulse-cycle step 2).
 #pragma once
 
 #include <optional>
 
+#include <CLI/CLI.hpp>
+
 #include "dds/reader.hpp"
 #include "dds/writer.hpp"
-#include "mission/jitter_core.hpp"
-#include "service_shell.hpp"
+#include "mission/cores/jitter_core.hpp"
+#include "kit/run_service.hpp"
+#include "kit/service_shell.hpp"
 
 namespace despin::services {
 
@@ -15,8 +18,13 @@ class JitterService {
   dds::Writer<despin::PointingDisturbance> disturbance_out_;  // PointingDisturbance k
 
  public:
+  static constexpr const char* kName = "despin-jitter";
+  static const char* const kHelp;  // --help text: what the process does
+  using Options = NoOptions;
+  static void add_flags(CLI::App& app, Options& options);
+
   JitterService(dds::Participant& participant, ServiceShell& shell,
-                const scenario::LoadedScenario& scn);
+                const scenario::LoadedScenario& scn, Options options = {});
   int run();
 
  private:

@@ -1,10 +1,25 @@
 #include "optimiser_service.hpp"
 
-#include "mission/core_configs.hpp"
-#include "state_driven_loop.hpp"
-#include "wire_convert.hpp"
+#include "mission/cores/core_configs.hpp"
+#include "kit/state_driven_loop.hpp"
+#include "wire/wire_convert.hpp"
 
 namespace despin::services {
+
+const char* const OptimiserService::kHelp = R"(despin-optimiser: aim selection of the pulse cycle (docs/architecture.md, paper §4.2, §5.2, §5.3).
+
+On TwinState k renders the merit maps of the target as seen from the laser, applies the
+scenario's merit expression (and, in robust mode, erosion and low-pass by the jitter RMS of
+the scenario), and publishes AimCommand k: the beam axis in N and the aim point in B, or hold
+fire when no pixel is aimable. Every --merit-map-every pulses it also publishes a downsampled
+MeritMap for consoles. A repeated TwinState k gives the same AimCommand k again.)";
+
+void OptimiserService::add_flags(CLI::App& app, Options& options) {
+  app.add_option("--merit-map-every", options.merit_map_every, "publish a MeritMap every N pulses (0: never)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--merit-map-size", options.merit_map_size, "MeritMap downsampled to at most N x N")
+      ->check(CLI::Range(1, 4096));
+}
 
 OptimiserService::OptimiserService(dds::Participant& participant, ServiceShell& shell,
                                    const scenario::LoadedScenario& scn, OptimiserOptions options)
@@ -61,7 +76,7 @@ void OptimiserService::publish_map(uint64_t seq, double t_s) {
 }
 
 int OptimiserService::run() {
-  return run_state_driven(shell_, state_in_, aim_out_, last_, counters_, "AimCommand readers (tracer, observers)",
+  return run_state_driven(shell_, state_in_, aim_out_, last_, counters_, 
                           [this](const despin::TwinState& s) { on_state(s); });
 }
 

@@ -1,13 +1,15 @@
-// despin-optimiser adapter: AimOptimiser over DDS (DESIGN §1, pulse-cycle step 3).
+// despin-optimiser adapter: AimOptimiser over DDS (docs/architecture.md, pulse-cycle step 3).
 #pragma once
 
 #include <optional>
 
+#include <CLI/CLI.hpp>
+
 #include "dds/reader.hpp"
 #include "dds/writer.hpp"
-#include "mission/target_model.hpp"
+#include "mission/cores/target_model.hpp"
 #include "optimise/aim_optimiser.hpp"
-#include "service_shell.hpp"
+#include "kit/service_shell.hpp"
 
 namespace despin::services {
 
@@ -22,6 +24,11 @@ class OptimiserService {
   dds::Writer<despin::MeritMap> map_out_;      // MeritMap, low rate, for consoles
 
  public:
+  static constexpr const char* kName = "despin-optimiser";
+  static const char* const kHelp;  // --help text: what the process does
+  using Options = OptimiserOptions;
+  static void add_flags(CLI::App& app, Options& options);
+
   OptimiserService(dds::Participant& participant, ServiceShell& shell,
                    const scenario::LoadedScenario& scn, OptimiserOptions options);
   int run();

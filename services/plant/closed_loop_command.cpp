@@ -3,9 +3,11 @@
 #include <filesystem>
 #include <iostream>
 
-#include "mission/inproc_run.hpp"
-#include "mission/mission_outputs.hpp"
-#include "mission/resync_outputs.hpp"
+#include "mission/estimation/estimator_config.hpp"
+#include "mission/runs/inproc_run.hpp"
+#include "mission/outputs/mission_outputs.hpp"
+#include "mission/outputs/mission_summary.hpp"
+#include "mission/outputs/resync_outputs.hpp"
 #include "scenario/scenario_loader.hpp"
 
 namespace despin::services {

@@ -1,4 +1,4 @@
-// `despin-plant closed-loop`: the whole closed loop of issue 7 in one process (the twin's
+// `despin-plant closed-loop`: the whole closed loop (docs/resync.md) in one process (the twin's
 // estimator, the optimiser, the plant and its sensors), writing its outputs.
 #pragma once
 

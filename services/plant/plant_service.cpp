@@ -1,20 +1,57 @@
 #include "plant_service.hpp"
 
+#include "closed_loop_command.hpp"
+
 #include <cmath>
 #include <fstream>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
 
-#include "../twin/measurement_wire.hpp"
-#include "wire_convert.hpp"
+#include "wire/measurement_wire.hpp"
+#include "mission/runs/closed_loop_run.hpp"
+#include "wire/plant_truth_wire.hpp"
+#include "wire/wire_convert.hpp"
 
 namespace despin::services {
+
+const char* const PlantService::kHelp = R"(despin-plant: the truth world of closed-loop runs (docs/resync.md).
+
+The target as it really is (the scenario's resync.plant overrides: true coupling scale, inertia,
+initial rate error) and its sensors (resync.rate / attitude / spin_period: noise, bias, rate,
+latency), measuring what happens and publishing RotationMeasurement for the twin.
+
+Without a subcommand it is a service of the distributed run: it obtains the announced scenario,
+fires every pulse of the onboard chain (AimCommand + PointingDisturbance of each seq) on the
+true state with the true coupling scale, and publishes its sensors' RotationMeasurement (each
+at its pulse instant + latency, by the plant's mission time). --feed also publishes a
+measurement file (docs/resync.md), at its arrival times.
+
+  closed-loop   the whole closed loop in one process (twin estimator, optimiser, plant),
+                writing summary.json, pulses.csv, resync.csv and the convergence plots)";
+
+void PlantService::add_flags(CLI::App& app, Options& options) {
+  app.add_option("--feed", options.feed_csv, "also publish this measurement CSV (docs/resync.md)");
+  app.add_flag("--no-sensors", options.no_sensors, "publish only the --feed file, no sensor samples");
+  app.add_option("--report", options.report,
+                 "write a JSON comparing the twin's last state with the truth at the end of the run");
+  app.require_subcommand(0, 1);
+  auto* loop = app.add_subcommand("closed-loop", "run the closed loop in one process and write its outputs");
+  loop->add_option("--scenario", options.closed_loop.scenario, "scenario file (.pbtxt) with a resync block")->required();
+  loop->add_option("--set", options.closed_loop.sets, "override a scenario field: path=value (repeatable)");
+  loop->add_option("--out", options.closed_loop.out_dir, "output directory (default: the scenario's run.output_dir)");
+  options.closed_loop_command = loop;
+}
+
+std::optional<int> PlantService::run_subcommand(const Options& options) {
+  if (options.closed_loop_command == nullptr || !options.closed_loop_command->parsed()) return std::nullopt;
+  return run_closed_loop_command(options.closed_loop);
+}
 
 PlantService::PlantService(dds::Participant& participant, ServiceShell& shell,
                            const scenario::LoadedScenario& scn, PlantOptions options)
     : aim_in_(participant), disturbance_in_(participant), twin_in_(participant),
-      measurement_out_(participant), shell_(shell), options_(std::move(options)), model_(scn),
+      measurement_out_(participant), truth_out_(participant), shell_(shell), options_(std::move(options)), model_(scn),
       plant_([&] {
         auto c = mission::plant_config(scn, model_, scn.proto.run().seed());
         if (options_.no_sensors) c.rate.rate_hz = c.attitude.rate_hz = c.spin_period.rate_hz = 0.0;
@@ -72,11 +109,21 @@ void PlantService::advance() {
     if (a == aims_.end() || d == disturbances_.end()) return;
     // The onboard chain's commanded aim and disturbance, fired on the true attitude.
     const auto out = firing_.fire(truth, from_wire(a->second), from_wire(d->second));
+    const double k = plant_.config().coupling_scale;
+    const std::optional<trace::PulseOutput> real =
+        out ? std::optional(mission::scaled_by_coupling(*out, k)) : std::nullopt;
+    truth_out_.write(to_wire(truth, k, real ? &*real : nullptr, false, shell_.target_id()));
     plant_.step(out ? out->delta_L_N_kgm2_s : Vec3::Zero());
     aims_.erase(aims_.begin(), std::next(a));
     disturbances_.erase(disturbances_.begin(), std::next(d));
     measure();
   }
+}
+
+void PlantService::publish_end_truth() {
+  if (end_truth_published_ || !have_twin_ || !last_twin_.end_of_run() || plant_.state().seq != last_twin_.seq()) return;
+  truth_out_.write(to_wire(plant_.state(), plant_.config().coupling_scale, nullptr, true, shell_.target_id()));
+  end_truth_published_ = true;
 }
 
 void PlantService::write_report() const {
@@ -105,12 +152,9 @@ void PlantService::write_report() const {
 
 int PlantService::run() {
   if (!shell_.wait_until_ready([&] {
-        std::string m = missing_peers("AimCommand writer (despin-optimiser)", aim_in_.status().matched_writers, 1);
-        if (m.empty()) m = missing_peers("PointingDisturbance writer (despin-jitter)",
-                                         disturbance_in_.status().matched_writers, 1);
-        if (m.empty()) m = missing_peers("RotationMeasurement reader (despin-twin)",
-                                         measurement_out_.status().matched_readers, 1);
-        return m;
+        return first_missing({shell_.missing_writers(aim_in_), shell_.missing_writers(disturbance_in_),
+                              shell_.missing_writers(twin_in_), shell_.missing_readers(measurement_out_),
+                              shell_.missing_readers(truth_out_)});
       })) {
     return 0;
   }
@@ -121,6 +165,7 @@ int PlantService::run() {
     shell_.poll_control();
     take_inputs();
     advance();
+    publish_end_truth();
     shell_.beat(shell_.paused() ? despin::SERVICE_PAUSED : despin::SERVICE_RUNNING, counters_);
     if (have_twin_ && last_twin_.end_of_run() && plant_.state().seq >= last_twin_.seq() &&
         !options_.report.empty()) {
@@ -135,6 +180,7 @@ int PlantService::run() {
             << std::endl;
   shell_.beat(despin::SERVICE_STOPPING, counters_, {}, true);
   measurement_out_.wait_for_acknowledgments(std::chrono::seconds(1));
+  truth_out_.wait_for_acknowledgments(std::chrono::seconds(5));  // the supervisor's records
   return 0;
 }
 

@@ -1,20 +1,24 @@
-// despin-plant adapter: PlantCore over DDS (issue 7). The truth world fires every pulse the
+// despin-plant adapter: PlantCore over DDS (docs/resync.md). The truth world fires every pulse the
 // onboard chain fires (same AimCommand, same PointingDisturbance) on the TRUE state with the
 // true coupling, and publishes what its sensors measure as RotationMeasurement.
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "dds/reader.hpp"
 #include "dds/writer.hpp"
-#include "mission/core_configs.hpp"
-#include "mission/firing_chain.hpp"
-#include "mission/measurement_csv.hpp"
-#include "mission/plant_core.hpp"
-#include "mission/target_model.hpp"
-#include "service_shell.hpp"
+#include "mission/cores/core_configs.hpp"
+#include "mission/cores/firing_chain.hpp"
+#include "mission/estimation/measurement_csv.hpp"
+#include "mission/cores/plant_core.hpp"
+#include "mission/cores/target_model.hpp"
+#include "closed_loop_command.hpp"
+#include "kit/service_shell.hpp"
 
 namespace despin::services {
 
@@ -22,15 +26,25 @@ struct PlantOptions {
   std::string feed_csv;  // also publish this measurement file (at its arrival times)
   bool no_sensors = false;  // publish only the file
   std::string report;    // at the end: JSON comparing the twin's last state with the truth
+  ClosedLoopOptions closed_loop;              // `despin-plant closed-loop ...`
+  CLI::App* closed_loop_command = nullptr;    // set by add_flags
 };
 
 class PlantService {
   dds::Reader<despin::AimCommand> aim_in_;
   dds::Reader<despin::PointingDisturbance> disturbance_in_;
   dds::Reader<despin::TwinState> twin_in_;  // only to report the twin's error against the truth
-  dds::Writer<despin::RotationMeasurement> measurement_out_;
+  dds::Writer<despin::RotationMeasurement> measurement_out_;  // what the sensors measure -> twin
+  dds::Writer<despin::PlantTruth> truth_out_;  // the truth of each pulse -> supervisor, recorder
 
  public:
+  static constexpr const char* kName = "despin-plant";
+  static const char* const kHelp;  // --help text: what the process does
+  using Options = PlantOptions;
+  static void add_flags(CLI::App& app, Options& options);
+  // `closed-loop`: the whole closed loop in one process, no DDS (closed_loop_command.hpp).
+  static std::optional<int> run_subcommand(const Options& options);
+
   PlantService(dds::Participant& participant, ServiceShell& shell, const scenario::LoadedScenario& scn,
                PlantOptions options);
   int run();
@@ -40,6 +54,7 @@ class PlantService {
   void advance();   // fires every pulse whose aim and disturbance are here, in seq order
   void measure();   // samples the sensors at the current pulse instant and publishes what is due
   void write_report() const;
+  void publish_end_truth();  // the true state after the last pulse, once the twin's run ended
 
   ServiceShell& shell_;
   PlantOptions options_;
@@ -55,6 +70,7 @@ class PlantService {
   despin::TwinState last_twin_;
   bool have_twin_ = false;
   uint64_t published_ = 0;
+  bool end_truth_published_ = false;
 };
 
 }  // namespace despin::services

@@ -19,7 +19,7 @@
 #include <thread>
 #include <vector>
 
-#include "cyclone_topics.hpp"
+#include "cyclone/cyclone_topics.hpp"
 #include "mcap/message_sink.hpp"
 
 namespace despin::ground {

@@ -13,7 +13,7 @@
 #include <thread>
 #include <vector>
 
-#include "cyclone_topics.hpp"
+#include "cyclone/cyclone_topics.hpp"
 
 namespace despin::ground {
 namespace {

@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "stop_signals.hpp"
+#include "kit/stop_signals.hpp"
 
 namespace despin::services {
 

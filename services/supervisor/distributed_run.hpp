@@ -1,7 +1,9 @@
-// The distributed run behind `despin run SCENARIO --mode distributed` (DESIGN §1): starts the
-// four service processes, announces the scenario, waits for discovery, starts the pulse cycle,
-// collects TwinState / AimCommand / PulseResult per seq into the same PulseRecords as the
-// in-process run (mission::make_record), and stops and reaps the services.
+// The distributed run behind `despin run SCENARIO --mode distributed`: starts the services the
+// topology launches for this run (deploy/topology/despin.topology), announces the scenario,
+// waits for discovery, starts the pulse cycle, joins TwinState / AimCommand / PulseResult per
+// seq through the same pulse join as the in-process run (closed loop: the plant's truth and
+// the resync rows), and stops and reaps the services. Made of small parts: ProcessGroup (the
+// children), RunMonitor (the domain), run_report (the figures).
 #pragma once
 
 #include <stdexcept>
@@ -10,24 +12,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "mission/core_configs.hpp"
-#include "mission/inproc_run.hpp"
-#include "mission/mission_summary.hpp"
-#include "mission/pulse_record.hpp"
+#include "mission/runs/inproc_run.hpp"
+#include "supervisor_options.hpp"
 
 namespace despin::services {
-
-struct DistributedOptions {
-  std::string service_dir;          // despin-* binaries; empty: DESPIN_SERVICE_DIR, else beside despin
-  std::string dds_profile;          // empty: FASTRTPS_DEFAULT_PROFILES_FILE, else the loopback default
-  int domain_id = -1;               // < 0: DESPIN_DOMAIN_ID (default 0)
-  double discovery_timeout_s = 60;  // services must be READY by then
-  double stall_timeout_s = 120;     // lockstep: no new pulse for this long is an error
-  double replace_grace_s = 0;       // a dead service may be replaced within this (0: fail at once)
-  int rt_priority = 0;              // SCHED_FIFO priority for the supervisor and the services (0: off)
-  std::string pid_file;             // if set: "name pid" per service, one a line
-  std::string record_path;          // if set: despin-recorder records every topic into this MCAP
-};
 
 // Ctrl-C / SIGTERM during the run: the services were stopped; exit status 130.
 class Interrupted : public std::runtime_error {
@@ -36,13 +24,12 @@ class Interrupted : public std::runtime_error {
 };
 
 struct DistributedResult {
-  std::vector<mission::PulseRecord> records;
-  mission::SummaryInputs summary_inputs;
-  nlohmann::json report;  // summary.json "distributed": latencies, deadline misses, rates, services
+  mission::RunResult run;  // records, summary inputs, closed loop: resync rows
+  nlohmann::json report;   // summary.json "distributed": latencies, deadline misses, rates, services
 };
 
-// The four services in start order.
-const std::vector<std::string>& service_names();
+// The services the supervisor starts for this scenario (from the topology), in start order.
+std::vector<std::string> services_for(const scenario::LoadedScenario& scn);
 
 // Throws (naming the service) when a binary is missing, a service fails or dies, discovery
 // times out or a pulse-cycle sample is lost; Interrupted on SIGINT / SIGTERM.

@@ -1,9 +1,23 @@
 #include "tracer_service.hpp"
 
-#include "mission/inproc_run.hpp"
-#include "wire_convert.hpp"
+#include "mission/runs/inproc_run.hpp"
+#include "wire/wire_convert.hpp"
 
 namespace despin::services {
+
+const char* const TracerService::kHelp = R"(despin-tracer: what each laser pulse does to the target (docs/architecture.md, docs/physics.md).
+
+Matches TwinState k, AimCommand k and PointingDisturbance k by seq (not by arrival order),
+fires the scenario's ray bundle along the disturbed beam against the target mesh (Embree,
+first hits, per-ray coupling) and publishes PulseResult k: linear and angular impulse in N and
+B, the energy split, hits, peak fluence and mean coupling; a held AimCommand gives a held,
+all-zero PulseResult. A restarted tracer picks up the current pulse: its peers publish their
+current sample again when its readers match.)";
+
+void TracerService::add_flags(CLI::App& app, Options& options) {
+  (void)app;
+  (void)options;
+}
 
 namespace {
 constexpr size_t kMaxPending = 256;  // inputs kept per topic while waiting for their partners
@@ -15,7 +29,7 @@ void trim(Map& m) {
 }  // namespace
 
 TracerService::TracerService(dds::Participant& participant, ServiceShell& shell,
-                             const scenario::LoadedScenario& scn)
+                             const scenario::LoadedScenario& scn, Options)
     : state_in_(participant), aim_in_(participant), disturbance_in_(participant),
       pulse_out_(participant), shell_(shell),
       model_(scn), firing_(scn, model_) {
@@ -83,15 +97,9 @@ void TracerService::fire_ready() {
 }
 
 int TracerService::run() {
-  const int want = 1 + shell_.options().observers;
   if (!shell_.wait_until_ready([&] {
-        std::string m = missing_peers("TwinState writer (despin-twin)", state_in_.status().matched_writers, 1);
-        if (m.empty()) m = missing_peers("AimCommand writer (despin-optimiser)", aim_in_.status().matched_writers, 1);
-        if (m.empty()) m = missing_peers("PointingDisturbance writer (despin-jitter)",
-                                         disturbance_in_.status().matched_writers, 1);
-        if (m.empty()) m = missing_peers("PulseResult readers (twin, observers)",
-                                         pulse_out_.status().matched_readers, want);
-        return m;
+        return first_missing({shell_.missing_writers(state_in_), shell_.missing_writers(aim_in_),
+                              shell_.missing_writers(disturbance_in_), shell_.missing_readers(pulse_out_)});
       })) {
     return 0;
   }

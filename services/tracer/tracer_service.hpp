@@ -1,14 +1,17 @@
-// despin-tracer adapter: AblationTracer over DDS (DESIGN §1, pulse-cycle step 4).
+// despin-tracer adapter: AblationTracer over DDS (docs/architecture.md, pulse-cycle step 4).
 #pragma once
 
 #include <map>
 #include <optional>
 
+#include <CLI/CLI.hpp>
+
 #include "dds/reader.hpp"
 #include "dds/writer.hpp"
-#include "mission/firing_chain.hpp"
-#include "mission/target_model.hpp"
-#include "service_shell.hpp"
+#include "mission/cores/firing_chain.hpp"
+#include "mission/cores/target_model.hpp"
+#include "kit/run_service.hpp"
+#include "kit/service_shell.hpp"
 
 namespace despin::services {
 
@@ -19,8 +22,13 @@ class TracerService {
   dds::Writer<despin::PulseResult> pulse_out_;               // PulseResult k: Δp, ΔL, energies
 
  public:
+  static constexpr const char* kName = "despin-tracer";
+  static const char* const kHelp;  // --help text: what the process does
+  using Options = NoOptions;
+  static void add_flags(CLI::App& app, Options& options);
+
   TracerService(dds::Participant& participant, ServiceShell& shell,
-                const scenario::LoadedScenario& scn);
+                const scenario::LoadedScenario& scn, Options options = {});
   int run();
 
  private:

@@ -4,21 +4,43 @@
 #include <iostream>
 #include <thread>
 
-#include "measurement_wire.hpp"
-#include "wire_convert.hpp"
+#include "mission/estimation/estimate_figures.hpp"
+#include "mission/estimation/estimator_config.hpp"
+#include "wire/measurement_wire.hpp"
+#include "wire/wire_convert.hpp"
 
 namespace despin::services {
 
+const char* const TwinService::kHelp = R"(despin-twin: twin propagator of the de-spin pulse cycle (docs/architecture.md).
+
+Publishes TwinState k (attitude, angular velocity and momentum just before pulse k), waits for
+PulseResult k from despin-tracer, applies its angular impulse, propagates torque-free to pulse
+k+1 and publishes TwinState k+1. It knows the run's stop rule and flags the last state
+end_of_run. Pacing comes from the scenario's run.pacing: lockstep waits for every PulseResult
+(deterministic); realtime / scaled publish on the wall clock at f_rep (x time_scale), and a
+PulseResult that is late or missing at the next slot is a counted deadline miss applied as a
+held pulse (zero impulse). Peers' heartbeats (ServiceStatus) are watched: a vanished service
+is reported; in lockstep the run waits for a replacement and republishes the current state
+when one appears.)";
+
+void TwinService::add_flags(CLI::App& app, Options& options) {
+  app.add_option("--peer-timeout", options.peer_timeout_s,
+                 "seconds without a heartbeat after which a peer counts as vanished")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--resend-after", options.resend_after_s,
+                 "lockstep: republish TwinState k when PulseResult k is this many seconds late")
+      ->check(CLI::PositiveNumber);
+}
+
 namespace {
 using Clock = std::chrono::steady_clock;
-constexpr const char* kPeers[] = {"despin-jitter", "despin-optimiser", "despin-tracer"};
 }  // namespace
 
 TwinService::TwinService(dds::Participant& participant, ServiceShell& shell,
                          const scenario::LoadedScenario& scn, TwinOptions options)
     : state_out_(participant), pulse_in_(participant), peers_in_(participant),
       shell_(shell), options_(options), model_(scn), core_(mission::twin_config(scn, model_)),
-      stop_(mission::stop_rule(scn)) {
+      stop_(mission::stop_rule(scn)), peer_names_(shell.heartbeat_peers()) {
   pulse_in_.on_data([this] { shell_.wakeup().notify(); });
   peers_in_.on_data([this] { shell_.wakeup().notify(); });
   if (mission::resync_policy(scn) != mission::ResyncPolicy::kNone) {
@@ -52,14 +74,24 @@ void TwinService::take_measurements() {
     ++counters_.samples_in;
     batch.push_back(from_wire(m));
   }
+  measurements_since_state_ += static_cast<uint32_t>(batch.size());
   if (!batch.empty()) estimator_->add(batch);  // late ones are applied at their stamps
 }
 
 void TwinService::publish_state(bool repeat) {
   const mission::TwinState s = current();
   despin::TwinState w = to_wire(s, shell_.target_id());
-  if (estimator_) w.coupling_scale(estimator_->estimate().coupling_scale);
+  if (estimator_) {
+    const mission::EstimateFigures e = mission::estimate_figures(estimator_->estimate());
+    w.coupling_scale(e.coupling_scale);
+    w.coupling_scale_sigma(e.coupling_scale_sigma);
+    w.omega_sigma_rad_s(e.omega_sigma_rad_s);
+  }
+  w.hold(shell_.paused());
+  w.measurements(repeat ? last_measurements_ : measurements_since_state_);
   if (!repeat) {
+    last_measurements_ = measurements_since_state_;
+    measurements_since_state_ = 0;
     end_of_run_ = s.seq >= stop_.max_pulses ||
                   (stop_.until_capture && s.omega_BN_B_rad_s.norm() < stop_.capture_rate_rad_s);
   }
@@ -104,7 +136,7 @@ void TwinService::check_peers() {
     }
   }
   const auto timeout = std::chrono::duration<double>(options_.peer_timeout_s);
-  for (const char* name : kPeers) {
+  for (const std::string& name : peer_names_) {
     auto it = peers_.find(name);
     if (it == peers_.end() || it->second.vanished) continue;
     if (now - it->second.last_beat > timeout) {
@@ -141,16 +173,9 @@ void TwinService::housekeeping() {
 }
 
 int TwinService::run() {
-  const int want_readers = 3 + shell_.options().observers;
   if (!shell_.wait_until_ready([&] {
-        std::string m = missing_peers("TwinState readers (jitter, optimiser, tracer, observers)",
-                                      state_out_.status().matched_readers, want_readers);
-        if (m.empty()) m = missing_peers("PulseResult writer (despin-tracer)",
-                                         pulse_in_.status().matched_writers, 1);
-        if (m.empty() && measurements_in_)
-          m = missing_peers("RotationMeasurement writer (despin-plant or a feeder; resync is on)",
-                            measurements_in_->status().matched_writers, 1);
-        return m;
+        return first_missing({shell_.missing_readers(state_out_), shell_.missing_writers(pulse_in_),
+                              measurements_in_ ? shell_.missing_writers(*measurements_in_) : std::string()});
       })) {
     return 0;
   }

@@ -1,17 +1,20 @@
-// despin-twin adapter: TwinCore over DDS (DESIGN §1, pulse-cycle steps 1 and 5).
+// despin-twin adapter: TwinCore over DDS (docs/architecture.md, pulse-cycle steps 1 and 5).
 #pragma once
 
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "dds/reader.hpp"
 #include "dds/writer.hpp"
-#include "mission/core_configs.hpp"
-#include "mission/target_model.hpp"
-#include "mission/twin_core.hpp"
-#include "mission/twin_estimator.hpp"
-#include "service_shell.hpp"
+#include "mission/cores/core_configs.hpp"
+#include "mission/cores/target_model.hpp"
+#include "mission/cores/twin_core.hpp"
+#include "mission/estimation/twin_estimator.hpp"
+#include "kit/service_shell.hpp"
 
 namespace despin::services {
 
@@ -24,11 +27,16 @@ class TwinService {
   dds::Writer<despin::TwinState> state_out_;       // TwinState k: the state just before pulse k
   dds::Reader<despin::PulseResult> pulse_in_;      // PulseResult k from the tracer: the ΔL to apply
   dds::Reader<despin::ServiceStatus> peers_in_;    // peers' heartbeats: a vanished service is reported
-  // Resync (scenario resync.policy != none, issue 7): measured rotation states (despin-plant,
+  // Resync (scenario resync.policy != none, docs/resync.md): measured rotation states (despin-plant,
   // a measurement file) correct the twin through its estimator. Absent otherwise.
   std::optional<dds::Reader<despin::RotationMeasurement>> measurements_in_;
 
  public:
+  static constexpr const char* kName = "despin-twin";
+  static const char* const kHelp;  // --help text: what the process does
+  using Options = TwinOptions;
+  static void add_flags(CLI::App& app, Options& options);
+
   TwinService(dds::Participant& participant, ServiceShell& shell,
               const scenario::LoadedScenario& scn, TwinOptions options);
   int run();  // until RunControl STOP or a signal; 0 on a clean stop
@@ -62,6 +70,8 @@ class TwinService {
   };
   std::map<std::string, Peer> peers_;
   int vanished_ = 0;
+  std::vector<std::string> peer_names_;  // the services whose heartbeats are watched (topology)
+  uint32_t measurements_since_state_ = 0, last_measurements_ = 0;
   std::chrono::steady_clock::time_point last_publish_{};
 };
 

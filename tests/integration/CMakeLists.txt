@@ -1,4 +1,4 @@
-# Multi-process tests over DDS (DESIGN §4): each test starts its own processes on a domain id
+# Multi-process tests over DDS (docs/architecture.md): each test starts its own processes on a domain id
 # of its own, over the loopback profile only, and cleans them up whatever happens (lib.sh).
 set(_env
   "FASTRTPS_DEFAULT_PROFILES_FILE=${DESPIN_SOURCE_DIR}/deploy/dds/fastdds-loopback.xml"
@@ -9,7 +9,7 @@ if(NODE AND EXISTS ${DESPIN_SOURCE_DIR}/tests/mcap-reader/node_modules/@mcap/cor
   list(APPEND _env "DESPIN_NODE_CHECK=${NODE} ${DESPIN_SOURCE_DIR}/tests/mcap-reader/check-mcap.mjs")
 endif()
 set(_bin ${CMAKE_BINARY_DIR}/bin)
-set(_deps despin despin-twin despin-jitter despin-optimiser despin-tracer despin-recorder)
+set(_deps despin despin-twin despin-jitter despin-optimiser despin-tracer despin-plant despin-recorder despin-replay)
 
 function(despin_integration_test script domain timeout)
   set(name integration_${script})
@@ -32,3 +32,4 @@ despin_integration_test(failures 174 180)
 # Ground segment (Cyclone DDS recorder/replay, MCAP) tests.
 add_subdirectory(mcap)
 despin_integration_test(closed_loop 196 300)
+despin_integration_test(install 197 300)

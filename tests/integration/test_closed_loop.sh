@@ -1,34 +1,48 @@
 #!/usr/bin/env bash
-# Distributed closed loop (issue 7): despin-plant (the truth: coupling 0.7, spin 20 % faster)
-# beside the lockstep run of dmsp-closed-loop; the twin reads its RotationMeasurement and its
-# estimator resynchronises. At the end (20 s, 1000 pulses) the twin's rate error against the
-# plant's truth is below 1 % and its published coupling_scale within 5 % of 0.7. The same run
-# with the plant publishing nothing keeps the 20 % error (the filter does the work).
+# Distributed closed loop (docs/resync.md): the supervisor starts despin-plant beside the four
+# services for a scenario with a resync block (the topology's closed-loop launch rule); the
+# twin reads its RotationMeasurement and resynchronises. At the end (20 s, 1000 pulses)
+# resync.csv, written by the distributed run as by the in-process one, shows the twin's rate
+# error against the plant's truth below 1 % and its k̂ within 5 % of 0.7; pulses.csv is the
+# truth's, one row per pulse. The same run with the sensors off keeps the 20 % error.
 source "$(dirname "$0")/lib.sh"
 SCN="$SRC/deploy/scenarios/dmsp-closed-loop.pbtxt"
 N=1000
 
-closed_loop() {  # closed_loop NAME PLANT-FLAGS...
+closed_loop() {  # closed_loop NAME [--set ...]
   local name=$1; shift
-  "$BIN/despin-plant" --report "$WORK/$name.json" "$@" >"$WORK/$name.plant.out" 2>"$WORK/$name.plant.err" &
-  local plant=$!
-  PIDS+=("$plant")
-  "$BIN/despin" run "$SCN" --pulses $N --no-plots --out "$WORK/$name" --mode distributed --pacing lockstep \
-    >"$WORK/$name.out" 2>"$WORK/$name.err" || { cat "$WORK/$name.err" "$WORK/$name.plant.err" >&2; fail "$name: distributed run failed"; }
-  wait_pid "$plant" 30
-  [[ -s "$WORK/$name.json" ]] || { cat "$WORK/$name.plant.err" >&2; fail "$name: no plant report"; }
+  "$BIN/despin" run "$SCN" --pulses $N --out "$WORK/$name" --mode distributed --pacing lockstep --no-record "$@" \
+    >"$WORK/$name.out" 2>"$WORK/$name.err" || { cat "$WORK/$name.err" >&2; fail "$name: distributed run failed"; }
+  grep -q "despin-plant" "$WORK/$name.err" || fail "$name: the supervisor did not start despin-plant"
+  [[ -s "$WORK/$name/resync.csv" ]] || fail "$name: no resync.csv"
+  [[ "$(($(wc -l <"$WORK/$name/resync.csv") - 1))" == $N ]] || fail "$name: resync.csv does not have $N rows"
+  [[ "$(($(wc -l <"$WORK/$name/pulses.csv") - 1))" == $N ]] || fail "$name: pulses.csv does not have $N rows"
+}
+last() {  # last NAME COLUMN: the resync.csv value of the last row
+  python3 - "$WORK/$1/resync.csv" "$2" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+print(rows[-1][sys.argv[2]])
+PY
 }
 
 closed_loop filter
-cat "$WORK/filter.json" >&2
-grep "resync:" "$WORK/filter.err" >&2 || true
-[[ "$(json "$WORK/filter.json" 'j["twin_seq"]')" == $N ]] || fail "the report is not of the last state"
-[[ "$(json "$WORK/filter.json" 'j["measurements_published"] > 300')" == True ]] || fail "too few measurements"
-[[ "$(json "$WORK/filter.json" 'j["rate_error_rel"] < 0.01')" == True ]] || fail "rate error not below 1 %"
-[[ "$(json "$WORK/filter.json" 'abs(j["twin_coupling_scale"] - 0.7) < 0.035')" == True ]] || fail "k not within 5 % of 0.7"
+[[ -s "$WORK/filter/resync_rate_error.png" && -s "$WORK/filter/resync_k.png" ]] || fail "no convergence plots"
+python3 - "$WORK/filter/resync.csv" <<'PY' || fail "the filter did not converge"
+import csv, sys
+last = list(csv.DictReader(open(sys.argv[1])))[-1]
+assert float(last["rate_error_rel"]) < 0.01, last["rate_error_rel"]
+assert abs(float(last["coupling_scale"]) - 0.7) < 0.035, last["coupling_scale"]
+assert float(last["coupling_scale_sigma"]) > 0, last["coupling_scale_sigma"]
+PY
+[[ "$(json "$WORK/filter/summary.json" 'j["resync"]["true_coupling_scale"]')" == 0.7 ]] || fail "summary resync block"
 
-closed_loop blind --no-sensors
-[[ "$(json "$WORK/blind.json" 'j["measurements_published"]')" == 0 ]] || fail "blind plant published measurements"
-[[ "$(json "$WORK/blind.json" 'j["rate_error_rel"] > 0.16')" == True ]] || fail "without measurements the error did not stay"
-[[ "$(json "$WORK/blind.json" 'j["twin_coupling_scale"]')" == 1.0 ]] || fail "k moved without measurements"
-echo "closed loop: rate error $(json "$WORK/filter.json" 'j["rate_error_rel"]'), k $(json "$WORK/filter.json" 'j["twin_coupling_scale"]'); blind: rate error $(json "$WORK/blind.json" 'j["rate_error_rel"]')"
+closed_loop blind --set resync.rate.rate_hz=0 --set resync.attitude.rate_hz=0
+python3 - "$WORK/blind/resync.csv" <<'PY' || fail "without measurements the error did not stay"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert float(rows[-1]["rate_error_rel"]) > 0.16, rows[-1]["rate_error_rel"]
+assert float(rows[-1]["coupling_scale"]) == 1.0, rows[-1]["coupling_scale"]
+assert sum(int(r["measurements"]) for r in rows) == 0
+PY
+echo "closed loop: rate error $(last filter rate_error_rel), k $(last filter coupling_scale); blind: rate error $(last blind rate_error_rel)"

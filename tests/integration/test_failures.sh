@@ -19,7 +19,7 @@ expect_fail bad_syntax "broken.pbtxt:2" -- "$BIN/despin-jitter" --scenario "$WOR
 
 # 2. a missing peer: a twin alone says which topic has no partner.
 expect_fail missing_peer "missing peer: TwinState readers" -- \
-  "$BIN/despin-twin" --scenario "$SCENARIO" --observers 0 --discovery-timeout 2
+  "$BIN/despin-twin" --scenario "$SCENARIO" --observers none --discovery-timeout 2
 
 # 3. the supervisor with a missing service binary names it and starts nothing.
 mkdir "$WORK/partial"

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Distributed lockstep and in-process runs of the same DMSP scenario and seed give bit-identical
-# pulses.csv (every double printed with 17 significant digits) for 1000 pulses (DESIGN §1).
+# pulses.csv (every double printed with 17 significant digits) for 1000 pulses (docs/architecture.md).
 source "$(dirname "$0")/lib.sh"
 N=1000
 "$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses $N --no-plots --out "$WORK/inproc" --mode inproc >/dev/null

@@ -71,13 +71,8 @@ class Reference {
   std::map<std::uint16_t, std::uint32_t> seq_;
 };
 
-// The ground segment's topic names (mcap/despin_schemas.hpp): Cyclone DDS 0.10 refuses
-// the '.' of dds/topics.hpp's "despin.<Type>", so both sides use "despin_<Type>".
-std::string topic(std::string_view type) {
-  for (const auto& t : mc::kDespinTypes)
-    if (t.type == type) return std::string(t.topic);
-  throw std::invalid_argument(std::string(type));
-}
+// The topic of a type, as the topology names it (both vendors use the same name).
+std::string topic(std::string_view type) { return mc::despin_channel(type, 0).topic; }
 
 despin::TwinState twin(std::uint64_t k) {
   despin::TwinState s;

@@ -14,8 +14,8 @@
 #include "despinPubSubTypes.h"
 #include "mcap/despin_schemas.hpp"
 #include "mcap/writer.hpp"
-#include "mission/mission_outputs.hpp"
-#include "mission_report.hpp"
+#include "mission/outputs/mission_outputs.hpp"
+#include "recorded_mission.hpp"
 
 namespace mc = despin::mcap;
 
@@ -52,8 +52,10 @@ class Recording {
   std::uint64_t t_ = 1;
 };
 
-despin::TwinState state(std::uint64_t k, const std::string& target, bool end = false) {
+despin::TwinState state(std::uint64_t k, const std::string& target, bool end = false,
+                        std::uint64_t applied = UINT64_MAX) {
   despin::TwinState s;
+  s.pulses_applied(applied == UINT64_MAX ? k : applied);
   s.seq(k);
   s.t_s(0.02 * k);
   s.target_id(target);
@@ -68,8 +70,9 @@ despin::TwinState state(std::uint64_t k, const std::string& target, bool end = f
 TEST(MissionReport, PulseRowsFollowMakeRecordAndOutputsAreWritten) {
   Recording rec;
   const std::string T = "DMSP";
-  // Pulses 0..3: 0 and 2 fired, 1 held by the optimiser, 3 never got its result (run
-  // ended), then the end-of-run state 4. An interleaved second target is ignored.
+  // Pulses 0..3: 0 and 2 fired, 1 held by the optimiser, 3 never got its result in time
+  // (the twin did not apply it: a deadline miss), then the end-of-run state 4. An
+  // interleaved second target is ignored.
   for (std::uint64_t k = 0; k < 4; ++k) {
     rec.add<despin::TwinState, despin::TwinStatePubSubType>(state(k, T), "TwinState");
     rec.add<despin::TwinState, despin::TwinStatePubSubType>(state(k, "OTHER"), "TwinState");
@@ -96,13 +99,17 @@ TEST(MissionReport, PulseRowsFollowMakeRecordAndOutputsAreWritten) {
     }
     rec.add<despin::PulseResult, despin::PulseResultPubSubType>(p, "PulseResult");
   }
-  rec.add<despin::TwinState, despin::TwinStatePubSubType>(state(4, T, true), "TwinState");
+  rec.add<despin::TwinState, despin::TwinStatePubSubType>(state(4, T, true, 3), "TwinState");
   const mc::Reader r = rec.finish();
 
   const auto m = despin::ground::mission_from_recording(r);
   EXPECT_EQ(m.target_id, T);
   EXPECT_EQ(m.twin_states, 5u);
-  ASSERT_EQ(m.records.size(), 3u);   // pulse 3 had no result: not a pulse
+  ASSERT_EQ(m.records.size(), 4u);   // the pulse join: pulse 3 is a held deadline miss
+  EXPECT_EQ(m.deadline_misses, 1u);
+  EXPECT_FALSE(m.truncated);
+  EXPECT_TRUE(m.records[3].held);
+  EXPECT_EQ(m.records[3].energy_fired_J, 0.0);
   EXPECT_EQ(m.records[0].seq, 0u);
   EXPECT_FALSE(m.records[0].held);
   EXPECT_EQ(m.records[0].hits, 1000);
@@ -119,13 +126,38 @@ TEST(MissionReport, PulseRowsFollowMakeRecordAndOutputsAreWritten) {
   in.rep_rate_hz = 50;
   despin::ground::write_recorded_report(m, in, dir.string());
   const auto rows = despin::mission::read_pulses_csv((dir / "pulses.csv").string());
-  ASSERT_EQ(rows.size(), 3u);
+  ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(rows[2].hits, 1002);
   const auto j = nlohmann::json::parse(std::ifstream(dir / "summary.json"));
   EXPECT_EQ(j.at("pulses_fired").get<int>(), 2);
   EXPECT_DOUBLE_EQ(j.at("energy_fired_J").get<double>(), 200.0);
   EXPECT_TRUE(std::filesystem::exists(dir / "omega.png"));
   std::filesystem::remove_all(dir);
+}
+
+TEST(MissionReport, AnAppliedPulseWithoutItsRecordedResultIsAnErrorNamingIt) {
+  Recording rec;
+  const std::string T = "DMSP";
+  for (std::uint64_t k = 0; k < 3; ++k) {
+    rec.add<despin::TwinState, despin::TwinStatePubSubType>(state(k, T), "TwinState");
+    despin::AimCommand a;
+    a.seq(k);
+    a.target_id(T);
+    rec.add<despin::AimCommand, despin::AimCommandPubSubType>(a, "AimCommand");
+    if (k == 1) continue;  // the twin applied it (state 2 says so), the recording lacks it
+    despin::PulseResult p;
+    p.seq(k);
+    p.target_id(T);
+    rec.add<despin::PulseResult, despin::PulseResultPubSubType>(p, "PulseResult");
+  }
+  rec.add<despin::TwinState, despin::TwinStatePubSubType>(state(3, T, true), "TwinState");
+  const mc::Reader r = rec.finish();
+  try {
+    despin::ground::mission_from_recording(r);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "pulse-cycle samples lost: PulseResult 1 missing");
+  }
 }
 
 TEST(MissionReport, RecordingWithoutTwinStateIsRefused) {

@@ -14,7 +14,7 @@ namespace despin::optimise::test {
 inline constexpr int kAl = 0;
 inline constexpr int kNoGo = 1;  // irradiable: false
 
-// Aluminium as in DESIGN §3: Φ_th 1.54 J/cm², peak 23 µN·s/J at 6.5 J/cm², c = 0.56.
+// Aluminium as in docs/physics.md: Φ_th 1.54 J/cm², peak 23 µN·s/J at 6.5 J/cm², c = 0.56.
 inline std::shared_ptr<const physics::CouplingModel> aluminium() {
   const physics::PulseSpec pulse{1064e-9, 8e-9};
   physics::PaperFitParams p;
@@ -26,7 +26,7 @@ inline std::shared_ptr<const physics::CouplingModel> aluminium() {
 
 inline physics::MaterialLibrary library() {
   physics::MaterialLibrary lib;
-  lib.add({"aluminium", true, aluminium(), "optimiser test: DESIGN §3 fit"});
+  lib.add({"aluminium", true, aluminium(), "optimiser test: docs/physics.md fit"});
   lib.add({"solar_cell", false, aluminium(), "optimiser test: restricted surface"});
   return lib;
 }
@@ -94,7 +94,7 @@ inline geometry::TargetMesh box(const Vec3& h, int material = kAl) {
   return m;
 }
 
-// DESIGN reference beam (420 mJ, 1064 nm, 8 ns, w0 1.43 mm focused at 80 m, R_ap 100 mm)
+// The reference beam (docs/physics.md) (420 mJ, 1064 nm, 8 ns, w0 1.43 mm focused at 80 m, R_ap 100 mm)
 // with fewer rays, to keep the tests fast.
 inline physics::BeamConfig beam(int rays = 4000) {
   physics::BeamConfig b;

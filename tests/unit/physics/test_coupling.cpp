@@ -12,7 +12,7 @@
 namespace despin::physics {
 namespace {
 
-// Aluminium at 1064 nm, 8 ns (DESIGN §3): Φth 1.54 J/cm², peak at 6.5 J/cm², c = 0.56,
+// Aluminium at 1064 nm, 8 ns (docs/physics.md): Φth 1.54 J/cm², peak at 6.5 J/cm², c = 0.56,
 // peak value 23 µN·s/J.
 PaperFitParams aluminium(const PulseSpec& pulse) {
   PaperFitParams p;

@@ -32,7 +32,7 @@ TEST(ScenarioMaterialLibrary, AluminiumPeakIs23MicroNewtonSecondsPerJoule) {
   EXPECT_TRUE(al.irradiable);
   const double peak = al.coupling->cm_Ns_J(6.5, kReferencePulse);
   EXPECT_NEAR(peak / 23e-6, 1.0, 1e-6);
-  // The peak sits at 6.5 J/cm²: a = c·x²/(Φ_pk − c·x), x = Φ_pk − Φ_th (DESIGN §3) ≈ 3.70.
+  // The peak sits at 6.5 J/cm²: a = c·x²/(Φ_pk − c·x), x = Φ_pk − Φ_th (docs/physics.md) ≈ 3.70.
   const auto* fit = dynamic_cast<const physics::PaperFitCoupling*>(al.coupling.get());
   ASSERT_NE(fit, nullptr);
   const double x = 6.5 - 1.54;

@@ -1,4 +1,4 @@
-// The committed reference scenario (paper §5, DESIGN §3) loads to the paper's numbers.
+// The committed reference scenario (paper §5, docs/physics.md) loads to the paper's numbers.
 #include <gtest/gtest.h>
 
 #include <cmath>

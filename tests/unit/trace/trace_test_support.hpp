@@ -28,7 +28,7 @@ inline constexpr int kRestricted = 1;
 
 inline physics::PulseSpec paper_pulse() { return {1064e-9, 8e-9}; }
 
-// Aluminium per DESIGN §3: Φ_th 1.54 J/cm², peak 23 µN·s/J at 6.5 J/cm², c = 0.56.
+// Aluminium per docs/physics.md: Φ_th 1.54 J/cm², peak 23 µN·s/J at 6.5 J/cm², c = 0.56.
 inline std::shared_ptr<const physics::PaperFitCoupling> aluminium_coupling() {
   physics::PaperFitParams p;
   p.threshold_J_cm2 = 1.54;
@@ -54,7 +54,7 @@ inline std::shared_ptr<const physics::PaperFitCoupling> restricted_coupling() {
 
 inline physics::MaterialLibrary test_library() {
   physics::MaterialLibrary lib;
-  lib.add({"aluminium", true, aluminium_coupling(), "test: DESIGN §3 fit"});
+  lib.add({"aluminium", true, aluminium_coupling(), "test: docs/physics.md fit"});
   lib.add({"restricted", false, restricted_coupling(), "test: made-up restricted surface"});
   return lib;
 }
@@ -106,7 +106,7 @@ double gaussian_integral(double energy_J, double w_m, const std::function<double
 // w(z) = w0 √(1 + ((z − z_f)/z_R)²), z_R = π w0² / (M² λ), written out independently.
 double gaussian_radius_m(const physics::BeamConfig& b, double z_m);
 
-// DESIGN reference beam: 420 mJ, 1064 nm, 8 ns, w0 1.43 mm at 80 m, R_ap 100 mm.
+// The reference beam (docs/physics.md): 420 mJ, 1064 nm, 8 ns, w0 1.43 mm at 80 m, R_ap 100 mm.
 inline physics::BeamConfig paper_beam(double focus_m = 80.0, int rays = 20000) {
   physics::BeamConfig b;
   b.focus_distance_m = focus_m;

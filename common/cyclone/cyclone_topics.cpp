@@ -1,0 +1,139 @@
+#include "cyclone/cyclone_topics.hpp"
+
+#include <cstdlib>
+#include <stdexcept>
+
+#include "despin.h"   // idlc output (despin_idl_cyclone)
+#include "paths/share_dir.hpp"
+#include "topology/topology.hpp"
+
+namespace despin::ground {
+
+namespace {
+// The idlc type descriptor of each IDL type (the C binding: the one thing the topology cannot
+// name). A topology topic without a descriptor here is refused at start.
+const dds_topic_descriptor_t* descriptor_of(std::string_view type) {
+  static const std::pair<std::string_view, const dds_topic_descriptor_t*> kDescriptors[] = {
+      {"TwinState", &despin_TwinState_desc},
+      {"PointingDisturbance", &despin_PointingDisturbance_desc},
+      {"AimCommand", &despin_AimCommand_desc},
+      {"PulseResult", &despin_PulseResult_desc},
+      {"PlantTruth", &despin_PlantTruth_desc},
+      {"MeritMap", &despin_MeritMap_desc},
+      {"RotationMeasurement", &despin_RotationMeasurement_desc},
+      {"ServiceStatus", &despin_ServiceStatus_desc},
+      {"ScenarioAnnouncement", &despin_ScenarioAnnouncement_desc},
+      {"RunControl", &despin_RunControl_desc},
+  };
+  for (const auto& [t, d] : kDescriptors)
+    if (t == type) return d;
+  throw std::logic_error("despin-ground: topology type " + std::string(type) + " has no Cyclone descriptor");
+}
+}  // namespace
+
+const std::vector<CycloneTopic>& cyclone_topics() {
+  static const std::vector<CycloneTopic> topics = [] {
+    std::vector<CycloneTopic> out;
+    for (const auto& t : topology::despin_topology().topic())
+      out.push_back({t.type(), t.name(), t.profile(), descriptor_of(t.type())});
+    return out;
+  }();
+  return topics;
+}
+
+const CycloneTopic& cyclone_topic(std::string_view topic) {
+  std::string known;
+  for (const auto& t : cyclone_topics()) {
+    if (t.topic == topic) return t;
+    known += (known.empty() ? "" : ", ") + std::string(t.topic);
+  }
+  throw std::invalid_argument("topic \"" + std::string(topic) + "\" is not a despin topic (allowed: " + known + ")");
+}
+
+std::vector<const CycloneTopic*> select_topics(const std::string& list) {
+  std::vector<const CycloneTopic*> out;
+  if (list.empty()) {
+    for (const auto& t : cyclone_topics()) out.push_back(&t);
+    return out;
+  }
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    std::size_t comma = list.find(',', start);
+    if (comma == std::string::npos) comma = list.size();
+    const std::string name = list.substr(start, comma - start);
+    if (!name.empty()) {
+      const CycloneTopic* t = &cyclone_topic(name);
+      bool dup = false;
+      for (auto* x : out) dup |= x == t;
+      if (!dup) out.push_back(t);
+    }
+    start = comma + 1;
+  }
+  if (out.empty()) throw std::invalid_argument("--topics \"" + list + "\" names no topic");
+  return out;
+}
+
+namespace {
+// Topics whose onboard writers are transient-local (deploy/dds: despin_latched,
+// despin_command, despin_health): a late recorder still gets their last sample.
+bool latched(const CycloneTopic& t) {
+  return t.profile == "despin_latched" || t.profile == "despin_command" || t.profile == "despin_health";
+}
+}  // namespace
+
+dds_qos_t* reader_qos(const CycloneTopic& t) {
+  dds_qos_t* q = dds_create_qos();
+  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
+  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 4096);
+  dds_qset_resource_limits(q, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
+  dds_qset_durability(q, latched(t) ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
+  return q;
+}
+
+dds_qos_t* writer_qos(const CycloneTopic& t) {
+  dds_qos_t* q = dds_create_qos();
+  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
+  if (latched(t)) {
+    dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
+    dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
+  } else {
+    dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
+    dds_qset_history(q, DDS_HISTORY_KEEP_LAST, t.profile == "despin_bulk" ? 2 : 64);
+  }
+  // Fast DDS readers of despin_pulse_cycle and despin_health request a 1 s automatic
+  // liveliness lease and (health) a 1 s deadline: offer no less.
+  dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC, DDS_SECS(1));
+  if (t.profile == "despin_health") dds_qset_deadline(q, DDS_SECS(1));
+  return q;
+}
+
+int domain_id_from_env() {
+  const char* s = std::getenv("DESPIN_DOMAIN_ID");
+  if (!s || !*s) return 0;
+  char* end = nullptr;
+  const long v = std::strtol(s, &end, 10);
+  if (*end || v < 0 || v > 232)
+    throw std::invalid_argument(std::string("DESPIN_DOMAIN_ID \"") + s + "\": allowed range 0..232");
+  return static_cast<int>(v);
+}
+
+dds_return_t check(dds_return_t rc, const std::string& what) {
+  if (rc < 0) throw std::runtime_error(what + ": " + dds_strretcode(rc));
+  return rc;
+}
+
+dds_entity_t create_participant() {
+  if (!std::getenv("CYCLONEDDS_URI")) {
+    const std::string def = paths::share_file("dds/cyclonedds-loopback.xml");
+    if (def.empty())
+      throw std::runtime_error("CYCLONEDDS_URI is not set and no default profile was found (share/despin/dds/"
+                               "cyclonedds-loopback.xml beside the binary, or DESPIN_SHARE_DIR)");
+    ::setenv("CYCLONEDDS_URI", ("file://" + def).c_str(), 1);
+  }
+  const int domain = domain_id_from_env();
+  return check(dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr),
+               "dds_create_participant (domain " + std::to_string(domain) + ", CYCLONEDDS_URI " +
+                   std::getenv("CYCLONEDDS_URI") + ")");
+}
+
+}  // namespace despin::ground

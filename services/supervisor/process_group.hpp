@@ -1,0 +1,43 @@
+// The service processes of one distributed run: started from the topology's launch list,
+// watched (a death is named with its pid, signal and seq), and stopped in three steps
+// (RunControl STOP by the caller, then SIGTERM, then SIGKILL), every child reaped.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "child_process.hpp"
+#include "supervisor_options.hpp"
+
+namespace despin::services {
+
+class ProcessGroup {
+ public:
+  // Checks that every binary exists in `dir` before anything starts (throws naming it).
+  ProcessGroup(std::string dir, std::vector<std::string> names);
+
+  void start(const std::vector<std::string>& args);  // the same flags for every service
+  void write_pid_file(const std::string& path) const;
+  const std::vector<std::string>& names() const { return names_; }
+
+  // Children that ended since the last call: "despin-jitter (pid N) killed by signal 9 (Killed)".
+  // They are removed from the group.
+  std::vector<std::string> take_ended();
+
+  // SIGTERM after `stop_s` of waiting for a voluntary exit, SIGKILL after `terminate_s` more;
+  // reaps all. Returns the names and exit descriptions of those that did not exit cleanly.
+  std::vector<std::string> stop(double stop_s, double terminate_s);
+  bool empty() const { return children_.empty(); }
+
+ private:
+  std::string dir_;
+  std::vector<std::string> names_;
+  std::vector<std::unique_ptr<ChildProcess>> children_;
+};
+
+// The folder of the despin-* binaries: `explicit_dir`, else DESPIN_SERVICE_DIR, else the
+// folder of the running binary.
+std::string service_dir(const std::string& explicit_dir);
+
+}  // namespace despin::services

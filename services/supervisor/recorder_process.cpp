@@ -1,0 +1,62 @@
+#include "recorder_process.hpp"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <vector>
+
+namespace despin::services {
+
+RecorderProcess::RecorderProcess(const std::string& dir, std::string record_path)
+    : path_((std::filesystem::path(dir) / "despin-recorder").string()), record_path_(std::move(record_path)) {
+  if (access(path_.c_str(), X_OK) != 0) {
+    throw std::runtime_error("despin-recorder not found or not executable: " + path_ + " (build it, or run with --no-record)");
+  }
+}
+
+void RecorderProcess::start(int domain_id) {
+  ::setenv("DESPIN_DOMAIN_ID", std::to_string(domain_id).c_str(), 1);
+  child_ = std::make_unique<ChildProcess>("despin-recorder", path_, std::vector<std::string>{"-o", record_path_},
+                                          record_path_ + ".counters.json");
+}
+
+bool RecorderProcess::running() { return child_ && child_->running(); }
+
+std::string RecorderProcess::description() const {
+  return child_ ? "despin-recorder (pid " + std::to_string(child_->pid()) + ") " + child_->exit_description()
+                : "despin-recorder (not started)";
+}
+
+void RecorderProcess::stop(double timeout_s) {
+  if (!child_) return;
+  child_->signal(SIGINT);
+  if (!child_->wait_exit(std::chrono::milliseconds(static_cast<int64_t>(timeout_s * 1000)))) {
+    std::cerr << "despin run: despin-recorder did not stop within " << timeout_s
+              << " s; killing it (run 'despin-recorder recover' on the file)" << std::endl;
+    child_->signal(SIGKILL);
+    child_->wait_exit(std::chrono::milliseconds(2000));
+  }
+  exited_cleanly_ = child_->exited_cleanly();
+  if (!exited_cleanly_) std::cerr << "despin run: " << description() << std::endl;
+  child_.reset();
+}
+
+nlohmann::json RecorderProcess::report() const {
+  nlohmann::json r{{"path", record_path_}, {"recorder_exited_cleanly", exited_cleanly_}};
+  std::ifstream f(record_path_ + ".counters.json");
+  std::string line;
+  if (std::getline(f, line)) {
+    try {
+      r["counters"] = nlohmann::json::parse(line);
+    } catch (const std::exception&) {
+      r["counters"] = line;
+    }
+  }
+  return r;
+}
+
+}  // namespace despin::services

@@ -1,0 +1,176 @@
+#include "run_monitor.hpp"
+
+#include "dds/scenario_hash.hpp"
+#include "wire/plant_truth_wire.hpp"
+#include "wire/wire_convert.hpp"
+
+namespace despin::services {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+
+template <class T>
+void grow_to(std::vector<std::optional<T>>& v, uint64_t seq) {
+  if (seq >= v.size()) v.resize(seq + 1);
+}
+}  // namespace
+
+RunMonitor::RunMonitor(dds::Participant& p, Wakeup& wakeup, const scenario::LoadedScenario& scn,
+                       uint64_t max_pulses, topology::RunSet run)
+    : scenario_out_(p), control_out_(p), state_in_(p), disturbance_in_(p), aim_in_(p), pulse_in_(p),
+      status_in_(p), wakeup_(wakeup), scn_(scn), run_(run),
+      join_({.lockstep = scn.proto.run().pacing() == scenario::PACING_LOCKSTEP, .max_seq = max_pulses + 1}),
+      truth_join_({.lockstep = true, .max_seq = max_pulses + 1}) {
+  target_id_ = scn.proto.target().name().empty() ? scn.proto.name() : scn.proto.target().name();
+  if (run_.closed_loop) truth_in_.emplace(p);
+  const auto notify = [this] { wakeup_.notify(); };
+  state_in_.on_data(notify);
+  disturbance_in_.on_data(notify);
+  aim_in_.on_data(notify);
+  pulse_in_.on_data(notify);
+  status_in_.on_data(notify);
+  if (truth_in_) truth_in_->on_data(notify);
+}
+
+void RunMonitor::announce() {
+  const std::string text = scenario::resolved_text(scn_);
+  despin::ScenarioAnnouncement a;
+  a.seq(1);
+  a.t_s(0.0);
+  a.target_id(target_id_);
+  a.scenario_text(text);
+  a.scenario_hash(dds::scenario_hash(text));
+  scenario_out_.write(a);
+}
+
+void RunMonitor::command(despin::RunCommand c) {
+  despin::RunControl rc;
+  rc.seq(++command_seq_);
+  rc.target_id(target_id_);
+  rc.command(c);
+  control_out_.write(rc);
+}
+
+bool RunMonitor::wait_for_recorder(std::chrono::milliseconds timeout) {
+  return scenario_out_.wait_for_readers(1, timeout) && control_out_.wait_for_readers(1, timeout);
+}
+
+void RunMonitor::take_status() {
+  for (const auto& s : status_in_.take_all()) {
+    if (!s.target_id().empty() && s.target_id() != target_id_) continue;
+    status_[s.service_name()] = s;
+  }
+}
+
+std::string RunMonitor::not_ready(const std::vector<std::string>& names) const {
+  std::string waiting;
+  for (const auto& name : names) {
+    auto it = status_.find(name);
+    const bool ready = it != status_.end() && it->second.state() != despin::SERVICE_STARTING &&
+                       it->second.state() != despin::SERVICE_FAILED;
+    if (!ready) {
+      waiting += (waiting.empty() ? "" : "; ") + name +
+                 (it == status_.end() ? std::string(" (no heartbeat)") : " (" + it->second.detail() + ")");
+    }
+  }
+  if (!waiting.empty()) return waiting;
+  const auto unmatched = [](const char* type, int have) { return have >= 1 ? std::string() : std::string(type) + " writer"; };
+  for (const std::string& m : {unmatched("TwinState", state_in_.status().matched_writers),
+                               unmatched("PointingDisturbance", disturbance_in_.status().matched_writers),
+                               unmatched("AimCommand", aim_in_.status().matched_writers),
+                               unmatched("PulseResult", pulse_in_.status().matched_writers),
+                               truth_in_ ? unmatched("PlantTruth", truth_in_->status().matched_writers) : ""}) {
+    if (!m.empty()) return "supervisor reader without a " + m;
+  }
+  return {};
+}
+
+void RunMonitor::start_clock() {
+  t_start_ = last_progress_ = Clock::now();
+}
+
+int64_t RunMonitor::now_ns() const {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t_start_).count();
+}
+
+bool RunMonitor::take_samples() {
+  bool any = false;
+  while (auto s = state_in_.take()) {
+    any = true;
+    if (s->target_id() != target_id_) continue;
+    const mission::TwinState st = from_wire(*s);
+    if (join_.add_state(st, s->pulses_applied(), s->end_of_run())) arrivals_.state(s->seq(), now_ns());
+    if (run_.closed_loop) {
+      grow_to(twin_side_, s->seq());
+      if (!twin_side_[s->seq()])
+        twin_side_[s->seq()] = TwinSide{st, {s->coupling_scale(), s->coupling_scale_sigma(), s->omega_sigma_rad_s()},
+                                        s->measurements()};
+    }
+    if (s->seq() >= last_seq_) {
+      last_seq_ = s->seq();
+      last_progress_ = Clock::now();
+    }
+  }
+  while (auto d = disturbance_in_.take()) {
+    any = true;
+    if (d->target_id() == target_id_) arrivals_.disturbance(d->seq(), now_ns());
+  }
+  while (auto a = aim_in_.take()) {
+    any = true;
+    if (a->target_id() != target_id_) continue;
+    const optimise::AimDecision aim = from_wire(*a);
+    if (join_.add_aim(a->seq(), aim)) arrivals_.aim(a->seq(), now_ns());
+    if (run_.closed_loop) truth_join_.add_aim(a->seq(), aim);
+  }
+  while (auto r = pulse_in_.take()) {
+    any = true;
+    if (r->target_id() != target_id_) continue;
+    if (join_.add_result(r->seq(), from_wire(*r), r->held())) arrivals_.result(r->seq(), now_ns());
+  }
+  if (truth_in_) {
+    while (auto t = truth_in_->take()) {
+      any = true;
+      if (t->target_id() != target_id_) continue;
+      const TruthSample s = from_wire(*t);
+      true_coupling_scale_ = s.coupling_scale;
+      truth_join_.add_state(s.state, s.state.seq, s.end_of_run);
+      if (!s.end_of_run) truth_join_.add_result(s.state.seq, s.pulse, s.held);
+      grow_to(truth_states_, s.state.seq);
+      if (!truth_states_[s.state.seq]) truth_states_[s.state.seq] = s.state;
+    }
+  }
+  return any;
+}
+
+bool RunMonitor::complete() const { return join_.complete() && (!run_.closed_loop || truth_join_.complete()); }
+
+std::string RunMonitor::first_gap() const {
+  std::string g = join_.first_gap();
+  if (g.empty() && run_.closed_loop) {
+    g = truth_join_.first_gap();
+    if (!g.empty()) g = "truth: " + g;
+  }
+  return g;
+}
+
+RunMonitor::Joined RunMonitor::join() const {
+  Joined out;
+  mission::PulseJoiner::Joined twin = join_.join();
+  out.deadline_misses = twin.deadline_misses;
+  if (!run_.closed_loop) {
+    out.pulses = std::move(twin);
+    return out;
+  }
+  out.pulses = truth_join_.join();
+  out.true_coupling_scale = true_coupling_scale_;
+  const uint64_t n = out.pulses.records.size();
+  for (uint64_t k = 0; k < n; ++k) {
+    if (k >= twin_side_.size() || !twin_side_[k] || k >= truth_states_.size() || !truth_states_[k])
+      throw mission::PulseJoinError("pulse-cycle samples lost: resync row " + std::to_string(k) + " incomplete");
+    const TwinSide& t = *twin_side_[k];
+    out.resync.push_back(mission::resync_row(t.state, *truth_states_[k], t.estimate, t.measurements));
+  }
+  return out;
+}
+
+}  // namespace despin::services

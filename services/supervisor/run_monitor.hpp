@@ -1,0 +1,95 @@
+// The supervisor's side of the domain: it announces the scenario and commands the run
+// (writers), and takes every pulse-cycle sample into the pulse join (readers). What it sees
+// of pulse k is exactly what `despin report` later rebuilds from the recording.
+#pragma once
+
+#include <chrono>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dds/participant.hpp"
+#include "dds/reader.hpp"
+#include "dds/writer.hpp"
+#include "kit/stop_signals.hpp"
+#include "mission/runs/pulse_join.hpp"
+#include "mission/runs/resync_record.hpp"
+#include "run_report.hpp"
+#include "scenario/scenario_loader.hpp"
+#include "topology/topology.hpp"
+
+namespace despin::services {
+
+class RunMonitor {
+  dds::Writer<despin::ScenarioAnnouncement> scenario_out_;   // the run's scenario (latched)
+  dds::Writer<despin::RunControl> control_out_;              // START / STOP (latched)
+  dds::Reader<despin::TwinState> state_in_;                  // the records' state (open loop)
+  dds::Reader<despin::PointingDisturbance> disturbance_in_;  // arrival times (jitter latency)
+  dds::Reader<despin::AimCommand> aim_in_;                   // the records' aim
+  dds::Reader<despin::PulseResult> pulse_in_;                // the records' result (open loop)
+  dds::Reader<despin::ServiceStatus> status_in_;             // READY, counters, failures
+  std::optional<dds::Reader<despin::PlantTruth>> truth_in_;  // closed loop: the records' truth
+
+ public:
+  RunMonitor(dds::Participant& p, Wakeup& wakeup, const scenario::LoadedScenario& scn, uint64_t max_pulses,
+             topology::RunSet run);
+
+  const std::string& target_id() const { return target_id_; }
+  void announce();
+  void command(despin::RunCommand c);
+  // The recorder (an observer of every topic) has subscribed the latched topics.
+  bool wait_for_recorder(std::chrono::milliseconds timeout);
+
+  void take_status();
+  // "" when every service in `names` beats READY (or later) and every supervisor reader has a
+  // writer; else what is still missing.
+  std::string not_ready(const std::vector<std::string>& names) const;
+
+  void start_clock();
+  bool take_samples();  // true if anything arrived
+  uint64_t last_seq() const { return last_seq_; }
+  std::chrono::steady_clock::time_point last_progress() const { return last_progress_; }
+  bool end_seen() const { return join_.end_seq().has_value(); }
+  bool complete() const;
+  std::string first_gap() const;
+
+  // The run's records (the twin's, or the truth's in a closed loop), its first and last
+  // state, and the closed loop's resync rows. Throws mission::PulseJoinError at a gap.
+  struct Joined {
+    mission::PulseJoiner::Joined pulses;
+    uint64_t deadline_misses = 0;      // of the twin (realtime)
+    std::vector<mission::ResyncRecord> resync;
+    double true_coupling_scale = 1.0;
+  };
+  Joined join() const;
+  const std::vector<PulseArrival>& arrivals() const { return arrivals_.all(); }
+  const std::map<std::string, despin::ServiceStatus>& status() const { return status_; }
+
+ private:
+  int64_t now_ns() const;
+  void take_truth();
+
+  Wakeup& wakeup_;
+  const scenario::LoadedScenario& scn_;
+  topology::RunSet run_;
+  std::string target_id_;
+  uint64_t command_seq_ = 0;
+  mission::PulseJoiner join_;        // the twin's pulses
+  mission::PulseJoiner truth_join_;  // closed loop: the truth's pulses
+  struct TwinSide {                  // closed loop: what a resync row needs of TwinState k
+    mission::TwinState state;
+    mission::EstimateFigures estimate;
+    uint32_t measurements = 0;
+  };
+  std::vector<std::optional<TwinSide>> twin_side_;
+  std::vector<std::optional<mission::TwinState>> truth_states_;
+  double true_coupling_scale_ = 1.0;
+  PulseArrivals arrivals_;
+  std::map<std::string, despin::ServiceStatus> status_;
+  uint64_t last_seq_ = 0;
+  std::chrono::steady_clock::time_point t_start_ = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point last_progress_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace despin::services

@@ -1,0 +1,65 @@
+// The figures of a distributed run for summary.json's "distributed" block: per-stage latency
+// from the arrival times of each pulse's samples at the supervisor, rates, misses, services.
+// Pure (no DDS): unit-tested with made-up arrival times.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "latency_stats.hpp"
+
+namespace despin::services {
+
+// Arrival times [ns since START] of pulse k's samples at the supervisor; -1 = not seen.
+struct PulseArrival {
+  int64_t state = -1, disturbance = -1, aim = -1, result = -1;
+};
+
+class PulseArrivals {
+ public:
+  // Records the first arrival of each sample of seq (later repeats keep the first time).
+  void state(uint64_t seq, int64_t t_ns) { first(at(seq).state, t_ns); }
+  void disturbance(uint64_t seq, int64_t t_ns) { first(at(seq).disturbance, t_ns); }
+  void aim(uint64_t seq, int64_t t_ns) { first(at(seq).aim, t_ns); }
+  void result(uint64_t seq, int64_t t_ns) { first(at(seq).result, t_ns); }
+  const std::vector<PulseArrival>& all() const { return slots_; }
+
+ private:
+  PulseArrival& at(uint64_t seq) {
+    if (seq >= slots_.size()) slots_.resize(seq + 1);
+    return slots_[seq];
+  }
+  static void first(int64_t& slot, int64_t t) {
+    if (slot < 0) slot = t;
+  }
+  std::vector<PulseArrival> slots_;
+};
+
+struct StageLatencies {
+  LatencyFigures state_to_disturbance, state_to_aim, inputs_to_result, result_to_next_state, state_to_result;
+};
+// Stages of pulses 0 .. pulses-1: jitter, optimiser, tracer (last of its three inputs to the
+// result), twin (result to the next state), and the whole pulse (state to result).
+StageLatencies stage_latencies(const std::vector<PulseArrival>& arrivals, uint64_t pulses);
+
+struct ServiceCountersSeen {
+  uint64_t samples_in = 0, samples_out = 0, deadline_misses = 0, liveliness_lost = 0;
+};
+
+struct RunFigures {
+  std::string pacing;  // lockstep | realtime | scaled
+  int domain_id = 0;
+  uint64_t pulses = 0;
+  double wall_time_s = 0.0;
+  uint64_t deadline_misses = 0;
+  uint64_t services_replaced = 0;
+  StageLatencies latency;
+  std::map<std::string, ServiceCountersSeen> services;
+};
+nlohmann::json to_json(const RunFigures& f);
+
+}  // namespace despin::services

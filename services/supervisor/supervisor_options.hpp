@@ -1,0 +1,29 @@
+// Options of the distributed run (`despin run --mode distributed`), every timeout in one place.
+#pragma once
+
+#include <string>
+
+namespace despin::services {
+
+struct SupervisorTimeouts {
+  double discovery_s = 60;          // services must be READY by then (--discovery-timeout)
+  double stall_s = 120;             // lockstep: no new pulse for this long is an error (--stall-timeout)
+  double replace_grace_s = 0;       // a dead service may be replaced within this (0: fail at once)
+  double end_wait_lockstep_s = 10;  // after end_of_run: for the last samples (lockstep)
+  double end_wait_realtime_s = 2;   // ... (real time: what is missing then stays missing)
+  double stop_s = 5;                // after RunControl STOP, before SIGTERM
+  double terminate_s = 3;           // after SIGTERM, before SIGKILL
+  double recorder_stop_s = 15;      // after SIGINT to the recorder, before SIGKILL
+};
+
+struct DistributedOptions {
+  std::string service_dir;          // despin-* binaries; empty: DESPIN_SERVICE_DIR, else beside despin
+  std::string dds_profile;          // empty: FASTRTPS_DEFAULT_PROFILES_FILE, else the loopback default
+  int domain_id = -1;               // < 0: DESPIN_DOMAIN_ID (default 0)
+  int rt_priority = 0;              // SCHED_FIFO priority for the supervisor and the services (0: off)
+  std::string pid_file;             // if set: "name pid" per service, one a line
+  std::string record_path;          // if set: despin-recorder records every topic into this MCAP
+  SupervisorTimeouts timeouts;
+};
+
+}  // namespace despin::services

@@ -1,0 +1,1 @@
+despin_add_test(NAME test_estimation SOURCES test_twin_estimator.cpp LIBS despin_estimation)

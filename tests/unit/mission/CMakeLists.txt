@@ -1,3 +1,0 @@
-despin_add_test(NAME test_mission
-  SOURCES test_mission_summary.cpp test_cores.cpp test_inproc_run.cpp
-  LIBS despin_mission)

@@ -1,0 +1,1 @@
+despin_add_test(NAME test_outputs SOURCES test_mission_summary.cpp test_pulses_csv.cpp test_inproc_figures.cpp LIBS despin_outputs)

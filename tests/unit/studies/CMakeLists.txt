@@ -1,0 +1,1 @@
+despin_add_test(NAME test_studies SOURCES test_compare.cpp LIBS despin_studies)

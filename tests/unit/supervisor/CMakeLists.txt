@@ -1,0 +1,1 @@
+despin_add_test(NAME test_supervisor SOURCES test_supervisor.cpp LIBS despin_supervisor)

@@ -1,0 +1,1 @@
+despin_add_test(NAME test_topology SOURCES test_topology.cpp LIBS despin_topology)
