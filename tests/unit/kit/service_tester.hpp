@@ -33,11 +33,14 @@ inline dds::ParticipantOptions tester_participant(int domain, const std::string&
 template <class Service>
 class ServiceTester {
  public:
-  // The service loads `scenario_path` itself (--scenario) and expects no observers.
-  ServiceTester(std::string scenario_path, int domain, typename Service::Options own = {})
+  // The service loads `scenario_path` itself (--scenario, with `sets` as --set) and expects
+  // no observers.
+  ServiceTester(std::string scenario_path, int domain, typename Service::Options own = {},
+                std::vector<std::string> sets = {})
       : domain_(domain), own_(std::move(own)), peer_(tester_participant(domain, "tester")), status_in_(peer_),
         control_out_(peer_) {
     options_.scenario_path = std::move(scenario_path);
+    options_.sets = std::move(sets);
     options_.domain_id = domain;
     options_.dds_profile = DESPIN_SOURCE_DIR "/deploy/dds/fastdds-loopback.xml";
     options_.observers = {"none"};

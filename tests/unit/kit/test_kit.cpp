@@ -12,6 +12,7 @@
 #include "mission/cores/firing_chain.hpp"
 #include "service_tester.hpp"
 #include "tracer_service.hpp"
+#include "twin_service.hpp"
 #include "wire/wire_convert.hpp"
 
 using namespace despin;
@@ -108,6 +109,36 @@ TEST(ServiceKit, TracerMatchesItsInputsBySeqAndFiresAsTheInProcessChain) {
     EXPECT_NEAR(got.energy_fired_J,
                 got.energy_clipped_J + got.energy_on_target_J + got.energy_restricted_J + got.energy_missed_J,
                 1e-12 * got.energy_fired_J);
+  }
+  EXPECT_EQ(t.stop(), 0);
+}
+
+TEST(ServiceKit, TwinAppliesEachPulseResultAsTheCoreDoesAndEndsTheRun) {
+  const auto scn = scenario::load_scenario(kScenario, {{"run.pulses", "3"}});
+  const mission::TargetModel model(scn);
+  mission::TwinCore core(mission::twin_config(scn, model));
+  ServiceTester<services::TwinService> t(kScenario, 209, {}, {"run.pulses=3"});
+  auto& results = t.input<despin::PulseResult>();
+  auto& states = t.output<despin::TwinState>(0);  // the twin awaits its three readers
+  t.output<despin::TwinState>(1);
+  t.output<despin::TwinState>(2);
+  t.start();
+  const std::string id = scn.proto.target().name();
+  for (uint64_t k = 0; k <= 3; ++k) {
+    const auto s = take_seq(states, k, std::chrono::seconds(10));
+    ASSERT_TRUE(s) << "no TwinState " << k;
+    const mission::TwinState want = core.state();
+    const mission::TwinState got = services::from_wire(*s);
+    EXPECT_EQ(got.omega_BN_B_rad_s, want.omega_BN_B_rad_s) << k;
+    EXPECT_EQ(got.L_N_kgm2_s, want.L_N_kgm2_s) << k;
+    EXPECT_EQ(got.q_BN.coeffs(), want.q_BN.coeffs()) << k;
+    EXPECT_EQ(s->pulses_applied(), k);
+    EXPECT_EQ(s->end_of_run(), k == 3) << k;
+    if (k == 3) break;
+    trace::PulseOutput p;
+    p.delta_L_N_kgm2_s = Vec3(1e-4 * k, -2e-4, -3e-3);
+    results.write(services::to_wire(&p, k, s->t_s(), id));
+    core.step(p.delta_L_N_kgm2_s);
   }
   EXPECT_EQ(t.stop(), 0);
 }
