@@ -115,6 +115,7 @@ void BM_Recorder(benchmark::State& st) {
     dds_qos_t* q = dds_create_qos();
     dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
     dds_qset_history(q, DDS_HISTORY_KEEP_ALL, 0);
+    dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);  // as the onboard writers (deploy/dds)
     const dds_entity_t wr = dds_create_writer(pp, tp, q, nullptr);
     dds_delete_qos(q);
     rec.wait_for_writers("despin_TwinState", 1, std::chrono::seconds(10));

@@ -74,32 +74,33 @@ std::vector<const CycloneTopic*> select_topics(const std::string& list) {
 }
 
 namespace {
-// Topics whose onboard writers are transient-local (deploy/dds: despin_latched,
-// despin_command, despin_health): a late recorder still gets their last sample.
+// Topics whose writers keep only the last sample per instance (deploy/dds: despin_latched,
+// despin_command, despin_health): the state of the run rather than a stream.
 bool latched(const CycloneTopic& t) {
   return t.profile == "despin_latched" || t.profile == "despin_command" || t.profile == "despin_health";
 }
 }  // namespace
 
-dds_qos_t* reader_qos(const CycloneTopic& t) {
+dds_qos_t* reader_qos(const CycloneTopic&) {
   dds_qos_t* q = dds_create_qos();
   dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
   dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 4096);
   dds_qset_resource_limits(q, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
-  dds_qset_durability(q, latched(t) ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
+  // Transient-local on every topic: the onboard writers are transient-local (deploy/dds), so
+  // a sample written before this side had matched the writer still comes from its history
+  // (Fast DDS starts sending as soon as it has seen this reader; Cyclone drops data from a
+  // writer it has not matched yet, and a volatile reader would never ask for it again).
+  dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
   return q;
 }
 
 dds_qos_t* writer_qos(const CycloneTopic& t) {
   dds_qos_t* q = dds_create_qos();
   dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
-  if (latched(t)) {
-    dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
-    dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
-  } else {
-    dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
-    dds_qset_history(q, DDS_HISTORY_KEEP_LAST, t.profile == "despin_bulk" ? 2 : 64);
-  }
+  // Transient-local like the onboard writers (deploy/dds): a recorder on the other end
+  // requests transient-local on every topic; volatile onboard readers get no history.
+  dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
+  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, latched(t) ? 1 : t.profile == "despin_bulk" ? 2 : 64);
   // Fast DDS readers of despin_pulse_cycle and despin_health request a 1 s automatic
   // liveliness lease and (health) a 1 s deadline: offer no less.
   dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC, DDS_SECS(1));

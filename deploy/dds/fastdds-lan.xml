@@ -42,9 +42,14 @@
 
     <!-- Pulse-cycle topics (TwinState, PointingDisturbance, AimCommand, PulseResult,
          RotationMeasurement): every sample matters (lockstep, bit-identical streams), so
-         reliable; volatile (a late joiner starts from the next pulse, the scenario and run
-         control are latched separately); keep-last 64 per instance bounds memory while
-         leaving far more slack than the one-or-two-pulse pipeline needs. -->
+         reliable; keep-last 64 per instance bounds memory while leaving far more slack than
+         the one-or-two-pulse pipeline needs. The services' readers are volatile (a late
+         joiner starts from the next pulse; the scenario and run control are latched
+         separately). The writers are transient-local so that a transient-local reader (the
+         ground recorder) gets from the history what the writer sent before the reader's side
+         of the match was complete: Fast DDS counts a reader as matched as soon as it has
+         the reader's announcement, while Cyclone DDS drops data from a writer it has not
+         matched yet, and a volatile reader never asks for it again (docs/mcap.md). -->
     <data_writer profile_name="despin_pulse_cycle">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
@@ -54,13 +59,16 @@
           <kind>RELIABLE</kind>
           <max_blocking_time><sec>1</sec></max_blocking_time>
         </reliability>
-        <durability><kind>VOLATILE</kind></durability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <liveliness>
           <kind>AUTOMATIC</kind>
           <lease_duration><sec>1</sec></lease_duration>
           <announcement_period><nanosec>250000000</nanosec></announcement_period>
         </liveliness>
       </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="despin_pulse_cycle">
@@ -88,9 +96,12 @@
           <kind>RELIABLE</kind>
           <max_blocking_time><sec>1</sec></max_blocking_time>
         </reliability>
-        <durability><kind>VOLATILE</kind></durability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <publishMode><kind>ASYNCHRONOUS</kind></publishMode>
       </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="despin_bulk">
@@ -118,6 +129,9 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <publishMode><kind>ASYNCHRONOUS</kind></publishMode>
       </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="despin_latched">
@@ -145,6 +159,9 @@
         </reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="despin_command">
@@ -178,6 +195,9 @@
           <announcement_period><nanosec>250000000</nanosec></announcement_period>
         </liveliness>
       </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="despin_health">

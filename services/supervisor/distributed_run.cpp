@@ -53,8 +53,8 @@ class DistributedRun {
       services_.start(service_args());
       if (!options_.pid_file.empty()) services_.write_pid_file(options_.pid_file);
       wait_until_ready();
-      // Once more for the recorder: Cyclone DDS may not take the latched sample that Fast DDS
-      // offered before the two had fully matched; the services read only the first.
+      // Once more for the recorder (belt and braces since the transient-local fix of
+      // docs/mcap.md); the services read only the first.
       if (recorder_) monitor_.announce();
       monitor_.command(despin::RUN_START);
       monitor_.start_clock();

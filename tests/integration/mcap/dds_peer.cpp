@@ -154,8 +154,9 @@ int publish(std::uint64_t n, const std::string& ref_path) {
     }
   }
   ref.close();
-  aw.wait_for_acknowledgments(5s);
-  std::printf("{\"published\":%llu}\n", (unsigned long long)n);
+  const bool announced = aw.wait_for_acknowledgments(5s);
+  if (!announced) std::fprintf(stderr, "dds_peer: ScenarioAnnouncement not acknowledged within 5 s\n");
+  std::printf("{\"published\":%llu,\"announcement_acked\":%s}\n", (unsigned long long)n, announced ? "true" : "false");
   std::fflush(stdout);
   return 0;
 }

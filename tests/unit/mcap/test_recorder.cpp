@@ -38,6 +38,8 @@ struct TwinPublisher {
     dds_qos_t* q = dds_create_qos();
     dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
     dds_qset_history(q, DDS_HISTORY_KEEP_ALL, 0);
+    // Transient-local like every onboard writer (deploy/dds): the recorder's readers ask for it.
+    dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
     wr = dds_create_writer(pp, topic, q, nullptr);
     dds_delete_qos(q);
   }
