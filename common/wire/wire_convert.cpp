@@ -1,6 +1,6 @@
 #include "wire/wire_convert.hpp"
 
-#include "wire/pulse_fields.hpp"
+#include "wire/shared_fields.hpp"
 
 namespace despin::services {
 
@@ -9,26 +9,12 @@ using wire_detail::vec;
 
 despin::TwinState to_wire(const mission::TwinState& s, const std::string& target_id) {
   despin::TwinState w;
-  w.seq(s.seq);
-  w.t_s(s.t_s);
-  w.target_id(target_id);
-  w.q_BN_wxyz({s.q_BN.w(), s.q_BN.x(), s.q_BN.y(), s.q_BN.z()});
-  w.omega_BN_B_rad_s(arr(s.omega_BN_B_rad_s));
-  w.L_N_kgm2_s(arr(s.L_N_kgm2_s));
+  wire_detail::write_state_fields(w, s, target_id);
   w.coupling_scale(1.0);
   return w;
 }
 
-mission::TwinState from_wire(const despin::TwinState& w) {
-  mission::TwinState s;
-  s.seq = w.seq();
-  s.t_s = w.t_s();
-  const auto& q = w.q_BN_wxyz();
-  s.q_BN = Quat(q[0], q[1], q[2], q[3]);  // Eigen's (w, x, y, z) constructor: no normalisation
-  s.omega_BN_B_rad_s = vec(w.omega_BN_B_rad_s());
-  s.L_N_kgm2_s = vec(w.L_N_kgm2_s());
-  return s;
-}
+mission::TwinState from_wire(const despin::TwinState& w) { return wire_detail::read_state_fields(w); }
 
 despin::PointingDisturbance to_wire(const trace::Disturbance& d, uint64_t seq, double t_s,
                                     const std::string& target_id) {
