@@ -2,6 +2,7 @@
 # rigid body, OU jitter and the laser budget (DESIGN §3).
 add_library(despin_physics STATIC
   beam.cpp
+  beam_sampling.cpp
   coupling.cpp
   laser_budget.cpp
   material.cpp

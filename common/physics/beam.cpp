@@ -1,5 +1,8 @@
-// Beam caustic, profiles, aperture clipping and the skew-ray bundle (see beam.hpp).
+// Beam caustic, profiles, aperture clipping and the skew-ray bundle (see beam.hpp); the
+// waist-plane sampling of the rays is in beam_sampling.cpp.
 #include "physics/beam.hpp"
+
+#include "physics/beam_sampling.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -207,20 +210,17 @@ double BeamCaustic::clipped_fraction() const {
 
 RayBundle::RayBundle(const BeamConfig& cfg) : caustic_(cfg) {
   const int n = cfg.rays_per_pulse;
-  const double rmax = rho_max(cfg);
-  const double dA = kPi * rmax * rmax / n;  // equal-area cells of the sunflower lattice
-  const double golden_angle = kPi * (3.0 - std::sqrt(5.0));
+  const std::vector<DiscSample> points = disc_samples(caustic_, rho_max(cfg), n, cfg.sampling);
 
   std::vector<BeamRay> all(static_cast<size_t>(n));
   double sum = 0.0;
   for (int i = 0; i < n; ++i) {
-    const double rho = rmax * std::sqrt((i + 0.5) / n);
-    const double theta = i * golden_angle;
+    const DiscSample& p = points[static_cast<size_t>(i)];
     BeamRay& r = all[static_cast<size_t>(i)];
-    r.xi0 = rho * std::cos(theta);
-    r.eta0 = rho * std::sin(theta);
-    r.area_norm = dA;
-    r.energy_J = cfg.pulse_energy_J * caustic_.shape(r.xi0, r.eta0) * dA;
+    r.xi0 = p.xi0;
+    r.eta0 = p.eta0;
+    r.area_norm = p.area_norm;
+    r.energy_J = cfg.pulse_energy_J * caustic_.shape(r.xi0, r.eta0) * p.area_norm;
     sum += r.energy_J;
   }
   if (!(sum > 0.0))

@@ -28,6 +28,15 @@ namespace despin::physics {
 
 enum class ProfileKind { kGaussian, kTopHat, kSuperGaussian, kTabulated };
 
+// How the bundle's rays are placed on the normalised waist disc (beam_sampling.hpp).
+//   kEqualArea:   sunflower lattice, every ray the same area (today's, the reference);
+//                 most rays sit in the Gaussian's faint wings.
+//   kEqualEnergy: the same lattice warped radially so every ray of an axisymmetric profile
+//                 carries the same energy; 8 000 of them reach the impulse and energy
+//                 accuracy of 20 000 equal-area rays on DMSP (tests/unit/cycle,
+//                 docs/performance.md).
+enum class RaySampling { kEqualArea, kEqualEnergy };
+
 // Tabulated 2D profile: relative fluence on a regular grid over the normalised plane
 // ξ, η ∈ [−half_extent, +half_extent] (units of w), row-major, `nx` × `ny` values ≥ 0.
 // Bilinear interpolation inside, zero outside. Normalised numerically.
@@ -50,6 +59,7 @@ struct BeamConfig {
   double super_gaussian_order = 4.0;  // n, for kSuperGaussian: f ∝ exp(−2 ρ^n)
   TabulatedProfile table;             // for kTabulated
   int rays_per_pulse = 20000;
+  RaySampling sampling = RaySampling::kEqualArea;
 };
 
 // Throws std::invalid_argument naming the field and its allowed range.

@@ -40,6 +40,8 @@ physics::BeamConfig beam_config(const Laser& l, const physics::TabulatedProfile&
   if (l.profile().has_super_gaussian_order()) b.super_gaussian_order = l.profile().super_gaussian_order();
   if (l.profile().kind() == PROFILE_TABULATED) b.table = table;
   b.rays_per_pulse = l.rays_per_pulse();
+  b.sampling = l.ray_sampling() == RAY_SAMPLING_EQUAL_ENERGY ? physics::RaySampling::kEqualEnergy
+                                                             : physics::RaySampling::kEqualArea;
   return b;
 }
 
