@@ -2,6 +2,9 @@
 // 8 candidates) and where the time goes (map + candidates in the optimiser, the pulse's
 // trace, the twin's propagation). Ratios are against baselines measured in the same run:
 // real time at 50 Hz, and raw Embree rtcIntersect1 over as many rays as one cycle traces.
+// BM_FastVsReference runs one revolution with today's algorithm (the reference) and one with
+// the fast cycle (docs/performance.md) in the same iteration and reports both rates, their
+// ratio and both runs' ΔL_z per revolution.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
@@ -55,6 +58,52 @@ void BM_InprocCycle(benchmark::State& state) {
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
   state.counters["peak_rss_MB"] = static_cast<double>(ru.ru_maxrss) / 1024.0;
+}
+
+// The fast cycle's options over the scenario's (docs/performance.md): packet-query map,
+// candidates ranked with a 1 000-ray equal-energy beam; arg 1 also fires the pulse with
+// 8 000 equal-energy rays instead of the scenario's 20 000 equal-area ones.
+std::vector<scenario::Override> fast_options(bool fast_pulse) {
+  std::vector<scenario::Override> o{{"optimiser.map_packets", "true"},
+                                    {"optimiser.candidate_rays", "1000"}};
+  if (fast_pulse) {
+    o.push_back({"laser.ray_sampling", "RAY_SAMPLING_EQUAL_ENERGY"});
+    o.push_back({"laser.rays_per_pulse", "8000"});
+  }
+  return o;
+}
+
+double delta_Lz_per_rev(const mission::InprocResult& r) {
+  double s = 0.0;
+  for (const auto& p : r.records) s += p.delta_L_N_kgm2_s.z();
+  return s;  // the run is one revolution
+}
+
+void BM_FastVsReference(benchmark::State& state) {
+  Fixture& ref = fixture();
+  const scenario::LoadedScenario fast_scn = scenario::load_scenario(kDmsp, fast_options(state.range(0) != 0));
+  const mission::TargetModel fast_model(fast_scn);
+  const mission::StopRule stop = mission::stop_rule(ref.scn);  // one revolution, 380 pulses
+  double t_ref = 0, t_fast = 0, lz_ref = 0, lz_fast = 0;
+  uint64_t pulses = 0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto a = mission::run_inproc(ref.scn, ref.model, stop, 1);
+    const auto t1 = std::chrono::steady_clock::now();
+    const auto b = mission::run_inproc(fast_scn, fast_model, stop, 1);
+    const auto t2 = std::chrono::steady_clock::now();
+    t_ref += std::chrono::duration<double>(t1 - t0).count();
+    t_fast += std::chrono::duration<double>(t2 - t1).count();
+    lz_ref = delta_Lz_per_rev(a);
+    lz_fast = delta_Lz_per_rev(b);
+    pulses += a.records.size();
+  }
+  state.counters["ref_pulses_per_s"] = static_cast<double>(pulses) / t_ref;
+  state.counters["fast_pulses_per_s"] = static_cast<double>(pulses) / t_fast;
+  state.counters["speedup"] = t_ref / t_fast;
+  state.counters["ref_dLz_g_m2_s"] = lz_ref * 1e3;
+  state.counters["fast_dLz_g_m2_s"] = lz_fast * 1e3;
+  state.counters["dLz_rel_diff"] = (lz_fast - lz_ref) / std::abs(lz_ref);
 }
 
 void BM_OptimiserStep(benchmark::State& state) {
@@ -134,6 +183,7 @@ void BM_RawEmbreeCycleRays(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_InprocCycle)->Arg(380)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_FastVsReference)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 BENCHMARK(BM_OptimiserStep)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TracerFire)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TwinStep)->Unit(benchmark::kMicrosecond);

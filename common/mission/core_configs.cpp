@@ -33,6 +33,8 @@ optimise::OptimiserConfig optimiser_config(const scenario::LoadedScenario& scn) 
   c.erosion_jitter_multiple = o.erosion_jitter_multiple();
   c.lowpass_jitter_multiple = o.lowpass_jitter_multiple();
   c.hold_without_gain = o.hold_without_gain();
+  c.map_packets = o.map_packets();
+  c.candidate_rays = o.candidate_rays();
   JitterCore jitter(jitter_config(scn, 0));
   c.jitter_rms_rad = jitter.pointing_rms_rad(scn.laser_position_N_m.norm());
   return c;

@@ -36,6 +36,8 @@ void validate(const OptimiserConfig& c) {
           "lowpass_jitter_multiple", c.lowpass_jitter_multiple, ">= 0");
   require(std::isfinite(c.jitter_rms_rad) && c.jitter_rms_rad >= 0.0 && c.jitter_rms_rad < 0.1,
           "jitter_rms_rad", c.jitter_rms_rad, "[0, 0.1)");
+  require(c.candidate_rays == 0 || (c.candidate_rays >= 100 && c.candidate_rays <= 10000000),
+          "candidate_rays", c.candidate_rays, "0 (the pulse's bundle) or [100, 10000000]");
 }
 
 AimOptimiser::AimOptimiser(const geometry::EmbreeScene& scene,
@@ -45,7 +47,15 @@ AimOptimiser::AimOptimiser(const geometry::EmbreeScene& scene,
       materials_(materials),
       tracer_(tracer),
       cfg_(checked(std::move(cfg))),
-      merit_(cfg_.merit_expression) {}
+      merit_(cfg_.merit_expression) {
+  if (cfg_.candidate_rays > 0) {
+    physics::BeamConfig b = tracer_.bundle().caustic().config();
+    b.rays_per_pulse = cfg_.candidate_rays;
+    b.sampling = physics::RaySampling::kEqualEnergy;
+    screening_ = std::make_shared<const trace::AblationTracer>(scene_, materials_, b,
+                                                               tracer_.config());
+  }
+}
 
 void AimOptimiser::reset() { maps_ = MeritMaps{}; }
 
@@ -64,6 +74,7 @@ AimDecision AimOptimiser::step(const OptimiserInput& in) {
   r.laser_position_N_m = in.laser_position_N_m;
   r.energy_J = bundle.energy_fired_J() - bundle.energy_clipped_J();
   r.n = cfg_.map_resolution;
+  r.packets = cfg_.map_packets;
   render_merit_maps(scene_, materials_, bundle.caustic(), merit_, r, maps_);
 
   const int n = maps_.n;
@@ -88,6 +99,7 @@ AimDecision AimOptimiser::step(const OptimiserInput& in) {
                                                   cfg_.candidate_separation_px);
   if (cand.empty()) return d;  // hold fire: nothing aimable in view
 
+  const trace::AblationTracer& candidate_tracer = screening_ ? *screening_ : tracer_;
   bool have = false;
   for (int k : cand) {
     const int u = k % n, v = k / n;
@@ -95,7 +107,7 @@ AimDecision AimOptimiser::step(const OptimiserInput& in) {
     p.q_BN = in.q_BN;
     p.laser_position_N_m = in.laser_position_N_m;
     p.aim_dir_N = maps_.direction_N(u, v);
-    trace::PulseOutput out = tracer_.fire(p);
+    trace::PulseOutput out = candidate_tracer.fire(p);
     const double cos_i = maps_.cos_i[static_cast<size_t>(k)];
     const double m = merit_.evaluate(full_beam_variables(out, cos_i, in.omega_BN_B_rad_s));
     ++d.candidates_evaluated;

@@ -6,10 +6,12 @@
 // convolution over valid pixels); take the `candidates` best pixels at least
 // candidate_separation_px apart; fire the full beam (AblationTracer, no disturbance) at each;
 // aim at the candidate with the lowest full-beam merit. No valid pixel: hold fire.
+// map_packets / candidate_rays select the fast cycle's map queries and screening beam.
 // Deterministic: no dependence on thread count or timing.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "geometry/embree_scene.hpp"
@@ -32,6 +34,14 @@ struct OptimiserConfig {
   // Hold fire when the best full-beam merit is not below the merit of not firing (the
   // expression at zero impulse and energy): never fire a pulse that makes things worse.
   bool hold_without_gain = false;
+  // The fast cycle (docs/performance.md); both off = the reference algorithm, bit for bit.
+  // Render the map in rtcIntersect16 packets, row by row (MapRenderInput::packets).
+  bool map_packets = false;
+  // 0: candidates are fired with the pulse's own bundle (the reference). Otherwise they are
+  // ranked with an equal-energy bundle of this many rays [100, 10 000 000]: the candidate
+  // merits then carry that bundle's sampling error (tests/unit/cycle), and `predicted` is the
+  // screening bundle's result; the pulse that fires is traced by the scenario's tracer.
+  int candidate_rays = 0;
 };
 
 // Throws std::invalid_argument naming the field, its value and the allowed range (the
@@ -74,6 +84,7 @@ class AimOptimiser {
   const physics::MaterialLibrary& materials_;
   const trace::AblationTracer& tracer_;
   OptimiserConfig cfg_;
+  std::shared_ptr<const trace::AblationTracer> screening_;  // null: candidates use tracer_
   MeritExpression merit_;
   MeritMaps maps_;
 };

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "trace/ray_query.hpp"
+
 namespace despin::optimise {
 
 namespace {
@@ -30,23 +32,21 @@ bool MeritMaps::project_B(const Vec3& r_B_m, double& u, double& v) const {
   return true;
 }
 
-SpotImpulse trace_spot(const geometry::EmbreeScene& scene,
-                       const physics::MaterialLibrary& materials,
-                       const physics::BeamCaustic& caustic, const Vec3& origin_B_m,
-                       const Vec3& dir_B, double energy_J) {
+SpotImpulse spot_at_hit(const geometry::TargetMesh& mesh,
+                        const physics::MaterialLibrary& materials,
+                        const physics::BeamCaustic& caustic, const Vec3& origin_B_m,
+                        const Vec3& dir_B, double energy_J, int face, double t_m) {
   SpotImpulse s;
-  const geometry::RayHit hit = scene.intersect(origin_B_m, dir_B);
-  if (!hit.hit) return s;
+  if (face < 0) return s;
   s.hit = true;
-  const geometry::TargetMesh& mesh = scene.mesh();
-  const Vec3 n_B = mesh.face_normal(hit.face);
+  const Vec3 n_B = mesh.face_normal(face);
   s.cos_i = -dir_B.dot(n_B);
   if (!(s.cos_i > 0.0)) return s;
   s.front = true;
-  const physics::Material& mat = materials.by_index(mesh.face_material[hit.face]);
+  const physics::Material& mat = materials.by_index(mesh.face_material[static_cast<size_t>(face)]);
   s.irradiable = mat.irradiable;
-  s.r_B_m = origin_B_m + hit.t_m * dir_B;
-  const double w = caustic.radius_at_m(hit.t_m);
+  s.r_B_m = origin_B_m + t_m * dir_B;
+  const double w = caustic.radius_at_m(t_m);
   s.phi_S_J_cm2 = units::J_m2_to_J_cm2(energy_J / (units::kPi * w * w)) * s.cos_i;
   const physics::PulseSpec pulse{caustic.config().wavelength_m,
                                  caustic.config().pulse_length_s};
@@ -54,6 +54,15 @@ SpotImpulse trace_spot(const geometry::EmbreeScene& scene,
   s.delta_p_B_Ns = -n_B * (s.cm_Ns_J * energy_J);
   s.delta_L_B_kgm2_s = s.r_B_m.cross(s.delta_p_B_Ns);
   return s;
+}
+
+SpotImpulse trace_spot(const geometry::EmbreeScene& scene,
+                       const physics::MaterialLibrary& materials,
+                       const physics::BeamCaustic& caustic, const Vec3& origin_B_m,
+                       const Vec3& dir_B, double energy_J) {
+  const geometry::RayHit hit = scene.intersect(origin_B_m, dir_B);
+  return spot_at_hit(scene.mesh(), materials, caustic, origin_B_m, dir_B, energy_J,
+                     hit.hit ? hit.face : -1, hit.t_m);
 }
 
 double view_half_angle_rad(double bounding_radius_m, const Vec3& laser_position_N_m) {
@@ -101,11 +110,22 @@ void render_merit_maps(const geometry::EmbreeScene& scene,
   std::vector<MeritVariables> vars(count);
 
   tbb::parallel_for(tbb::blocked_range<int>(0, n), [&](const tbb::blocked_range<int>& rows) {
+    std::vector<Vec3> org(static_cast<size_t>(n), origin_B), dir(static_cast<size_t>(n));
+    std::vector<int> face(static_cast<size_t>(n));
+    std::vector<double> t(static_cast<size_t>(n));
     for (int v = rows.begin(); v != rows.end(); ++v) {
+      if (in.packets) {
+        for (int u = 0; u < n; ++u) dir[static_cast<size_t>(u)] = q_NB * out.direction_N(u, v);
+        trace::first_hits(scene.handle(), scene.mesh(), scene.bounding_radius_m(),
+                          trace::RayQuery::kPacket16, org, dir, face, t);
+      }
       for (int u = 0; u < n; ++u) {
         const size_t k = static_cast<size_t>(out.index(u, v));
-        const Vec3 d_B = q_NB * out.direction_N(u, v);
-        const SpotImpulse s = trace_spot(scene, materials, caustic, origin_B, d_B, E);
+        const size_t j = static_cast<size_t>(u);
+        const Vec3 d_B = in.packets ? dir[j] : Vec3(q_NB * out.direction_N(u, v));
+        const SpotImpulse s =
+            in.packets ? spot_at_hit(scene.mesh(), materials, caustic, origin_B, d_B, E, face[j], t[j])
+                       : trace_spot(scene, materials, caustic, origin_B, d_B, E);
         if (!s.front) continue;  // missed, or a back face: never aimed at
         const Vec3& dL_B = s.delta_L_B_kgm2_s;
         out.Lx[k] = static_cast<float>(dL_B.x());

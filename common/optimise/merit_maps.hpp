@@ -46,6 +46,11 @@ struct MapRenderInput {
   Vec3 laser_position_N_m{-80.0, 0.0, 0.0};
   double energy_J = 0.0;  // energy that leaves the aperture
   int n = 128;
+  // false: one rtcIntersect1 per pixel from the laser (the reference). true: each image row
+  // in rtcIntersect16 packets started at the bounding sphere (trace::first_hits); the hit
+  // distance is refined on the face's plane in double either way, so the maps agree except
+  // where a ray grazes an edge (tests/unit/optimise/test_merit_map_packets.cpp).
+  bool packets = false;
 };
 
 // What one ray carrying the whole pulse does (double precision; the maps hold its float copy).
@@ -65,6 +70,12 @@ SpotImpulse trace_spot(const geometry::EmbreeScene& scene,
                        const physics::MaterialLibrary& materials,
                        const physics::BeamCaustic& caustic, const Vec3& origin_B_m,
                        const Vec3& dir_B, double energy_J);
+
+// The same for a ray whose first hit is already known: face index (−1 = miss) at distance t_m.
+SpotImpulse spot_at_hit(const geometry::TargetMesh& mesh,
+                        const physics::MaterialLibrary& materials,
+                        const physics::BeamCaustic& caustic, const Vec3& origin_B_m,
+                        const Vec3& dir_B, double energy_J, int face, double t_m);
 
 // Half-angle of the view: asin(R_bound / d) · 1.05. Throws std::invalid_argument if the laser
 // is inside the target's bounding sphere.
