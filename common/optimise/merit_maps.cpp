@@ -107,7 +107,12 @@ void render_merit_maps(const geometry::EmbreeScene& scene,
   const Quat q_NB = in.q_BN.conjugate();
   const Vec3 origin_B = q_NB * in.laser_position_N_m;
   const double E = in.energy_J;
-  std::vector<MeritVariables> vars(count);
+  // Scratch reused across calls (1.3 MB at 128²: a fresh allocation per map is page faults);
+  // only entries of valid pixels, written below, are read. A plain reference: the TBB
+  // workers must write the calling thread's buffer, not their own thread_local one.
+  thread_local std::vector<MeritVariables> scratch_vars;
+  std::vector<MeritVariables>& vars = scratch_vars;
+  vars.resize(count);
 
   tbb::parallel_for(tbb::blocked_range<int>(0, n), [&](const tbb::blocked_range<int>& rows) {
     std::vector<Vec3> org(static_cast<size_t>(n), origin_B), dir(static_cast<size_t>(n));
@@ -145,7 +150,8 @@ void render_merit_maps(const geometry::EmbreeScene& scene,
   });
 
   // Merit of the valid pixels in index order on this thread (muParser is not re-entrant).
-  std::vector<size_t> idx;
+  thread_local std::vector<size_t> idx;
+  idx.clear();
   idx.reserve(count);
   for (size_t k = 0; k < count; ++k) {
     if (out.valid[k]) {
@@ -153,7 +159,8 @@ void render_merit_maps(const geometry::EmbreeScene& scene,
       idx.push_back(k);
     }
   }
-  std::vector<double> m(idx.size(), 0.0);
+  thread_local std::vector<double> m;
+  m.assign(idx.size(), 0.0);
   merit.evaluate_many(vars.data(), m.data(), idx.size());
   for (size_t j = 0; j < idx.size(); ++j) {
     if (std::isfinite(m[j])) {

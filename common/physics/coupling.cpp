@@ -41,23 +41,28 @@ void validate_pulse(const PulseSpec& pulse) {
          " s, must be finite and > 0");
 }
 
-// Eq. 2 with b = 1 (the value is linear in b).
-double unit_b_cm(const PaperFitParams& p, double phi_J_cm2, const PulseSpec& pulse) {
+// A^(7/16) of Eq. 2: a constant of the material, computed once per model.
+double mass_term(const PaperFitParams& p) { return std::pow(p.atomic_mass_u, 7.0 / 16.0); }
+
+// Eq. 2 with b = 1 (the value is linear in b); mass = mass_term(p).
+double unit_b_cm(const PaperFitParams& p, double mass, double phi_J_cm2, const PulseSpec& pulse) {
   if (!(phi_J_cm2 > p.threshold_J_cm2)) return 0.0;
   const double excess = phi_J_cm2 - p.threshold_J_cm2;
   // Dimensionless group √τ[s] / (λ[m] · Φ[J/cm²]) in units of m·J/(√s·cm²).
   const double x = std::sqrt(pulse.pulse_length_s) / (pulse.wavelength_m * phi_J_cm2);
-  return excess / (p.a_J_cm2 + excess) * std::pow(p.atomic_mass_u, 7.0 / 16.0) *
-         std::pow(x, p.c);
+  return excess / (p.a_J_cm2 + excess) * mass * std::pow(x, p.c);
 }
 
 }  // namespace
 
-PaperFitCoupling::PaperFitCoupling(PaperFitParams p) : p_(p) { validate_params(p_); }
+PaperFitCoupling::PaperFitCoupling(PaperFitParams p) : p_(p) {
+  validate_params(p_);
+  mass_term_ = mass_term(p_);
+}
 
 double PaperFitCoupling::cm_Ns_J(double phi_S_J_cm2, const PulseSpec& pulse) const {
   if (std::isnan(phi_S_J_cm2)) fail("cm_Ns_J: surface fluence is NaN");
-  return p_.b * unit_b_cm(p_, phi_S_J_cm2, pulse);
+  return p_.b * unit_b_cm(p_, mass_term_, phi_S_J_cm2, pulse);
 }
 
 double PaperFitCoupling::a_for_peak(double phi_peak_J_cm2, double threshold_J_cm2, double c) {
@@ -91,7 +96,7 @@ double PaperFitCoupling::b_for_peak_value(const PaperFitParams& p, double phi_pe
   if (!std::isfinite(phi_peak_J_cm2) || phi_peak_J_cm2 <= p.threshold_J_cm2)
     fail("b_for_peak_value: peak_fluence_J_cm2 = " + num(phi_peak_J_cm2) +
          " J/cm^2, must be finite and > threshold " + num(p.threshold_J_cm2) + " J/cm^2");
-  return cm_peak_Ns_J / unit_b_cm(q, phi_peak_J_cm2, pulse);
+  return cm_peak_Ns_J / unit_b_cm(q, mass_term(q), phi_peak_J_cm2, pulse);
 }
 
 TabulatedCoupling::TabulatedCoupling(double threshold_J_cm2,

@@ -46,6 +46,7 @@ class PaperFitCoupling final : public CouplingModel {
 
  private:
   PaperFitParams p_;
+  double mass_term_ = 0.0;  // A^(7/16), hoisted out of the per-ray evaluation
 };
 
 // Tabulated c_m(Φ): strictly increasing Φ [J/cm²], c_m [N·s/J] ≥ 0, linear interpolation;
