@@ -24,6 +24,7 @@ endfunction()
 
 despin_integration_test(identity 171 300)
 despin_integration_test(identity_pointing 175 300)
+despin_integration_test(identity_fast 177 300)
 despin_integration_test(record_report 176 300)
 # Wall-clock paced: alone on the machine (RUN_SERIAL) so other tests do not steal its slots.
 despin_integration_test(realtime 172 120 RUN_SERIAL TRUE)
