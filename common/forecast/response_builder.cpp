@@ -1,0 +1,49 @@
+#include "forecast/response_builder.hpp"
+
+#include <stdexcept>
+
+namespace despin::forecast {
+
+Quat pose_for_view(const Vec3& view_B, const Vec3& laser_position_N_m) {
+  const double d = laser_position_N_m.norm();
+  if (!(d > 0.0) || !std::isfinite(d)) {
+    throw std::invalid_argument("forecast: laser position must be finite and away from the target's "
+                                "centre of mass");
+  }
+  // q_BN · v_B = laser direction in N, so the laser is seen along v_B from the body.
+  return Quat::FromTwoVectors(view_B.normalized(), laser_position_N_m / d).normalized();
+}
+
+ResponseGrid build_response_grid(optimise::AimOptimiser& optimiser, const BuildContext& ctx,
+                                 const ResponseGridSpec& spec, const BuildProgress& progress) {
+  if (ctx.tracer == nullptr) throw std::invalid_argument("forecast: build_response_grid needs a tracer");
+  ResponseGrid grid(spec);
+  const uint64_t total = grid.size();
+  uint64_t done = 0;
+  optimiser.reset();
+  for (int j = 0; j < spec.elevation_nodes; ++j) {
+    for (int i = 0; i < spec.azimuth_nodes; ++i) {
+      const Quat q_BN = pose_for_view(grid.view_B(i, j), ctx.laser_position_N_m);
+      const optimise::AimDecision aim =
+          optimiser.step({done, q_BN, ctx.omega_BN_B_rad_s, ctx.laser_position_N_m});
+      PulseResponse& r = grid.node(i, j);
+      if (!aim.hold_fire) {
+        trace::PulseInput in;
+        in.q_BN = q_BN;
+        in.laser_position_N_m = ctx.laser_position_N_m;
+        in.aim_dir_N = aim.aim_dir_N;
+        const trace::PulseOutput out = ctx.tracer->fire(in);
+        r.delta_L_B_kgm2_s = out.delta_L_B_kgm2_s;
+        r.delta_p_B_Ns = out.delta_p_B_Ns;
+        r.energy_on_target_J = out.energy_on_target_J;
+        r.energy_restricted_J = out.energy_restricted_J;
+        r.fired = 1.0;
+      }
+      ++done;
+      if (progress) progress(done, total);
+    }
+  }
+  return grid;
+}
+
+}  // namespace despin::forecast

@@ -1,0 +1,39 @@
+// Builds a ResponseGrid from the real aim optimiser and tracer (issue 13, deliverable 2):
+// at every node the target is posed so the laser is seen along the node's view direction,
+// the optimiser picks its aim exactly as in the pulse cycle, and the tracer fires the pulse
+// (undisturbed: the nominal pointing the optimiser plans for). Deterministic: the nodes are
+// visited in index order with one optimiser, so the grid does not depend on threads.
+//
+// Pose of a node: q_BN is the smallest rotation taking v_B onto the unit laser direction in N
+// (Eigen FromTwoVectors). For a flat spin about z_B with the laser in the x–y plane of N this is
+// the attitude the spin itself produces; elsewhere it fixes the roll about the line of sight,
+// which only turns the map's pixel grid on the target.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+
+#include "forecast/response_grid.hpp"
+#include "optimise/aim_optimiser.hpp"
+#include "trace/ablation_tracer.hpp"
+
+namespace despin::forecast {
+
+struct BuildContext {
+  const trace::AblationTracer* tracer = nullptr;      // fires the chosen pulse
+  Vec3 laser_position_N_m{-80.0, 0.0, 0.0};
+  Vec3 omega_BN_B_rad_s = Vec3::Zero();  // body rates the merit sees (FOM terms wx, wy, wz)
+};
+
+// progress(done, total) after every node; may be empty.
+using BuildProgress = std::function<void(uint64_t done, uint64_t total)>;
+
+// The optimiser keeps state (its maps): one build at a time per optimiser. Throws
+// std::invalid_argument for a missing tracer or a laser at the origin.
+ResponseGrid build_response_grid(optimise::AimOptimiser& optimiser, const BuildContext& ctx,
+                                 const ResponseGridSpec& spec, const BuildProgress& progress = {});
+
+// The pose the builder uses for a view direction (exposed for tests and the run loop).
+Quat pose_for_view(const Vec3& view_B, const Vec3& laser_position_N_m);
+
+}  // namespace despin::forecast
