@@ -1,5 +1,7 @@
 #include "optimise/aim_optimiser.hpp"
 
+#include <tbb/parallel_for.h>
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -99,15 +101,25 @@ AimDecision AimOptimiser::step(const OptimiserInput& in) {
                                                   cfg_.candidate_separation_px);
   if (cand.empty()) return d;  // hold fire: nothing aimable in view
 
+  // Trace the candidates concurrently (a 1 000-ray screening beam is a single tracer block,
+  // so one fire uses one core); each result depends only on its input, and the merits are
+  // then taken in candidate order, so the decision does not depend on the thread count.
   const trace::AblationTracer& candidate_tracer = screening_ ? *screening_ : tracer_;
+  std::vector<trace::PulseInput> inputs(cand.size());
+  std::vector<trace::PulseOutput> outputs(cand.size());
+  for (size_t c = 0; c < cand.size(); ++c) {
+    inputs[c].q_BN = in.q_BN;
+    inputs[c].laser_position_N_m = in.laser_position_N_m;
+    inputs[c].aim_dir_N = maps_.direction_N(cand[c] % n, cand[c] / n);
+  }
+  tbb::parallel_for(size_t{0}, cand.size(),
+                    [&](size_t c) { outputs[c] = candidate_tracer.fire(inputs[c]); });
   bool have = false;
-  for (int k : cand) {
+  for (size_t c = 0; c < cand.size(); ++c) {
+    const int k = cand[c];
     const int u = k % n, v = k / n;
-    trace::PulseInput p;
-    p.q_BN = in.q_BN;
-    p.laser_position_N_m = in.laser_position_N_m;
-    p.aim_dir_N = maps_.direction_N(u, v);
-    trace::PulseOutput out = candidate_tracer.fire(p);
+    const trace::PulseInput& p = inputs[c];
+    trace::PulseOutput& out = outputs[c];
     const double cos_i = maps_.cos_i[static_cast<size_t>(k)];
     const double m = merit_.evaluate(full_beam_variables(out, cos_i, in.omega_BN_B_rad_s));
     ++d.candidates_evaluated;
