@@ -296,7 +296,8 @@ bool validate_scenario(const Scenario& s, Problems& p, ValidatedInputs& inputs) 
   p.check_range("optimiser.map_resolution", o.map_resolution(), limits::kMapResolution);
   p.check_range("optimiser.candidates", o.candidates(), limits::kCandidates);
   if (o.candidate_rays() != 0)
-    p.check_range("optimiser.candidate_rays", o.candidate_rays(), limits::kRaysPerPulse);
+    p.check_range("optimiser.candidate_rays", o.candidate_rays(), limits::kRaysPerPulse,
+                  "or 0 = rank the candidates with the pulse's own bundle");
   p.check_range("optimiser.erosion_jitter_multiple", o.erosion_jitter_multiple(), non_negative());
   p.check_range("optimiser.lowpass_jitter_multiple", o.lowpass_jitter_multiple(), non_negative());
 

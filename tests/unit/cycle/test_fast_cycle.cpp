@@ -105,7 +105,8 @@ TEST(FastCycle, ScenarioNamesAScreeningBeamOutOfRange) {
     } catch (const std::exception& e) {
       EXPECT_NE(std::string(e.what()).find(std::string("optimiser.candidate_rays = ") + bad),
                 std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("allowed range [100, 10000000]"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("allowed range [100, 10000000] (or 0 = rank"),
+                std::string::npos) << e.what();
     }
   }
   EXPECT_NO_THROW(scenario::load_scenario(kDmsp, {{"optimiser.candidate_rays", "100"}}));
