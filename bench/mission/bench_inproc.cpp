@@ -11,6 +11,7 @@
 #include <embree3/rtcore.h>
 
 #include <chrono>
+#include <utility>
 #include <cmath>
 
 #include "mission/inproc_run.hpp"
@@ -86,17 +87,27 @@ void BM_FastVsReference(benchmark::State& state) {
   const mission::StopRule stop = mission::stop_rule(ref.scn);  // one revolution, 380 pulses
   double t_ref = 0, t_fast = 0, lz_ref = 0, lz_fast = 0;
   uint64_t pulses = 0;
-  for (auto _ : state) {
+  // Alternate which cycle runs first, so a change of machine load between the two halves of
+  // an iteration does not always favour the same one.
+  bool ref_first = true;
+  auto timed = [](const auto& run) {
     const auto t0 = std::chrono::steady_clock::now();
-    const auto a = mission::run_inproc(ref.scn, ref.model, stop, 1);
-    const auto t1 = std::chrono::steady_clock::now();
-    const auto b = mission::run_inproc(fast_scn, fast_model, stop, 1);
-    const auto t2 = std::chrono::steady_clock::now();
-    t_ref += std::chrono::duration<double>(t1 - t0).count();
-    t_fast += std::chrono::duration<double>(t2 - t1).count();
-    lz_ref = delta_Lz_per_rev(a);
-    lz_fast = delta_Lz_per_rev(b);
-    pulses += a.records.size();
+    auto r = run();
+    return std::make_pair(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+                          std::move(r));
+  };
+  for (auto _ : state) {
+    auto run_ref = [&] { return mission::run_inproc(ref.scn, ref.model, stop, 1); };
+    auto run_fast = [&] { return mission::run_inproc(fast_scn, fast_model, stop, 1); };
+    auto a = ref_first ? timed(run_ref) : timed(run_fast);
+    auto b = ref_first ? timed(run_fast) : timed(run_ref);
+    if (!ref_first) std::swap(a, b);
+    ref_first = !ref_first;
+    t_ref += a.first;
+    t_fast += b.first;
+    lz_ref = delta_Lz_per_rev(a.second);
+    lz_fast = delta_Lz_per_rev(b.second);
+    pulses += a.second.records.size();
   }
   state.counters["ref_pulses_per_s"] = static_cast<double>(pulses) / t_ref;
   state.counters["fast_pulses_per_s"] = static_cast<double>(pulses) / t_fast;
@@ -183,7 +194,7 @@ void BM_RawEmbreeCycleRays(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_InprocCycle)->Arg(380)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
-BENCHMARK(BM_FastVsReference)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+BENCHMARK(BM_FastVsReference)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(4)->UseRealTime();
 BENCHMARK(BM_OptimiserStep)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TracerFire)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TwinStep)->Unit(benchmark::kMicrosecond);
