@@ -1,5 +1,7 @@
 #include "optimise/aim_optimiser.hpp"
 
+#include <tbb/parallel_for.h>
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -36,6 +38,8 @@ void validate(const OptimiserConfig& c) {
           "lowpass_jitter_multiple", c.lowpass_jitter_multiple, ">= 0");
   require(std::isfinite(c.jitter_rms_rad) && c.jitter_rms_rad >= 0.0 && c.jitter_rms_rad < 0.1,
           "jitter_rms_rad", c.jitter_rms_rad, "[0, 0.1)");
+  require(c.candidate_rays == 0 || (c.candidate_rays >= 100 && c.candidate_rays <= 10000000),
+          "candidate_rays", c.candidate_rays, "0 (the pulse's bundle) or [100, 10000000]");
 }
 
 AimOptimiser::AimOptimiser(const geometry::EmbreeScene& scene,
@@ -45,7 +49,15 @@ AimOptimiser::AimOptimiser(const geometry::EmbreeScene& scene,
       materials_(materials),
       tracer_(tracer),
       cfg_(checked(std::move(cfg))),
-      merit_(cfg_.merit_expression) {}
+      merit_(cfg_.merit_expression) {
+  if (cfg_.candidate_rays > 0) {
+    physics::BeamConfig b = tracer_.bundle().caustic().config();
+    b.rays_per_pulse = cfg_.candidate_rays;
+    b.sampling = physics::RaySampling::kEqualEnergy;
+    screening_ = std::make_shared<const trace::AblationTracer>(scene_, materials_, b,
+                                                               tracer_.config());
+  }
+}
 
 void AimOptimiser::reset() { maps_ = MeritMaps{}; }
 
@@ -64,6 +76,7 @@ AimDecision AimOptimiser::step(const OptimiserInput& in) {
   r.laser_position_N_m = in.laser_position_N_m;
   r.energy_J = bundle.energy_fired_J() - bundle.energy_clipped_J();
   r.n = cfg_.map_resolution;
+  r.packets = cfg_.map_packets;
   render_merit_maps(scene_, materials_, bundle.caustic(), merit_, r, maps_);
 
   const int n = maps_.n;
@@ -88,14 +101,25 @@ AimDecision AimOptimiser::step(const OptimiserInput& in) {
                                                   cfg_.candidate_separation_px);
   if (cand.empty()) return d;  // hold fire: nothing aimable in view
 
+  // Trace the candidates concurrently (a 1 000-ray screening beam is a single tracer block,
+  // so one fire uses one core); each result depends only on its input, and the merits are
+  // then taken in candidate order, so the decision does not depend on the thread count.
+  const trace::AblationTracer& candidate_tracer = screening_ ? *screening_ : tracer_;
+  std::vector<trace::PulseInput> inputs(cand.size());
+  std::vector<trace::PulseOutput> outputs(cand.size());
+  for (size_t c = 0; c < cand.size(); ++c) {
+    inputs[c].q_BN = in.q_BN;
+    inputs[c].laser_position_N_m = in.laser_position_N_m;
+    inputs[c].aim_dir_N = maps_.direction_N(cand[c] % n, cand[c] / n);
+  }
+  tbb::parallel_for(size_t{0}, cand.size(),
+                    [&](size_t c) { outputs[c] = candidate_tracer.fire(inputs[c]); });
   bool have = false;
-  for (int k : cand) {
+  for (size_t c = 0; c < cand.size(); ++c) {
+    const int k = cand[c];
     const int u = k % n, v = k / n;
-    trace::PulseInput p;
-    p.q_BN = in.q_BN;
-    p.laser_position_N_m = in.laser_position_N_m;
-    p.aim_dir_N = maps_.direction_N(u, v);
-    trace::PulseOutput out = tracer_.fire(p);
+    const trace::PulseInput& p = inputs[c];
+    trace::PulseOutput& out = outputs[c];
     const double cos_i = maps_.cos_i[static_cast<size_t>(k)];
     const double m = merit_.evaluate(full_beam_variables(out, cos_i, in.omega_BN_B_rad_s));
     ++d.candidates_evaluated;
