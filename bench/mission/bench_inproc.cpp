@@ -75,7 +75,7 @@ std::vector<scenario::Override> fast_options(bool fast_pulse) {
   return o;
 }
 
-double delta_Lz_per_rev(const mission::InprocResult& r) {
+double delta_Lz_per_rev(const mission::RunResult& r) {
   double s = 0.0;
   for (const auto& p : r.records) s += p.delta_L_N_kgm2_s.z();
   return s;  // the run is one revolution

@@ -2,4 +2,4 @@
 # cycle against the reference cycle over a DMSP revolution.
 despin_add_test(NAME test_cycle
   SOURCES test_ray_sampling_accuracy.cpp test_fast_cycle.cpp
-  LIBS despin_mission)
+  LIBS despin_runs)

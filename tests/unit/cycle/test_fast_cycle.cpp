@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "mission/inproc_run.hpp"
+#include "mission/runs/inproc_run.hpp"
 
 using namespace despin;
 

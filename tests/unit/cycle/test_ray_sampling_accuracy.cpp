@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "mission/inproc_run.hpp"
+#include "mission/runs/inproc_run.hpp"
 #include "optimise/map_filters.hpp"
 #include "physics/beam_sampling.hpp"
 

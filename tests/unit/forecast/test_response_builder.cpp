@@ -9,7 +9,7 @@
 #include <cstdio>
 
 #include "forecast/response_builder.hpp"
-#include "mission/inproc_run.hpp"
+#include "mission/runs/inproc_run.hpp"
 
 using namespace despin;
 
