@@ -1,4 +1,4 @@
-# despin_forecast: the mission-scale response model (issue 13, deliverable 2): the optimal-aim
+# despin_forecast: the mission-scale response model (docs/forecast.md): the optimal-aim
 # pulse response tabulated over the view direction in the body frame, built from the real
 # optimiser and tracer, and its on-disk cache. No DDS, no scenario parsing (despin_scenario only
 # for its FNV-1a hash).

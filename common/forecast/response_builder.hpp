@@ -1,4 +1,4 @@
-// Builds a ResponseGrid from the real aim optimiser and tracer (issue 13, deliverable 2):
+// Builds a ResponseGrid from the real aim optimiser and tracer (docs/forecast.md):
 // at every node the target is posed so the laser is seen along the node's view direction,
 // the optimiser picks its aim exactly as in the pulse cycle, and the tracer fires the pulse
 // (undisturbed: the nominal pointing the optimiser plans for). Deterministic: the nodes are

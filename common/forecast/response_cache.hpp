@@ -1,4 +1,4 @@
-// On-disk cache of a ResponseGrid (issue 13, deliverable 2): built once per scenario and code
+// On-disk cache of a ResponseGrid (docs/forecast.md): built once per scenario and code
 // version, reused across runs. A file for another scenario or code version is stale and never
 // used; a damaged file is reported and treated as missing, so the caller rebuilds.
 //

@@ -1,4 +1,4 @@
-// The pulse response model of a mission forecast (issue 13, deliverable 2): what the aim
+// The pulse response model of a mission forecast (docs/forecast.md): what the aim
 // optimiser's chosen pulse does, tabulated over the direction the laser is seen from in the
 // body frame B. Built from the real optimiser and tracer (response_builder.hpp); a long run
 // then looks a pulse up instead of rendering a map and tracing candidates.

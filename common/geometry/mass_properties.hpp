@@ -34,7 +34,7 @@ ClosednessReport check_closed(const TargetMesh& mesh);
 MassProperties compute_mass_properties(const TargetMesh& mesh, double mass_kg);
 
 // Moves the mesh so its centre of mass is the origin and its principal axes are x, y, z.
-// `order_smallest_inertia_on_z`: z = smallest moment (the DESIGN convention for DMSP).
+// `order_smallest_inertia_on_z`: z = smallest moment (the convention for DMSP, docs/physics.md).
 void move_to_principal_frame(TargetMesh& mesh, const MassProperties& mp,
                              bool order_smallest_inertia_on_z = true);
 

@@ -1,4 +1,4 @@
-// Aim optimiser core (paper §4.2, §5.2, §5.3; DESIGN §3 "Optimiser"). No DDS.
+// Aim optimiser core (paper §4.2, §5.2, §5.3; docs/physics.md "Optimiser"). No DDS.
 //
 // step(): render the merit maps from the laser toward the target CoM (one ray per pixel, see
 // merit_maps.hpp); in robust mode erode the valid mask by erosion_jitter_multiple·σ_jitter and

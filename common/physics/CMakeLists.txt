@@ -1,5 +1,5 @@
 # despin_physics: units, beam caustic and ray bundle, coupling models, materials,
-# rigid body, OU jitter and the laser budget (DESIGN §3).
+# rigid body, OU jitter and the laser budget (docs/physics.md).
 add_library(despin_physics STATIC
   beam.cpp
   beam_sampling.cpp

@@ -1,4 +1,4 @@
-// Beam caustic, intensity profiles, aperture clipping and the ray bundle (DESIGN §3).
+// Beam caustic, intensity profiles, aperture clipping and the ray bundle (docs/physics.md).
 //
 // Beam frame: origin at the laser exit aperture, +z along the nominal propagation direction,
 // z = distance from the aperture. The caustic is w(z) = w0 √(1 + ((z − z_f)/z_R)²),

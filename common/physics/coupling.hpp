@@ -1,4 +1,4 @@
-// Impulse coupling coefficient models c_m(Φ_S) [N·s/J] (paper Eq. 2, DESIGN §3).
+// Impulse coupling coefficient models c_m(Φ_S) [N·s/J] (paper Eq. 2, docs/physics.md).
 #pragma once
 
 #include <memory>
@@ -38,7 +38,7 @@ class PaperFitCoupling final : public CouplingModel {
   double cm_Ns_J(double phi_S_J_cm2, const PulseSpec& pulse) const override;
   double threshold_J_cm2() const override { return p_.threshold_J_cm2; }
   const PaperFitParams& params() const { return p_; }
-  // a that puts the peak at phi_peak for the given Φ_th and c (DESIGN §3).
+  // a that puts the peak at phi_peak for the given Φ_th and c (docs/physics.md).
   static double a_for_peak(double phi_peak_J_cm2, double threshold_J_cm2, double c);
   // b that makes c_m(phi_peak) == cm_peak for the other parameters.
   static double b_for_peak_value(const PaperFitParams& p, double phi_peak_J_cm2,

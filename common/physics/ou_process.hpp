@@ -1,4 +1,4 @@
-// Ornstein–Uhlenbeck disturbances with exact discretisation (DESIGN §3, paper Eq. 10 fixed):
+// Ornstein–Uhlenbeck disturbances with exact discretisation (docs/physics.md, paper Eq. 10 fixed):
 //   x_{n+1} = e^{−Δt/τ} x_n + σ √(1 − e^{−2Δt/τ}) N(0,1),   x_0 ~ N(0, σ²) (stationary).
 // The N(0,1) draw for step n comes from a counter-based generator keyed by (seed, stream, n),
 // so the value at any step is a pure function of (seed, stream, n): whoever asks first, in

@@ -1,4 +1,4 @@
-// Torque-free rigid body with impulsive angular-momentum kicks (DESIGN §3).
+// Torque-free rigid body with impulsive angular-momentum kicks (docs/physics.md).
 //
 // State: q_BN maps body-frame vectors to N (v_N = q_BN * v_B); omega_BN_B [rad/s].
 // Integrator: 2-stage Gauss–Legendre (order 4) on (ω, q) with fixed-point iteration to

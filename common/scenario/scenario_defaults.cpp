@@ -13,7 +13,7 @@ void default_tau(JitterAngle* a, double tau_s) {
   if (!a->has_tau_s()) a->set_tau_s(tau_s);
 }
 
-// Resync defaults (issue 7), filled only when the scenario has a `resync` block so scenarios
+// Resync defaults (docs/resync.md), filled only when the scenario has a `resync` block so scenarios
 // without one resolve (and hash) exactly as before.
 void fill_resync_defaults(Resync* r, const std::string& dir) {
   if (!r->measurement_csv_path().empty())

@@ -1,4 +1,4 @@
-# despin_trace: the ablation tracer core (beam -> rays -> Embree -> impulses), DESIGN §3.
+# despin_trace: the ablation tracer core (beam -> rays -> Embree -> impulses), docs/physics.md.
 find_package(embree 3 REQUIRED)
 add_library(despin_trace STATIC
   ablation_tracer.cpp

@@ -1,4 +1,4 @@
-// Ablation tracer core: what one laser pulse does to the target (DESIGN §3).
+// Ablation tracer core: what one laser pulse does to the target (docs/physics.md).
 // No DDS; deterministic for any thread count (fixed blocks, fixed-order reduction).
 //
 // Per pulse: the disturbed beam pose (beam_pose.hpp) places the ray bundle in N; each ray is

@@ -1,6 +1,6 @@
 // The fast pulse cycle (docs/performance.md) against the reference cycle on DMSP: the map in
 // Embree packets equals the one-ray-per-pixel map, and a whole revolution with the fast
-// options gives today's ΔL_z per revolution within the 1 % issue 13 allows.
+// options gives today's ΔL_z per revolution within 1 % (docs/performance.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
