@@ -2,8 +2,11 @@
 
 #include <muParser.h>
 
+#include <cmath>
 #include <mutex>
+#include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace despin::optimise {
 
@@ -21,8 +24,63 @@ std::string error_text(const std::string& expr, const std::string& reason, int p
   std::string msg = reason;
   while (!msg.empty() && (msg.back() == '.' || msg.back() == ' ')) msg.pop_back();
   const int p = pos < 0 ? 0 : pos;
+  // muParser's messages already end in "at position N": say it once.
+  const std::string tail = " at position " + std::to_string(p);
+  if (msg.size() > tail.size() && msg.compare(msg.size() - tail.size(), tail.size(), tail) == 0)
+    msg.resize(msg.size() - tail.size());
   return "merit expression: " + msg + " at position " + std::to_string(p) + ":\n  " + expr +
          "\n  " + std::string(static_cast<size_t>(p), ' ') + "^";
+}
+
+// Position of an assignment operator ('=', '+=', ... but not '==', '<=', '>=', '!='), or -1.
+// muParser runs "Lz = 1" as a statement that overwrites the variable and yields a constant.
+int assignment_position(const std::string& expr) {
+  for (size_t i = 0; i < expr.size(); ++i) {
+    if (expr[i] != '=') continue;
+    if (i + 1 < expr.size() && expr[i + 1] == '=') {
+      ++i;  // '=='
+      continue;
+    }
+    if (i > 0 && (expr[i - 1] == '<' || expr[i - 1] == '>' || expr[i - 1] == '!')) continue;
+    const bool compound = i > 0 && std::string("+-*/").find(expr[i - 1]) != std::string::npos;
+    return static_cast<int>(compound ? i - 1 : i);
+  }
+  return -1;
+}
+
+std::string num(double v) {
+  if (std::isnan(v)) return "nan";  // not "-nan"
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+std::string describe(const MeritVariables& v) {
+  return "Lx=" + num(v.Lx) + ", Ly=" + num(v.Ly) + ", Lz=" + num(v.Lz) + ", L=" + num(v.L) +
+         ", E=" + num(v.E) + ", cos_i=" + num(v.cos_i) + ", phi=" + num(v.phi) + ", wx=" +
+         num(v.wx) + ", wy=" + num(v.wy) + ", wz=" + num(v.wz);
+}
+
+// Every combination of each variable's low, zero and high test value (merit_expression.hpp).
+std::vector<MeritVariables> test_points() {
+  const double l = kMeritTestRange.L_max_kgm2_s, w = kMeritTestRange.omega_max_rad_s;
+  const double signed_l[] = {-l, 0.0, l}, signed_w[] = {-w, 0.0, w};
+  const double e[] = {0.0, kMeritTestRange.E_max_J}, c[] = {0.0, 1.0};
+  const double f[] = {0.0, kMeritTestRange.phi_max_J_cm2};
+  std::vector<MeritVariables> out;
+  for (double lx : signed_l)
+    for (double ly : signed_l)
+      for (double lz : signed_l)
+        for (double ee : e)
+          for (double cc : c)
+            for (double ff : f)
+              for (double wx : signed_w)
+                for (double wy : signed_w)
+                  for (double wz : signed_w) {
+                    const double L = std::sqrt(lx * lx + ly * ly + lz * lz);
+                    out.push_back(MeritVariables{lx, ly, lz, L, ee, cc, ff, wx, wy, wz});
+                  }
+  return out;
 }
 
 }  // namespace
@@ -31,6 +89,10 @@ MeritExpression::MeritExpression(const std::string& expr)
     : text_(expr), state_(std::make_unique<State>()) {
   if (expr.find_first_not_of(" \t\r\n") == std::string::npos) {
     throw std::invalid_argument(error_text(expr, "expression is empty", 0));
+  }
+  if (const int at = assignment_position(expr); at >= 0) {
+    throw std::invalid_argument(error_text(
+        expr, "assignment is not allowed (a merit is a formula of the variables)", at));
   }
   mu::Parser& p = state_->parser;
   MeritVariables& v = state_->vars;
@@ -57,6 +119,21 @@ MeritExpression::MeritExpression(const std::string& expr)
     throw std::invalid_argument(error_text(
         expr, "expected one result, got " + std::to_string(p.GetNumResults()),
         comma == std::string::npos ? 0 : static_cast<int>(comma)));
+  }
+  // A NaN or infinite merit holds fire silently, so it is refused here, where check and run
+  // both construct the expression.
+  const std::vector<MeritVariables> points = test_points();
+  std::vector<double> merit(points.size());
+  try {
+    evaluate_many(points.data(), merit.data(), points.size());
+  } catch (const mu::Parser::exception_type& e) {
+    throw std::invalid_argument(error_text(expr, e.GetMsg(), e.GetPos()));
+  }
+  for (size_t k = 0; k < points.size(); ++k) {
+    if (std::isfinite(merit[k])) continue;
+    throw std::invalid_argument("merit expression: evaluates to " + num(merit[k]) + " at " +
+                                describe(points[k]) + " (tested at the low, zero and high end of "
+                                "each variable's range; a merit must be a finite number):\n  " + expr);
   }
 }
 

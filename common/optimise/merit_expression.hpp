@@ -27,12 +27,26 @@ struct MeritVariables {
 inline constexpr const char* kFom1 = "Lz + Lx^2 + Ly^2";
 inline constexpr const char* kFom2 = "1e-3*Lz + 1e5*(Lx^2 + Ly^2)";
 
+// Where a merit expression is test-evaluated at construction: every combination of each
+// variable at its low, zero and high end. Per-pulse values of a real run lie well inside
+// (|ΔL| ~ 1e-5 kg m²/s, E ≤ the 1000 J pulse-energy limit, Φ_S ~ 10 J/cm²). The optimiser
+// itself evaluates the all-zero point when it decides whether to hold fire.
+struct MeritTestRange {
+  double L_max_kgm2_s = 1e-2;     // Lx, Ly, Lz in [-L_max, L_max]; L = |(Lx, Ly, Lz)|
+  double E_max_J = 1000.0;        // E in [0, E_max]
+  double phi_max_J_cm2 = 1e4;     // phi in [0, phi_max]; cos_i in [0, 1]
+  double omega_max_rad_s = 10.0;  // wx, wy, wz in [-omega_max, omega_max]
+};
+inline constexpr MeritTestRange kMeritTestRange{};
+
 class MeritExpression {
  public:
   // Parses `expr` (muParser syntax: + - * / ^, sin, cos, sqrt, abs, min, max, ...; the
   // variables above and the constants _pi, _e). Throws std::invalid_argument
   // "merit expression: <reason> at position N:\n  <expr>\n  <caret>" for bad syntax, an
-  // unknown variable, an empty expression or more than one comma-separated result.
+  // unknown variable, an empty expression, an assignment ('=', '+=', ...) or more than one
+  // comma-separated result, and "merit expression: evaluates to nan at Lx=..., ..." when
+  // the expression is NaN or infinite anywhere on the kMeritTestRange grid.
   explicit MeritExpression(const std::string& expr);
   ~MeritExpression();
   MeritExpression(MeritExpression&&) noexcept;

@@ -85,5 +85,33 @@ TEST(MeritExpression, EmptyAndMultiResultExpressionsAreRefused) {
   EXPECT_NE(error_of("(Lz").find("merit expression: "), std::string::npos);
 }
 
+TEST(MeritExpression, AssignmentsAreRefused) {
+  // muParser would run "Lz = 1" as a statement and return the constant 1 on every pixel.
+  EXPECT_EQ(error_of("Lz = 1"),
+            "merit expression: assignment is not allowed (a merit is a formula of the variables) "
+            "at position 3:\n  Lz = 1\n     ^");
+  EXPECT_NE(error_of("Lx += 2").find("assignment is not allowed"), std::string::npos);
+  EXPECT_NE(error_of("Lx += 2").find("at position 3:"), std::string::npos);
+  // Comparisons are not assignments.
+  EXPECT_EQ(error_of("(Lz <= 0) * Lz + (Lz >= 0) * 2 * Lz + (Lz == 0) + (Lz != 1)"), "");
+}
+
+TEST(MeritExpression, NanOrInfiniteMeritsAreRefusedAtConstruction) {
+  // 0/0 on the all-zero point the optimiser evaluates when it decides to hold fire.
+  EXPECT_EQ(error_of("Lz / L"),
+            "merit expression: evaluates to nan at Lx=0, Ly=0, Lz=0, L=0, E=0, cos_i=0, phi=0, "
+            "wx=-10, wy=-10, wz=-10 (tested at the low, zero and high end of each variable's "
+            "range; a merit must be a finite number):\n  Lz / L");
+  EXPECT_NE(error_of("sqrt(Lz)").find("evaluates to nan at Lx=-0.01, Ly=-0.01, Lz=-0.01"),
+            std::string::npos) << error_of("sqrt(Lz)");
+  EXPECT_NE(error_of("1 / E").find("evaluates to inf at"), std::string::npos);
+  EXPECT_NE(error_of("exp(E)").find("evaluates to inf at"), std::string::npos);
+  EXPECT_EQ(error_of("sqrt(-1)").rfind("merit expression: evaluates to nan at ", 0), 0u);
+  // The paper's merits and bounded formulas pass.
+  EXPECT_EQ(error_of(kFom1), "");
+  EXPECT_EQ(error_of(kFom2), "");
+  EXPECT_EQ(error_of("Lz / (L + 1e-12) - 1e-3 * E * cos_i"), "");
+}
+
 }  // namespace
 }  // namespace despin::optimise
