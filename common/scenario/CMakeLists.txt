@@ -23,6 +23,7 @@ add_library(despin_scenario STATIC
   material_library_loader.cpp
   profile_table.cpp
   scenario_defaults.cpp
+  physical_bounds.cpp
   scenario_validate.cpp
   scenario_loader.cpp
   fnv_hash.cpp
@@ -30,4 +31,4 @@ add_library(despin_scenario STATIC
 target_include_directories(despin_scenario PUBLIC ${DESPIN_SOURCE_DIR}/common)
 target_link_libraries(despin_scenario
   PUBLIC despin_scenario_proto protobuf::libprotobuf despin_physics Eigen3::Eigen
-  PRIVATE despin_warnings)
+  PRIVATE despin_merit_expression despin_warnings)

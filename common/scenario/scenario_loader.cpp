@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "scenario/fnv_hash.hpp"
+#include "scenario/physical_bounds.hpp"
 #include "scenario/scenario_defaults.hpp"
 #include "scenario/scenario_validate.hpp"
 #include "scenario/text_file.hpp"
@@ -51,6 +52,7 @@ bool needs_normalising(double norm) { return std::abs(norm - 1.0) > 4.0 * DBL_EP
 void normalise_in_place(Target& t) {
   if (t.initial_attitude().has_q_bn()) {
     Quaternion* q = t.mutable_initial_attitude()->mutable_q_bn();
+    // Validated to norm 1 ± 1e-6, so no component overflows here.
     Quat e(q->w(), q->x(), q->y(), q->z());
     if (needs_normalising(e.norm())) {
       e.normalize();
@@ -63,8 +65,10 @@ void normalise_in_place(Target& t) {
   if (t.has_spin()) {
     Vector3* a = t.mutable_spin()->mutable_axis_b();
     const Vec3 v = to_vec3(*a);
-    if (needs_normalising(v.norm())) {
-      const Vec3 n = v.normalized();
+    if (needs_normalising(scaled_norm({v.x(), v.y(), v.z()}))) {
+      // Scaled by the largest component first: 1e300 or 1e-300 components neither overflow
+      // to an infinite norm (a zero axis) nor underflow to a zero one.
+      const Vec3 n = (v / v.cwiseAbs().maxCoeff()).normalized();
       a->set_x(n.x());
       a->set_y(n.y());
       a->set_z(n.z());

@@ -7,8 +7,10 @@
 #include <filesystem>
 #include <set>
 
+#include "optimise/merit_expression.hpp"
 #include "scenario/finite_check.hpp"
 #include "scenario/material_library_loader.hpp"
+#include "scenario/physical_bounds.hpp"
 #include "scenario/profile_table.hpp"
 #include "scenario/scenario_defaults.hpp"
 
@@ -25,7 +27,7 @@ void required(Problems& p, const std::string& path, double v, const Interval& ra
   p.check_range(path, v, range, h);
 }
 
-double norm3(const Vector3& v) { return std::sqrt(v.x() * v.x() + v.y() * v.y() + v.z() * v.z()); }
+double norm3(const Vector3& v) { return scaled_norm({v.x(), v.y(), v.z()}); }
 
 bool all_finite(const Vector3& v) {
   return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
@@ -72,16 +74,6 @@ void check_inertia(Problems& p, const InertiaTensor& t,
           " kg m^2 violate the triangle inequality I_max <= I_mid + I_min (no real body has them)");
 }
 
-// |ω| of the initial rate [rad/s]; NaN when it cannot be computed.
-double initial_rate_rad_s(const Target& t) {
-  if (t.has_spin()) {
-    const double T = t.spin().period_s();
-    return T > 0.0 && std::isfinite(T) ? 2.0 * units::kPi / T : NAN;
-  }
-  if (t.has_omega_bn_b_rad_s()) return norm3(t.omega_bn_b_rad_s());
-  return 0.0;
-}
-
 void check_target(const Target& t, Problems& p) {
   if (t.name().empty()) p.add("target.name: empty; the target needs a name (the DDS key target_id)");
   check_file(p, "target.mesh_path", t.mesh_path());
@@ -102,8 +94,10 @@ void check_target(const Target& t, Problems& p) {
   const Attitude& a = t.initial_attitude();
   if (a.has_q_bn()) {
     const auto& q = a.q_bn();
-    const double n = std::sqrt(q.w() * q.w() + q.x() * q.x() + q.y() * q.y() + q.z() * q.z());
-    if (std::isfinite(n) && !(std::abs(n - 1.0) <= limits::kQuaternionNormTolerance))
+    const double n = scaled_norm({q.w(), q.x(), q.y(), q.z()});
+    const bool finite = std::isfinite(q.w()) && std::isfinite(q.x()) && std::isfinite(q.y()) &&
+                        std::isfinite(q.z());  // else reported by the finiteness walk
+    if (finite && !(std::abs(n - 1.0) <= limits::kQuaternionNormTolerance))
       p.add_value("target.initial_attitude.q_BN", n,
                   "quaternion norm must be within 1e-6 of 1 (it is normalised on load)");
   }
@@ -120,10 +114,10 @@ void check_laser(const Laser& l, Problems& p, ValidatedInputs& inputs) {
   required(p, "laser.pulse_length_ns", l.pulse_length_ns(), limits::kPulseLength_ns);
   required(p, "laser.rep_rate_hz", l.rep_rate_hz(), limits::kRepRate_hz);
   p.check_range("laser.m2", l.m2(), limits::kM2, "M^2 < 1 is below the diffraction limit");
-  required(p, "laser.waist_radius_mm", l.waist_radius_mm(), positive());
+  required(p, "laser.waist_radius_mm", l.waist_radius_mm(), limits::kWaistRadius_mm);
   required(p, "laser.focus_distance_m", l.focus_distance_m(), limits::kFocusDistance_m,
            l.focus_distance_m() <= 0.0 ? "focus behind the aperture" : "");
-  required(p, "laser.aperture_radius_mm", l.aperture_radius_mm(), positive());
+  required(p, "laser.aperture_radius_mm", l.aperture_radius_mm(), limits::kApertureRadius_mm);
   p.check_range("laser.rays_per_pulse", l.rays_per_pulse(), limits::kRaysPerPulse);
   required(p, "laser.efficiency_total", l.efficiency_total(), limits::kEfficiency);
 
@@ -141,9 +135,21 @@ void check_laser(const Laser& l, Problems& p, ValidatedInputs& inputs) {
   }
 }
 
+// Parsed and test-evaluated here, at load, by the optimiser's own class (check = run).
+void check_merit_expression(const std::string& expr, Problems& p) {
+  try {
+    optimise::MeritExpression compiled(expr);
+  } catch (const std::invalid_argument& e) {
+    std::string why = e.what();
+    const std::string prefix = "merit expression: ";
+    if (why.rfind(prefix, 0) == 0) why.erase(0, prefix.size());
+    p.add("optimiser.merit_expression: " + why);
+  }
+}
+
 void check_position_uncertainty(const std::string& at, const PositionUncertainty& u,
                                 Problems& p) {
-  p.check_range(at + ".sigma_m", u.sigma_m(), non_negative());
+  p.check_range(at + ".sigma_m", u.sigma_m(), limits::kPositionSigma_m);
   p.check_range(at + ".tau_s", u.tau_s(), positive());
 }
 
@@ -179,22 +185,47 @@ void check_materials(const Scenario& s, Problems& p, ValidatedInputs& inputs) {
   }
 }
 
+// Every stop condition ends within the mission-time limit.
 void check_run(const Scenario& s, Problems& p) {
   const Run& r = s.run();
+  const double f = s.laser().rep_rate_hz();
+  const bool f_ok = limits::kRepRate_hz.contains(f);
+  // At least one pulse interval (a shorter run fires nothing and reports zeros), at most the
+  // mission-time limit.
+  const Interval mission_s =
+      f_ok ? closed(1.0 / f, limits::kMissionTime_s) : open_closed(0.0, limits::kMissionTime_s);
+  const std::string mission_hint =
+      f_ok ? std::string("one pulse interval at laser.rep_rate_hz = ") + format_number(f) +
+                 " Hz to " + limits::kMissionTimeText
+           : std::string(limits::kMissionTimeText);
   switch (r.stop_case()) {
-    case Run::kPulses:
-      if (r.pulses() == 0) p.add("run.pulses = 0: allowed range [1, 2^64); at least one pulse");
+    case Run::kPulses: {
+      const double max_pulses = std::floor(limits::kMissionTime_s * (f_ok ? f : 1e5));
+      if (r.pulses() == 0) {
+        p.add("run.pulses = 0: allowed range [1, 2^64); at least one pulse");
+      } else if (static_cast<double>(r.pulses()) > max_pulses) {
+        p.add("run.pulses = " + std::to_string(r.pulses()) + ": allowed range [1, " +
+              format_number(max_pulses) + "] (" + limits::kMissionTimeText +
+              (f_ok ? " at laser.rep_rate_hz = " + format_number(f) + " Hz)" : ")"));
+      }
       break;
+    }
     case Run::kRevolutions:
       if (p.check_range("run.revolutions", r.revolutions(), positive())) {
         const double w = initial_rate_rad_s(s.target());
-        if (w == 0.0)
+        if (w == 0.0) {
           p.add_value("run.revolutions", r.revolutions(),
                       "needs a spinning target, but the initial rate is zero");
+        } else if (std::isfinite(w)) {
+          const double rev_s = 2.0 * units::kPi / w;  // one revolution of the initial spin
+          p.check_range("run.revolutions", r.revolutions(),
+                        Interval{mission_s.lo / rev_s, mission_s.hi / rev_s, mission_s.lo_open, false},
+                        mission_hint + ", at the initial rate " + format_number(w) + " rad/s");
+        }
       }
       break;
     case Run::kDurationS:
-      p.check_range("run.duration_s", r.duration_s(), positive());
+      p.check_range("run.duration_s", r.duration_s(), mission_s, mission_hint);
       break;
     case Run::kUntilCapture:
       if (!r.until_capture()) p.add("run.until_capture = false: set a stop condition instead");
@@ -203,9 +234,9 @@ void check_run(const Scenario& s, Problems& p) {
       p.add("run: no stop condition; set one of pulses, revolutions, duration_s, until_capture");
       break;
   }
-  p.check_range("run.time_scale", r.time_scale(), positive());
+  p.check_range("run.time_scale", r.time_scale(), limits::kTimeScale);
   p.check_range("run.capture_rate_deg_s", r.capture_rate_deg_s(), positive());
-  p.check_range("run.max_duration_s", r.max_duration_s(), positive());
+  p.check_range("run.max_duration_s", r.max_duration_s(), mission_s, mission_hint);
 }
 
 // Beam-steering limits (issue 8); every field 0 = off.
@@ -282,9 +313,9 @@ bool validate_scenario(const Scenario& s, Problems& p, ValidatedInputs& inputs) 
           "centre of mass");
 
   const Jitter& j = s.jitter();
-  p.check_range("jitter.angle_1.sigma_urad", j.angle_1().sigma_urad(), non_negative());
+  p.check_range("jitter.angle_1.sigma_urad", j.angle_1().sigma_urad(), limits::kJitterSigma_urad);
   p.check_range("jitter.angle_1.tau_s", j.angle_1().tau_s(), positive());
-  p.check_range("jitter.angle_2.sigma_urad", j.angle_2().sigma_urad(), non_negative());
+  p.check_range("jitter.angle_2.sigma_urad", j.angle_2().sigma_urad(), limits::kJitterSigma_urad);
   p.check_range("jitter.angle_2.tau_s", j.angle_2().tau_s(), positive());
   if (j.has_time_step_s()) p.check_range("jitter.time_step_s", j.time_step_s(), positive());
   check_position_uncertainty("servicer_position", s.servicer_position(), p);
@@ -293,12 +324,15 @@ bool validate_scenario(const Scenario& s, Problems& p, ValidatedInputs& inputs) 
   const Optimiser& o = s.optimiser();
   if (o.merit_expression().find_first_not_of(" \t\r\n") == std::string::npos)
     p.add("optimiser.merit_expression: empty; give a muParser expression, e.g. FOM_2 \"" + std::string(defaults::kMeritExpression) + "\"");
+  else
+    check_merit_expression(o.merit_expression(), p);
   p.check_range("optimiser.map_resolution", o.map_resolution(), limits::kMapResolution);
   p.check_range("optimiser.candidates", o.candidates(), limits::kCandidates);
   p.check_range("optimiser.erosion_jitter_multiple", o.erosion_jitter_multiple(), non_negative());
   p.check_range("optimiser.lowpass_jitter_multiple", o.lowpass_jitter_multiple(), non_negative());
 
   check_run(s, p);
+  check_physical_bounds(s, p);
   check_pointing(s, p);
   check_resync(s, p);
   check_materials(s, p, inputs);

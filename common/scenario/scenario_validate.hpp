@@ -4,6 +4,7 @@
 #include "physics/beam.hpp"
 #include "physics/units.hpp"
 #include "physics/material.hpp"
+#include "scenario/physical_bounds.hpp"
 #include "scenario/scenario.pb.h"
 #include "scenario/scenario_error.hpp"
 
@@ -17,6 +18,9 @@ inline const Interval kPulseLength_ns = open_closed(0.0, 1e6);
 inline const Interval kRepRate_hz = open_closed(0.0, 1e5);
 inline const Interval kM2 = closed(1.0, 100.0);
 inline const Interval kFocusDistance_m = open_closed(0.0, 1e6);
+// The beam core's BeamConfig ranges ((0, 10] m waist, (0, 100] m aperture), in mm.
+inline const Interval kWaistRadius_mm = open_closed(0.0, 1e4);
+inline const Interval kApertureRadius_mm = open_closed(0.0, 1e5);
 inline const Interval kRaysPerPulse = closed(100.0, 1e7);
 inline const Interval kEfficiency = open_closed(0.0, 1.0);
 inline const Interval kSuperGaussianOrder = closed(2.0, 100.0);

@@ -106,6 +106,17 @@ bool read_text_file(const std::string& path, std::string& contents, Problems& pr
     problems.add("cannot read: is a directory, not a file");
     return false;
   }
+  // A FIFO or a character device would be read forever (or block on open): regular files only.
+  if (!fs::is_regular_file(path, ec)) {
+    problems.add("cannot read: not a regular file (a device, FIFO or socket)");
+    return false;
+  }
+  const auto size = fs::file_size(path, ec);
+  if (!ec && size > kMaxTextFileBytes) {
+    problems.add("cannot read: " + std::to_string(size) + " bytes; a text file here is at most " +
+                 std::to_string(kMaxTextFileBytes) + " bytes (16 MiB)");
+    return false;
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     problems.add("cannot read: open failed");

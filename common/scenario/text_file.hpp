@@ -16,7 +16,10 @@ std::string absolute_path(const std::string& path);
 // `path` if absolute, else `base_dir / path`, normalised.
 std::string resolve_against(const std::string& base_dir, const std::string& path);
 
-// Reads the whole file; on failure adds "file: cannot read ..." to `problems` and returns false.
+// Largest scenario or material-library file read_text_file accepts.
+inline constexpr unsigned long long kMaxTextFileBytes = 16ull << 20;
+
+// Reads the whole file (regular files only, at most kMaxTextFileBytes); on failure adds "file: cannot read ..." to `problems` and returns false.
 bool read_text_file(const std::string& path, std::string& contents, Problems& problems);
 
 // Parses `text` into `message` (cleared first). Every syntax error and unknown field goes to

@@ -21,10 +21,12 @@ namespace {
 struct RunArgs {
   ScenarioArgs scenario;
   std::string mode = "inproc";
-  uint64_t pulses = 0;
-  double revolutions = 0.0, duration_s = 0.0;
+  // Kept as text and applied as scenario overrides, so the scenario validator parses and
+  // bounds them exactly as it bounds the file's values (no wrap of "-1" into 2^64 - 1, no
+  // rounding of 1e-7 to "0.000000").
+  std::string pulses, revolutions, duration_s;
   bool until_capture = false;
-  uint64_t seed = 0;
+  std::string seed;
   std::string out;
   bool no_plots = false;
   bool no_record = false;  // distributed: skip OUT/run.mcap
@@ -59,11 +61,11 @@ class ProgressBar {
 int run_mission(const RunArgs& args, CLI::App* cmd) {
   const RunArgs* a = &args;
   std::vector<scenario::Override> extra;
-  if (cmd->count("--pulses")) extra.push_back({"run.pulses", std::to_string(a->pulses)});
-  if (cmd->count("--revolutions")) extra.push_back({"run.revolutions", std::to_string(a->revolutions)});
-  if (cmd->count("--duration")) extra.push_back({"run.duration_s", std::to_string(a->duration_s)});
+  if (cmd->count("--pulses")) extra.push_back({"run.pulses", a->pulses});
+  if (cmd->count("--revolutions")) extra.push_back({"run.revolutions", a->revolutions});
+  if (cmd->count("--duration")) extra.push_back({"run.duration_s", a->duration_s});
   if (a->until_capture) extra.push_back({"run.until_capture", "true"});
-  if (cmd->count("--seed")) extra.push_back({"run.seed", std::to_string(a->seed)});
+  if (cmd->count("--seed")) extra.push_back({"run.seed", a->seed});
   if (!a->out.empty()) extra.push_back({"run.output_dir", a->out});
   if (a->mode == "distributed") extra.push_back({"run.mode", "RUN_MODE_DISTRIBUTED"});
   if (!a->pacing.empty()) {
@@ -136,12 +138,12 @@ void add_run_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--mode", a->mode, "inproc (cores in one process) or distributed (DDS services)")
       ->check(CLI::IsMember({"inproc", "distributed"}));
   auto* g = cmd->add_option_group("stop", "stop condition (default: the scenario's)");
-  g->add_option("--pulses", a->pulses, "number of pulse periods");
+  g->add_option("--pulses", a->pulses, "number of pulse periods (integer >= 1)");
   g->add_option("--revolutions", a->revolutions, "revolutions of the initial spin");
   g->add_option("--duration", a->duration_s, "simulated seconds");
   g->add_flag("--until-capture", a->until_capture, "until the rate is below the capture rate");
   g->require_option(0, 1);
-  cmd->add_option("--seed", a->seed, "random seed (default: the scenario's)");
+  cmd->add_option("--seed", a->seed, "random seed, an integer in [0, 2^64) (default: the scenario's)");
   cmd->add_option("--out", a->out, "output folder (default: the scenario's run.output_dir)");
   cmd->add_flag("--no-plots", a->no_plots, "skip the PNG plots");
   cmd->add_flag("--no-record", a->no_record,

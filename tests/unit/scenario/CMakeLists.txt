@@ -6,4 +6,5 @@ despin_add_test(NAME test_scenario
     test_overrides.cpp
     test_material_library.cpp
     test_profile_table.cpp
+    test_load_bounds.cpp
   LIBS despin_scenario GTest::gmock)

@@ -157,7 +157,7 @@ TEST(ScenarioErrors, TargetPhysicsChecks) {
 
 TEST(ScenarioErrors, JitterOptimiserRunChecks) {
   EXPECT_THAT(ref_error({{"jitter.angle_2.sigma_urad", "-1"}}),
-              HasSubstr("jitter.angle_2.sigma_urad = -1 urad: allowed range [0, inf) urad"));
+              HasSubstr("jitter.angle_2.sigma_urad = -1 urad: allowed range [0, 100000] urad"));
   EXPECT_THAT(ref_error({{"jitter.angle_1.tau_s", "0"}}), HasSubstr("jitter.angle_1.tau_s = 0 s"));
   EXPECT_THAT(ref_error({{"jitter.time_step_s", "0"}}), HasSubstr("jitter.time_step_s = 0 s"));
   EXPECT_THAT(ref_error({{"target_position.tau_s", "-2"}}), HasSubstr("target_position.tau_s = -2 s"));
@@ -174,7 +174,7 @@ TEST(ScenarioErrors, JitterOptimiserRunChecks) {
   EXPECT_THAT(ref_error({{"run.until_capture", "false"}}), HasSubstr("run.until_capture = false"));
   EXPECT_THAT(ref_error({{"run.capture_rate_deg_s", "0"}}),
               HasSubstr("run.capture_rate_deg_s = 0 deg/s"));
-  EXPECT_THAT(ref_error({{"run.time_scale", "0"}}), HasSubstr("run.time_scale = 0: allowed range (0, inf)"));
+  EXPECT_THAT(ref_error({{"run.time_scale", "0"}}), HasSubstr("run.time_scale = 0: allowed range (0, 1000000]"));
 }
 
 TEST(ScenarioErrors, StopConditionRequired) {
