@@ -7,6 +7,9 @@ find_package(nlohmann_json REQUIRED)
 add_library(despin_geometry STATIC
   target_mesh.cpp
   mesh_loader.cpp
+  assimp_import.cpp
+  mesh_winding.cpp
+  ply_header_check.cpp
   mass_properties.cpp
   embree_scene.cpp
   mesh_report.cpp

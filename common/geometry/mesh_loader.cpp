@@ -2,6 +2,10 @@
 // position across the file's sub-meshes (OBJ splits per material), materials resolved by name.
 #include "geometry/mesh_loader.hpp"
 
+#include "geometry/assimp_import.hpp"
+#include "geometry/mesh_winding.hpp"
+#include "geometry/ply_header_check.hpp"
+
 #include <assimp/Importer.hpp>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
@@ -64,16 +68,15 @@ TargetMesh load_target_mesh(const std::string& path, const physics::MaterialLibr
   if (std::filesystem::file_size(path, ec) == 0 && !ec)
     throw std::runtime_error(who + ": file is empty");
 
+  // assimp's PLY reader hangs or aborts on some malformed files: check them ourselves first.
+  if (looks_like_ply(path)) check_ply_file(path);
+
   // Triangulate splits polygons; JoinIdenticalVertices gives shared indices. Deliberately NOT
   // FindDegenerates / FindInvalidData / GenNormals: those would drop or alter exactly the faces
   // and values our own checks must see.
   Assimp::Importer importer;
   const aiScene* scene =
-      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
-  if (scene == nullptr)
-    throw std::runtime_error(who + ": cannot parse: " + importer.GetErrorString());
-  if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0 || scene->mRootNode == nullptr)
-    throw std::runtime_error(who + ": cannot parse: assimp returned an incomplete scene");
+      import_scene(importer, path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices, who);
 
   std::vector<std::pair<unsigned, aiMatrix4x4>> instances;
   collect_instances(scene->mRootNode, aiMatrix4x4(), instances);
@@ -148,6 +151,11 @@ TargetMesh load_target_mesh(const std::string& path, const physics::MaterialLibr
     for (unsigned f = 0; f < am->mNumFaces; ++f) {
       const aiFace& face = am->mFaces[f];
       if (face.mNumIndices != 3) continue;  // points/lines left by Triangulate
+      for (unsigned k = 0; k < 3; ++k)
+        if (face.mIndices[k] >= am->mNumVertices)
+          throw std::runtime_error(who + ": face " + std::to_string(f) + " of sub-mesh '" + sub +
+                                   "' has vertex index " + std::to_string(face.mIndices[k]) +
+                                   ", out of range [0, " + std::to_string(am->mNumVertices) + ")");
       Eigen::Vector3i t(local_to_global[face.mIndices[0]], local_to_global[face.mIndices[1]],
                         local_to_global[face.mIndices[2]]);
       if (mirrored) std::swap(t[1], t[2]);
@@ -178,6 +186,7 @@ TargetMesh load_target_mesh(const std::string& path, const physics::MaterialLibr
       << "), e.g. " << first_degenerate;
     throw std::runtime_error(s.str());
   }
+  require_outward_winding(mesh);
   bool any_irradiable = false;
   for (const auto& [name, index] : resolved) any_irradiable |= library.by_index(index).irradiable;
   if (!any_irradiable) {

@@ -1,8 +1,11 @@
-// despin check SCENARIO [--set k=v]: validate and print the resolved scenario.
+// despin check SCENARIO [--set k=v]: validate and print the resolved scenario. It loads the
+// scenario and builds the target model (mesh, materials, Embree scene, tracer) exactly as
+// `despin run` does, so it refuses what run would refuse.
 #include <iostream>
 #include <memory>
 
 #include "cli_common.hpp"
+#include "mission/target_model.hpp"
 
 namespace despin::cli {
 
@@ -14,6 +17,7 @@ void add_check_command(CLI::App& app, std::function<int()>& run) {
     run = [args] {
       return guarded("check", [&] {
         const auto scn = args->load();
+        const mission::TargetModel model(scn);
         std::cout << "# " << scn.source_path << ": OK (hash " << scn.hash << ")\n"
                   << scenario::resolved_text(scn);
         return 0;

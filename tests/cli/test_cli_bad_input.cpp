@@ -1,0 +1,78 @@
+// Issue 14 at the front door: `despin check` refuses exactly what `despin run` would, every
+// refusal is one message and exit 1, and nothing hangs.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+
+#include "run_despin.hpp"
+
+namespace {
+
+using despin_cli_test::despin;
+using despin_cli_test::Result;
+
+const std::string kDmsp = std::string(DESPIN_SOURCE_DIR) + "/deploy/scenarios/dmsp-5d2-f11.pbtxt";
+const std::string kMeshes = std::string(DESPIN_SOURCE_DIR) + "/tests/data/meshes/";
+
+bool contains(const Result& r, const std::string& s) { return r.out.find(s) != std::string::npos; }
+
+// check and run agree on a refusal: both exit 1 with `message`.
+void expect_both_refuse(const std::string& args, const std::string& message) {
+  const Result c = despin("check " + kDmsp + " " + args);
+  EXPECT_EQ(c.status, 1) << c.out;
+  EXPECT_EQ(c.out.rfind("despin check: ", 0), 0u) << c.out;
+  EXPECT_TRUE(contains(c, message)) << c.out;
+  const Result r = despin("run " + kDmsp + " " + args + " --no-plots --out /nonexistent-despin-out");
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_TRUE(contains(r, message)) << r.out;
+}
+
+TEST(BadInputCli, CheckLoadsTheMeshAsRunDoes) {
+  expect_both_refuse("--set target.mesh_path=" + kMeshes + "tetra_inward.obj",
+                     "mesh '" + kMeshes + "tetra_inward.obj': wound inward: signed volume");
+  expect_both_refuse("--set target.mesh_path=" + kMeshes + "tetra_index_out_of_range.gltf",
+                     "cannot use: assimp reports \"Some faces had out-of-range indices. Those "
+                     "faces were dropped.\"");
+}
+
+TEST(BadInputCli, MeritExpressionRefusedByCheck) {
+  expect_both_refuse("--set 'optimiser.merit_expression=sqrt(-1)'",
+                     "optimiser.merit_expression: evaluates to nan at Lx=-0.01");
+  expect_both_refuse("--set 'optimiser.merit_expression=Lz = 1'",
+                     "optimiser.merit_expression: assignment is not allowed");
+}
+
+TEST(BadInputCli, StopFlagsAreBoundedNeverWrapped) {
+  const Result neg = despin("run " + kDmsp + " --pulses -1 --no-plots");
+  EXPECT_EQ(neg.status, 1) << neg.out;
+  EXPECT_TRUE(contains(neg, "override 'run.pulses=-1': bad value '-1' for field 'run.pulses' of "
+                            "type uint64")) << neg.out;
+  const Result seed = despin("run " + kDmsp + " --seed 18446744073709551616 --pulses 1 --no-plots");
+  EXPECT_EQ(seed.status, 1) << seed.out;
+  EXPECT_TRUE(contains(seed, "bad value '18446744073709551616' for field 'run.seed' of type uint64"))
+      << seed.out;
+  const Result dur = despin("run " + kDmsp + " --duration 1e300 --no-plots");
+  EXPECT_EQ(dur.status, 1) << dur.out;
+  EXPECT_TRUE(contains(dur, "run.duration_s = 1e+300 s: allowed range [0.02, 315576000] s"))
+      << dur.out;
+  const Result rev = despin("run " + kDmsp + " --revolutions 1e300 --no-plots");
+  EXPECT_EQ(rev.status, 1) << rev.out;
+  EXPECT_TRUE(contains(rev, "run.revolutions = 1e+300: allowed range")) << rev.out;
+}
+
+TEST(BadInputCli, FifoScenarioRefusedAtOnce) {
+  const std::string fifo = std::filesystem::temp_directory_path() /
+                           ("despin_cli_fifo_" + std::to_string(::getpid()) + ".pbtxt");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const Result r = despin("check " + fifo);
+  std::filesystem::remove(fifo);
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_TRUE(contains(r, "despin check: " + fifo +
+                              ": cannot read: not a regular file (a device, FIFO or socket)"))
+      << r.out;
+}
+
+}  // namespace
