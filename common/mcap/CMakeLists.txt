@@ -13,6 +13,8 @@ configure_file(despin_idl_text.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/desp
 add_library(despin_mcap STATIC
   despin_schemas.cpp
   reader.cpp
+  chunk_decompress.cpp
+  data_crc.cpp
   records.cpp
   recover.cpp
   sink.cpp

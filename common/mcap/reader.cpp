@@ -1,7 +1,5 @@
 #include "mcap/reader.hpp"
 
-#include <zstd.h>
-
 #include <algorithm>
 #include <cstring>
 #include <fstream>
@@ -17,29 +15,6 @@ std::span<const std::uint8_t> sub(const Bytes& b, std::uint64_t from, std::uint6
 }
 
 }  // namespace
-
-Bytes decompress_chunk(const ChunkHeader& chunk, std::uint64_t file_offset) {
-  const std::string at = "Chunk at offset " + std::to_string(file_offset);
-  Bytes out;
-  if (chunk.compression.empty()) {
-    out.assign(chunk.records.begin(), chunk.records.end());
-  } else if (chunk.compression == "zstd") {
-    if (chunk.uncompressed_size > (std::uint64_t{1} << 34))
-      throw FormatError(at + ": uncompressed_size " + std::to_string(chunk.uncompressed_size) + " is implausible");
-    out.resize(chunk.uncompressed_size);
-    const std::size_t n = ZSTD_decompress(out.data(), out.size(), chunk.records.data(), chunk.records.size());
-    if (ZSTD_isError(n)) throw FormatError(at + ": zstd: " + ZSTD_getErrorName(n));
-    out.resize(n);
-  } else {
-    throw FormatError(at + ": compression \"" + chunk.compression + "\" not supported (zstd or none)");
-  }
-  if (out.size() != chunk.uncompressed_size)
-    throw FormatError(at + ": uncompressed_size field " + std::to_string(chunk.uncompressed_size) + ", records hold " +
-                      std::to_string(out.size()) + " bytes");
-  if (chunk.uncompressed_crc != 0 && crc32(out) != chunk.uncompressed_crc)
-    throw FormatError(at + ": uncompressed_crc mismatch");
-  return out;
-}
 
 Reader Reader::open(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

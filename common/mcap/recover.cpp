@@ -14,7 +14,11 @@ RecoverReport recover(std::span<const std::uint8_t> in, MessageSink& out) {
   if (in.size() < kMagic.size() || !std::equal(kMagic.begin(), kMagic.end(), in.begin()))
     throw FormatError("recover: input does not start with the MCAP magic");
   std::set<std::uint16_t> schemas, channels;
+  std::uint64_t kept_without_crc = 0;  // records no chunk CRC covers
+  bool in_verified_chunk = false;
   auto handle = [&](const RecordView& r) {
+    if (!in_verified_chunk && (r.op == Op::Schema || r.op == Op::Channel || r.op == Op::Message))
+      ++kept_without_crc;
     switch (r.op) {
       case Op::Schema: {
         auto s = decode_schema(r.content);
@@ -52,13 +56,16 @@ RecoverReport recover(std::span<const std::uint8_t> in, MessageSink& out) {
     }
     if (rec.op == Op::DataEnd || rec.op == Op::Footer) {
       rep.reached_data_end = rec.op == Op::DataEnd;
+      if (rep.reached_data_end) rep.data_crc = check_data_crc(in.subspan(0, p)).state;
       rep.stop_reason = std::string(op_name(rec.op)) + " at offset " + std::to_string(at);
       rep.bytes_used = p;
       break;
     }
     try {
       if (rec.op == Op::Chunk) {
-        const Bytes records = decompress_chunk(decode_chunk(rec.content), at);
+        const ChunkHeader chunk = decode_chunk(rec.content);
+        const Bytes records = decompress_chunk(chunk, at);
+        in_verified_chunk = chunk.uncompressed_crc != 0;
         // Decode the whole chunk first so a damaged one contributes nothing.
         std::vector<RecordView> inner;
         std::size_t cp = 0;
@@ -75,8 +82,10 @@ RecoverReport recover(std::span<const std::uint8_t> in, MessageSink& out) {
     } catch (const FormatError&) {
       if (rec.op == Op::Chunk) ++rep.chunks_dropped;
     }
+    in_verified_chunk = false;
     rep.bytes_used = p;
   }
+  rep.unverified_records = rep.data_crc == DataCrcState::kMatch ? 0 : kept_without_crc;
   return rep;
 }
 

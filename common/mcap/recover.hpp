@@ -2,13 +2,16 @@
 // full disk): walks the data section from the start, keeps every Schema and Channel and
 // every Chunk that is complete with a matching CRC (and any loose Message), stops at the
 // first record that runs past the end of the input, and writes a fresh file with
-// indexes, statistics and summary. Never throws on damaged input past the Header.
+// indexes, statistics and summary. Never throws on damaged input past the Header; memory is
+// bounded by the input size (chunk decompression grows with the real output, never with a
+// header's claim). What no CRC vouches for is counted in unverified_records.
 #pragma once
 
 #include <cstdint>
 #include <span>
 #include <string>
 
+#include "mcap/data_crc.hpp"
 #include "mcap/message_sink.hpp"
 #include "mcap/writer.hpp"
 
@@ -23,6 +26,12 @@ struct RecoverReport {
   std::uint64_t messages_orphaned = 0;  // on a channel never defined: cannot be kept
   bool reached_data_end = false;        // input had an intact DataEnd: nothing lost
   std::string stop_reason;
+  // The input's data-section CRC. Schema, Channel and Message records outside chunks (and
+  // inside chunks without an uncompressed_crc) have no CRC of their own: unless the data CRC
+  // matches they are kept but unverified, and the output is not complete.
+  DataCrcState data_crc = DataCrcState::kNoDataEnd;
+  std::uint64_t unverified_records = 0;
+  bool complete() const { return reached_data_end && data_crc != DataCrcState::kMismatch && unverified_records == 0; }
 };
 
 // Throws FormatError only when the input does not even start with the MCAP magic.

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <new>
 
 namespace despin::cli {
 
@@ -20,6 +21,12 @@ scenario::LoadedScenario ScenarioArgs::load(const std::vector<scenario::Override
 int guarded(const std::string& command, const std::function<int()>& body) {
   try {
     return body();
+  } catch (const std::bad_alloc&) {
+    // Never "std::bad_alloc": say what happened and that the input is the likely cause.
+    std::cerr << "despin " << command
+              << ": out of memory (an input claims more data than this machine can hold; it is "
+                 "probably corrupt)" << std::endl;
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "despin " << command << ": " << e.what() << std::endl;
     return 1;

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "cli_common.hpp"
+#include "mcap/data_crc.hpp"
 #include "mcap/reader.hpp"
 #include "mission_report.hpp"
 #include "scenario/scenario.pb.h"
@@ -21,6 +22,7 @@ struct ReportArgs {
   std::string out = "out/report";
   std::string target_id;
   std::string scenario_path;  // the run's scenario, when the recording lacks its announcement
+  bool ignore_crc = false;    // forensics: read a recording whose data-section CRC mismatches
 };
 }  // namespace
 
@@ -32,10 +34,13 @@ void add_report_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--target-id", a->target_id, "target to report (default: the first recorded)");
   cmd->add_option("--scenario", a->scenario_path,
                   "scenario of the run (rate, efficiency, capture rate), instead of the recorded announcement");
+  cmd->add_flag("--ignore-crc", a->ignore_crc,
+                "read the recording even if its data-section CRC does not match (forensics; the figures may be wrong)");
   cmd->callback([a, &run] {
     run = [a] {
       return guarded("report", [&] {
         const auto reader = mcap::Reader::open(a->file);
+        if (!a->ignore_crc) mcap::require_data_crc(reader.bytes(), a->file);
         const ground::RecordedMission m = ground::mission_from_recording(reader, a->target_id);
         scenario::Scenario scn;
         if (!a->scenario_path.empty()) {

@@ -48,10 +48,12 @@ int main(int argc, char** argv) {
       const auto r = despin::mcap::recover_file(in_path, out_path, wo);
       std::printf(
           "{\"input_bytes\":%llu,\"bytes_used\":%llu,\"chunks_kept\":%llu,\"chunks_dropped\":%llu,"
-          "\"messages\":%llu,\"messages_orphaned\":%llu,\"complete\":%s}\n",
+          "\"messages\":%llu,\"messages_orphaned\":%llu,\"data_crc\":\"%s\",\"unverified_records\":%llu,"
+          "\"complete\":%s}\n",
           (unsigned long long)r.input_bytes, (unsigned long long)r.bytes_used, (unsigned long long)r.chunks_kept,
           (unsigned long long)r.chunks_dropped, (unsigned long long)r.messages, (unsigned long long)r.messages_orphaned,
-          r.reached_data_end ? "true" : "false");
+          despin::mcap::to_string(r.data_crc), (unsigned long long)r.unverified_records,
+          r.complete() ? "true" : "false");
       return 0;
     }
     std::signal(SIGINT, on_signal);

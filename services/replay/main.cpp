@@ -1,6 +1,6 @@
 // despin-replay FILE: republishes a despin MCAP recording on Cyclone DDS.
 //   despin-replay FILE [--rate R | --as-fast-as-possible] [--topics A,B] [--start S]
-//                 [--end S] [--loop] [--wait-readers N [--wait-timeout S]]
+//                 [--end S] [--loop] [--wait-readers N [--wait-timeout S]] [--ignore-crc]
 // Prints one JSON line (published per topic) at the end; stops on SIGINT/SIGTERM.
 #include <CLI/CLI.hpp>
 
@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "mcap/data_crc.hpp"
 #include "replay.hpp"
 
 namespace {
@@ -27,6 +28,9 @@ int main(int argc, char** argv) {
   app.add_option("--start", o.start_s, "start this many seconds after the first message")->check(CLI::Range(0.0, 1e12));
   app.add_option("--end", o.end_s, "stop at this many seconds after the first message")->check(CLI::Range(0.0, 1e12));
   app.add_flag("--loop", o.loop, "repeat until interrupted");
+  bool ignore_crc = false;
+  app.add_flag("--ignore-crc", ignore_crc,
+               "replay even if the data-section CRC does not match (forensics: corrupt samples may be published)");
   app.add_option("--wait-readers", o.wait_for_readers, "wait for this many matched readers per topic first")->check(CLI::Range(0, 1000));
   app.add_option("--wait-timeout", o.wait_timeout_s, "give up waiting for readers after this [s]")->check(CLI::Range(0.0, 3600.0));
   CLI11_PARSE(app, argc, argv);
@@ -35,6 +39,7 @@ int main(int argc, char** argv) {
   o.stop = &g_stop;
   try {
     const auto rec = despin::mcap::Reader::open(file);
+    if (!ignore_crc) despin::mcap::require_data_crc(rec.bytes(), file);
     const auto r = despin::ground::replay(rec, o);
     std::string json = "{\"published\":" + std::to_string(r.published) + ",\"loops\":" + std::to_string(r.loops) +
                        ",\"skipped\":" + std::to_string(r.skipped_foreign) + ",\"topics\":{";

@@ -7,6 +7,12 @@
 #include <filesystem>
 #include <string>
 
+#include <algorithm>
+#include <fstream>
+#include <iterator>
+
+#include "mcap/despin_schemas.hpp"
+#include "mcap/writer.hpp"
 #include "run_despin.hpp"
 
 namespace {
@@ -73,6 +79,39 @@ TEST(BadInputCli, FifoScenarioRefusedAtOnce) {
   EXPECT_TRUE(contains(r, "despin check: " + fifo +
                               ": cannot read: not a regular file (a device, FIFO or socket)"))
       << r.out;
+}
+
+TEST(BadInputCli, ReportRefusesADataCrcMismatchUnlessIgnored) {
+  namespace mcap = despin::mcap;
+  const std::string path = std::filesystem::temp_directory_path() /
+                           ("despin_cli_crc_" + std::to_string(::getpid()) + ".mcap");
+  {
+    mcap::Writer w(path);
+    const auto s = w.add_schema(mcap::despin_schema("TwinState"));
+    const auto c = w.add_channel(mcap::despin_channel("TwinState", s));
+    const mcap::Bytes payload = {0x00, 0x01, 0x00, 0x00, 1, 2, 3, 4};
+    w.write(mcap::MessageRef{c, 0, 1000, 1000, payload});
+    w.close();
+  }
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  const size_t at = bytes.find("module despin");
+  ASSERT_NE(at, std::string::npos);
+  bytes[at + 2] ^= 0x20;  // one flipped bit in the schema text: no chunk CRC covers it
+  std::ofstream(path, std::ios::binary) << bytes;
+
+  const std::string out = std::filesystem::temp_directory_path() / "despin_cli_crc_out";
+  const Result r = despin("report " + path + " --out " + out);
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_TRUE(contains(r, "despin report: " + path + ": DataEnd data_section_crc mismatch at offset "))
+      << r.out;
+  EXPECT_TRUE(contains(r, "the data section is corrupt; --ignore-crc reads it anyway (forensics)")) << r.out;
+  // --ignore-crc gets past the CRC (this recording has no pulses to report, a different error).
+  const Result f = despin("report " + path + " --ignore-crc --out " + out);
+  EXPECT_FALSE(contains(f, "data_section_crc")) << f.out;
+  std::filesystem::remove(path);
+  std::filesystem::remove_all(out);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 despin_add_test(NAME test_mcap
-  SOURCES test_records.cpp test_writer_reader.cpp test_recover.cpp test_split.cpp
+  SOURCES test_records.cpp test_writer_reader.cpp test_recover.cpp test_split.cpp test_corrupt_input.cpp
   LIBS despin_mcap)
 # The recorder core over Cyclone DDS in one process (loopback profile, own domain ids).
 despin_add_test(NAME test_ground SOURCES test_recorder.cpp LIBS despin_ground)

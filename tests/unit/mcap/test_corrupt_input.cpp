@@ -1,0 +1,127 @@
+// Issue 14: a corrupt data section is refused by readers that analyse it (data CRC), recover
+// marks what no CRC vouches for, and no chunk header's size claim is allocated on trust.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstring>
+
+#include "mcap/data_crc.hpp"
+#include "mcap/reader.hpp"
+#include "mcap/recover.hpp"
+#include "test_support.hpp"
+
+using namespace despin::mcap;
+using mcaptest::write_file;
+
+namespace {
+
+RecoverReport recover_into_memory(std::span<const std::uint8_t> in, Bytes* out = nullptr) {
+  auto sink = std::make_unique<MemorySink>();
+  MemorySink* mem = sink.get();
+  Writer w(std::move(sink));
+  const RecoverReport rep = recover(in, w);
+  w.close();
+  if (out) *out = mem->bytes();
+  return rep;
+}
+
+// Offset of the first occurrence of `text` in `b`.
+std::size_t find(const Bytes& b, const std::string& text) {
+  const auto it = std::search(b.begin(), b.end(), text.begin(), text.end());
+  return static_cast<std::size_t>(it - b.begin());
+}
+
+void put_u64_at(Bytes& b, std::size_t at, std::uint64_t v) {
+  for (int k = 0; k < 8; ++k) b[at + k] = static_cast<std::uint8_t>(v >> (8 * k));
+}
+
+TEST(McapCorruptInput, IntactFileDataCrcMatches) {
+  WriterOptions opt;
+  opt.chunk_size_bytes = 3000;
+  const Bytes f = write_file(200, opt);
+  EXPECT_EQ(check_data_crc(f).state, DataCrcState::kMatch);
+  EXPECT_NO_THROW(require_data_crc(f, "f.mcap"));
+  const RecoverReport rep = recover_into_memory(f);
+  EXPECT_EQ(rep.data_crc, DataCrcState::kMatch);
+  EXPECT_EQ(rep.unverified_records, 0u);
+  EXPECT_TRUE(rep.complete());
+}
+
+TEST(McapCorruptInput, CorruptSchemaFailsTheDataCrcAndRecoverMarksIt) {
+  WriterOptions opt;
+  opt.chunk_size_bytes = 3000;
+  Bytes f = write_file(200, opt);
+  // Flip one byte of the first schema's IDL text: no chunk CRC covers the Schema records.
+  const std::size_t at = find(f, "module despin");
+  ASSERT_LT(at, f.size());
+  f[at + 2] ^= 0x20;
+  const DataCrcCheck c = check_data_crc(f);
+  EXPECT_EQ(c.state, DataCrcState::kMismatch);
+  try {
+    require_data_crc(f, "f.mcap");
+    ADD_FAILURE() << "corrupt data section accepted";
+  } catch (const FormatError& e) {
+    char expected[256];
+    std::snprintf(expected, sizeof expected,
+                  "f.mcap: DataEnd data_section_crc mismatch at offset %llu (recorded 0x%08x, "
+                  "computed 0x%08x): the data section is corrupt; --ignore-crc reads it anyway "
+                  "(forensics)",
+                  static_cast<unsigned long long>(c.data_end_offset), c.recorded, c.computed);
+    EXPECT_EQ(std::string(e.what()), expected);
+  }
+  // recover keeps what it can but says the result is not a verified copy.
+  const RecoverReport rep = recover_into_memory(f);
+  EXPECT_TRUE(rep.reached_data_end);
+  EXPECT_EQ(rep.data_crc, DataCrcState::kMismatch);
+  EXPECT_EQ(rep.unverified_records, 4u);  // 2 schemas + 2 channels outside the chunks
+  EXPECT_FALSE(rep.complete());
+}
+
+TEST(McapCorruptInput, HugeChunkSizeClaimIsNeverAllocated) {
+  WriterOptions opt;
+  opt.compression = Compression::Zstd;
+  opt.chunk_size_bytes = 3000;
+  const Bytes good = write_file(600, opt);
+  const Reader r(good);
+  ASSERT_GT(r.chunk_indexes().size(), 2u);
+  const auto& ci = r.chunk_indexes()[1];
+  // Chunk content: message_start_time, message_end_time, uncompressed_size (u64 each).
+  const std::size_t size_at = ci.chunk_start_offset + kRecordPrefix + 16;
+  Bytes f = good;
+  put_u64_at(f, size_at, std::uint64_t{8} << 30);  // 8 GiB in a file of a few kB
+  RecoverReport rep;
+  ASSERT_NO_THROW(rep = recover_into_memory(f));
+  EXPECT_EQ(rep.chunks_dropped, 1u);
+  EXPECT_EQ(rep.chunks_kept, r.chunk_indexes().size() - 1);
+  // The reader names the claim and why it is not believed.
+  const std::size_t records = ci.compressed_size;
+  try {
+    Reader(f).verify();
+    ADD_FAILURE() << "accepted";
+  } catch (const FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  ": uncompressed_size 8589934592 for " + std::to_string(records) +
+                  " compressed bytes is beyond zstd's 32768:1 ceiling (corrupt header)"),
+              std::string::npos)
+        << e.what();
+  }
+  // A claim within the ceiling but larger or smaller than the data: refused by what zstd
+  // produced, with memory following the real output.
+  Bytes g = good;
+  put_u64_at(g, size_at, ci.uncompressed_size + 100000);
+  EXPECT_EQ(recover_into_memory(g).chunks_dropped, 1u);
+  Bytes h = good;
+  put_u64_at(h, size_at, ci.uncompressed_size - 1);
+  ChunkHeader ch = decode_chunk(std::span<const std::uint8_t>(h).subspan(
+      ci.chunk_start_offset + kRecordPrefix, ci.chunk_length - kRecordPrefix));
+  try {
+    decompress_chunk(ch, ci.chunk_start_offset);
+    ADD_FAILURE() << "accepted";
+  } catch (const FormatError& e) {
+    EXPECT_EQ(std::string(e.what()), "Chunk at offset " + std::to_string(ci.chunk_start_offset) +
+                                         ": records decompress to more than uncompressed_size " +
+                                         std::to_string(ci.uncompressed_size - 1));
+  }
+}
+
+}  // namespace
