@@ -32,16 +32,23 @@ void put3(std::ostringstream& os, const Vec3& v) { put(os, v.x()); put(os, v.y()
 
 void write_file_atomically(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".partial";
+  // On every failure the .partial file goes too: nothing half-written stays behind.
+  auto fail = [&](const std::string& why) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw std::runtime_error("cannot write " + path + why);
+  };
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) fail(": a directory is in the way");
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw std::runtime_error("cannot write " + path);
+    if (!f) fail("");
     f << text;
     f.flush();
-    if (!f) throw std::runtime_error("cannot write " + path + " (disk full?)");
+    if (!f) fail(" (disk full?)");
   }
-  std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("cannot write " + path + ": " + ec.message());
+  if (ec) fail(": " + ec.message());
 }
 
 void write_pulses_csv(const std::vector<PulseRecord>& records, const std::string& path) {

@@ -57,6 +57,22 @@ class ProgressBar {
   int last_ = -1;
 };
 
+// Refuses, before any work, an output folder that is a file or whose summary.json or
+// pulses.csv is taken by a directory (a long run would otherwise fail only at its end).
+void require_writable_outputs(const std::string& out_dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(out_dir, ec) && !fs::is_directory(out_dir, ec))
+    throw std::runtime_error("run.output_dir = '" + out_dir + "': exists and is not a directory");
+  fs::create_directories(out_dir, ec);
+  if (ec) throw std::runtime_error("run.output_dir = '" + out_dir + "': cannot create: " + ec.message());
+  for (const char* name : {"summary.json", "pulses.csv"}) {
+    const std::string p = out_dir + "/" + name;
+    if (fs::is_directory(p, ec))
+      throw std::runtime_error(p + ": a directory is in the way of the output file; remove it or choose another --out");
+  }
+}
+
 // The whole run; throws on any error (services::Interrupted on Ctrl-C in distributed mode).
 int run_mission(const RunArgs& args, CLI::App* cmd) {
   const RunArgs* a = &args;
@@ -77,7 +93,7 @@ int run_mission(const RunArgs& args, CLI::App* cmd) {
   const auto scn = a->scenario.load(extra);
   const bool distributed = scn.proto.run().mode() == scenario::RUN_MODE_DISTRIBUTED;
   const std::string out_dir = scn.proto.run().output_dir();
-  std::filesystem::create_directories(out_dir);
+  require_writable_outputs(out_dir);
 
   const mission::StopRule stop = mission::stop_rule(scn);
   ProgressBar bar;

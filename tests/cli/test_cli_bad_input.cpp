@@ -114,4 +114,19 @@ TEST(BadInputCli, ReportRefusesADataCrcMismatchUnlessIgnored) {
   std::filesystem::remove_all(out);
 }
 
+TEST(BadInputCli, OutputPathTakenByADirectoryRefusedBeforeTheRunNoPartialLeft) {
+  const std::filesystem::path out = std::filesystem::temp_directory_path() /
+                                    ("despin_cli_out_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(out / "summary.json");
+  const Result r = despin("run " + kDmsp + " --pulses 3 --no-plots --out " + out.string());
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_TRUE(contains(r, "despin run: " + (out / "summary.json").string() +
+                              ": a directory is in the way of the output file; remove it or "
+                              "choose another --out"))
+      << r.out;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(out))
+    EXPECT_EQ(e.path().string().find(".partial"), std::string::npos) << e.path();
+  std::filesystem::remove_all(out);
+}
+
 }  // namespace
