@@ -61,13 +61,14 @@ std::string describe(const MeritVariables& v) {
          num(v.wx) + ", wy=" + num(v.wy) + ", wz=" + num(v.wz);
 }
 
-// Every combination of each variable's low, zero and high test value (merit_expression.hpp).
-std::vector<MeritVariables> test_points() {
+// Calls fn on every combination of each variable's low, zero and high test value
+// (merit_expression.hpp) until fn returns false; no allocation (a constructor runs it).
+template <class Fn>
+void for_each_test_point(Fn&& fn) {
   const double l = kMeritTestRange.L_max_kgm2_s, w = kMeritTestRange.omega_max_rad_s;
   const double signed_l[] = {-l, 0.0, l}, signed_w[] = {-w, 0.0, w};
   const double e[] = {0.0, kMeritTestRange.E_max_J}, c[] = {0.0, 1.0};
   const double f[] = {0.0, kMeritTestRange.phi_max_J_cm2};
-  std::vector<MeritVariables> out;
   for (double lx : signed_l)
     for (double ly : signed_l)
       for (double lz : signed_l)
@@ -78,9 +79,8 @@ std::vector<MeritVariables> test_points() {
                 for (double wy : signed_w)
                   for (double wz : signed_w) {
                     const double L = std::sqrt(lx * lx + ly * ly + lz * lz);
-                    out.push_back(MeritVariables{lx, ly, lz, L, ee, cc, ff, wx, wy, wz});
+                    if (!fn(MeritVariables{lx, ly, lz, L, ee, cc, ff, wx, wy, wz})) return;
                   }
-  return out;
 }
 
 }  // namespace
@@ -122,17 +122,26 @@ MeritExpression::MeritExpression(const std::string& expr)
   }
   // A NaN or infinite merit holds fire silently, so it is refused here, where check and run
   // both construct the expression.
-  const std::vector<MeritVariables> points = test_points();
-  std::vector<double> merit(points.size());
+  bool found = false;  // a point where the merit is not finite
+  MeritVariables bad;
+  double bad_merit = 0.0;
   try {
-    evaluate_many(points.data(), merit.data(), points.size());
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    for_each_test_point([&](const MeritVariables& point) {
+      state_->vars = point;
+      const double m = p.Eval();
+      if (std::isfinite(m)) return true;
+      found = true;
+      bad = point;
+      bad_merit = m;
+      return false;
+    });
   } catch (const mu::Parser::exception_type& e) {
     throw std::invalid_argument(error_text(expr, e.GetMsg(), e.GetPos()));
   }
-  for (size_t k = 0; k < points.size(); ++k) {
-    if (std::isfinite(merit[k])) continue;
-    throw std::invalid_argument("merit expression: evaluates to " + num(merit[k]) + " at " +
-                                describe(points[k]) + " (tested at the low, zero and high end of "
+  if (found) {
+    throw std::invalid_argument("merit expression: evaluates to " + num(bad_merit) + " at " +
+                                describe(bad) + " (tested at the low, zero and high end of "
                                 "each variable's range; a merit must be a finite number):\n  " + expr);
   }
 }
