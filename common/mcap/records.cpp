@@ -268,7 +268,8 @@ std::uint32_t decode_data_end(std::span<const std::uint8_t> s) {
 }
 
 bool next_record(std::span<const std::uint8_t> data, std::size_t& pos, RecordView& rec) {
-  if (data.size() - pos < kRecordPrefix) return false;
+  // pos may come from an index in the file: past the end is "no record", never a wrap-around.
+  if (pos > data.size() || data.size() - pos < kRecordPrefix) return false;
   std::uint64_t len = 0;
   for (int i = 0; i < 8; ++i) len |= static_cast<std::uint64_t>(data[pos + 1 + i]) << (8 * i);
   if (len > data.size() - pos - kRecordPrefix) return false;

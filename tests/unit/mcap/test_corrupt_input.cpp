@@ -125,3 +125,28 @@ TEST(McapCorruptInput, HugeChunkSizeClaimIsNeverAllocated) {
 }
 
 }  // namespace
+
+// Found by fuzz/fuzz_mcap_reader: a MessageIndex entry whose offset lies past the end of its
+// chunk made next_record() wrap around (SEGV); now it is a FormatError.
+TEST(McapCorruptInput, IndexOffsetPastTheEndIsAFormatError) {
+  Bytes pos_past_end(100, 0);
+  std::size_t p = 1000;
+  RecordView rec{};
+  EXPECT_FALSE(next_record(pos_past_end, p, rec));
+  EXPECT_EQ(p, 1000u);
+
+  const Reader r = Reader::open(std::string(DESPIN_SOURCE_DIR) +
+                                "/tests/data/mcap/message_index_offset_past_end.mcap");
+  bool refused = false;
+  for (const auto& [id, channel] : r.channels()) {
+    try {
+      (void)r.messages_by_index(id);
+    } catch (const FormatError& e) {
+      EXPECT_EQ(std::string(e.what()),
+                std::string(DESPIN_SOURCE_DIR) + "/tests/data/mcap/message_index_offset_past_end.mcap: "
+                "offset 819: MessageIndex offset 59766 is not a Message");
+      refused = true;
+    }
+  }
+  EXPECT_TRUE(refused);
+}
