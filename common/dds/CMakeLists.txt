@@ -3,6 +3,12 @@
 find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
 
+# The type support every topic is created with (safe_type.hpp), alone so the DDS fuzz
+# target links it without the participant code.
+add_library(despin_dds_types STATIC safe_type.cpp)
+target_include_directories(despin_dds_types PUBLIC ${DESPIN_SOURCE_DIR}/common)
+target_link_libraries(despin_dds_types PUBLIC despin_idl_fastdds fastrtps fastcdr PRIVATE despin_warnings)
+
 add_library(despin_dds STATIC
   endpoint.cpp
   loopback_guard.cpp
@@ -11,4 +17,4 @@ add_library(despin_dds STATIC
 target_include_directories(despin_dds PUBLIC ${DESPIN_SOURCE_DIR}/common)
 target_compile_definitions(despin_dds PRIVATE
   DESPIN_DDS_DEFAULT_PROFILE="${DESPIN_SOURCE_DIR}/deploy/dds/fastdds-loopback.xml")
-target_link_libraries(despin_dds PUBLIC despin_idl_fastdds fastrtps fastcdr PRIVATE despin_warnings)
+target_link_libraries(despin_dds PUBLIC despin_dds_types despin_idl_fastdds fastrtps fastcdr PRIVATE despin_warnings)

@@ -14,6 +14,7 @@
 #include <string_view>
 
 #include "dds/loopback_guard.hpp"
+#include "dds/safe_type.hpp"
 #include "dds/topics.hpp"
 
 namespace eprosima::fastdds::dds {
@@ -95,7 +96,8 @@ class ParticipantCore {
 
 template <class T>
 eprosima::fastdds::dds::Topic* Participant::topic(std::string_view name) {
-  return core_->topic(name, [] { return new typename TopicTraits<T>::PubSubType(); });
+  // SafeType: a peer's undecodable sample is dropped and counted, never thrown into take().
+  return core_->topic(name, [] { return new SafeType<typename TopicTraits<T>::PubSubType>(); });
 }
 
 }  // namespace despin::dds
