@@ -4,12 +4,26 @@ find_package(assimp REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
-add_library(despin_geometry STATIC
+if(TARGET assimp::assimp)
+  set(_despin_assimp assimp::assimp)
+else()
+  set(_despin_assimp ${ASSIMP_LIBRARIES})
+endif()
+
+# The mesh loader alone (assimp and its guards), so the mesh fuzz targets link only it.
+add_library(despin_mesh_loader STATIC
   target_mesh.cpp
   mesh_loader.cpp
   assimp_import.cpp
   mesh_winding.cpp
   ply_header_check.cpp
+)
+target_include_directories(despin_mesh_loader PUBLIC ${DESPIN_SOURCE_DIR}/common)
+target_link_libraries(despin_mesh_loader
+  PUBLIC despin_physics Eigen3::Eigen
+  PRIVATE ${_despin_assimp} despin_warnings)
+
+add_library(despin_geometry STATIC
   mass_properties.cpp
   embree_scene.cpp
   mesh_report.cpp
@@ -17,11 +31,6 @@ add_library(despin_geometry STATIC
   primitives.cpp
 )
 target_include_directories(despin_geometry PUBLIC ${DESPIN_SOURCE_DIR}/common)
-if(TARGET assimp::assimp)
-  set(_despin_assimp assimp::assimp)
-else()
-  set(_despin_assimp ${ASSIMP_LIBRARIES})
-endif()
 target_link_libraries(despin_geometry
-  PUBLIC despin_physics embree Eigen3::Eigen nlohmann_json::nlohmann_json
+  PUBLIC despin_mesh_loader despin_physics embree Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE ${_despin_assimp} despin_warnings)
