@@ -17,6 +17,7 @@ PACKAGES=(
   cyclonedds-dev cyclonedds-tools    # ground segment (Cyclone DDS, idlc)
   libzstd-dev zlib1g-dev             # MCAP chunk compression and CRC-32
   libgtest-dev libgmock-dev libbenchmark-dev     # tests and benchmarks
+  clang libclang-rt-14-dev           # fuzz targets: libFuzzer, ASan, UBSan (fuzz/)
   iproute2 procps                    # ip netns for multi-host tests, pkill/ps
   python3                            # integration test scripts read summary.json
 )
