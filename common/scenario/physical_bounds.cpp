@@ -38,6 +38,21 @@ void check_rate(const Scenario& s, double f, Problems& p) {
           " rad/s: allowed 0 (at rest) or " + rate.describe() + " rad/s (" + why + ")");
 }
 
+// The pointing RMS as JitterCore::pointing_rms_rad computes it: sqrt(½(σ1² + σ2²) +
+// (σ_servicer² + σ_target²) / d²), d the laser distance.
+void check_pointing_rms(const Scenario& s, Problems& p) {
+  const Vector3& pos = s.geometry().laser_position_n_m();
+  const double d = scaled_norm({pos.x(), pos.y(), pos.z()});
+  const double s1 = s.jitter().angle_1().sigma_urad() / 1e6, s2 = s.jitter().angle_2().sigma_urad() / 1e6;
+  const double sp = s.servicer_position().sigma_m(), st = s.target_position().sigma_m();
+  if (!(d > 0.0) || !std::isfinite(d)) return;  // reported by the distance check
+  const double rms = std::sqrt(0.5 * (s1 * s1 + s2 * s2) + (sp * sp + st * st) / (d * d));
+  if (std::isfinite(rms) && rms >= limits::kMaxPointingRms_rad)
+    p.add("jitter: pointing RMS " + format_number(rms) + " rad (jitter.angle_1/2.sigma_urad and "
+          "servicer/target_position.sigma_m at the laser distance " + format_number(d) +
+          " m): allowed [0, 0.1) rad (the optimiser's range)");
+}
+
 }  // namespace
 
 double scaled_norm(std::initializer_list<double> components) {
@@ -73,6 +88,7 @@ void check_physical_bounds(const Scenario& s, Problems& p) {
             " m: allowed range " + limits::kLaserDistance_m.describe() +
             " m (laser to target centre of mass)");
   }
+  check_pointing_rms(s, p);
   const double f = s.laser().rep_rate_hz();
   if (!limits::kRepRate_hz.contains(f)) return;  // reported by the laser checks
   const Jitter& j = s.jitter();

@@ -26,6 +26,12 @@ inline const Interval kLaserDistance_m = open_closed(0.0, 1e5);   // 100 km
 inline const Interval kJitterSigma_urad = closed(0.0, 1e5);       // 0.1 rad RMS
 inline const Interval kPositionSigma_m = closed(0.0, 1e3);
 inline const Interval kTimeScale = open_closed(0.0, 1e6);
+// The optimiser's erosion radius and low-pass sigma, in jitter RMS: beyond 10 the kernel
+// outgrows any map (and a huge multiple overflowed the pixel radius).
+inline const Interval kJitterMultiple = closed(0.0, 10.0);
+// RMS pointing error at the target the optimiser accepts (AimOptimiser's jitter_rms_rad
+// range): beam jitter and both position errors seen from the laser distance.
+inline constexpr double kMaxPointingRms_rad = 0.1;
 }  // namespace limits
 
 // Euclidean norm that neither overflows nor underflows (components scaled by the largest
@@ -35,8 +41,8 @@ double scaled_norm(std::initializer_list<double> components);
 // |ω| of the initial rate [rad/s] (0 at rest); NaN when it cannot be computed.
 double initial_rate_rad_s(const Target& t);
 
-// Adds a problem for each sanity bound `s` breaks: laser distance, jitter time step, spin
-// rate against the pulse rate and rays per revolution.
+// Adds a problem for each sanity bound `s` breaks: laser distance, jitter time step, pointing
+// RMS, spin rate against the pulse rate and rays per revolution.
 void check_physical_bounds(const Scenario& s, Problems& p);
 
 }  // namespace despin::scenario

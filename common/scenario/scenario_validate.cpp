@@ -328,8 +328,8 @@ bool validate_scenario(const Scenario& s, Problems& p, ValidatedInputs& inputs) 
     check_merit_expression(o.merit_expression(), p);
   p.check_range("optimiser.map_resolution", o.map_resolution(), limits::kMapResolution);
   p.check_range("optimiser.candidates", o.candidates(), limits::kCandidates);
-  p.check_range("optimiser.erosion_jitter_multiple", o.erosion_jitter_multiple(), non_negative());
-  p.check_range("optimiser.lowpass_jitter_multiple", o.lowpass_jitter_multiple(), non_negative());
+  p.check_range("optimiser.erosion_jitter_multiple", o.erosion_jitter_multiple(), limits::kJitterMultiple);
+  p.check_range("optimiser.lowpass_jitter_multiple", o.lowpass_jitter_multiple(), limits::kJitterMultiple);
 
   check_run(s, p);
   check_physical_bounds(s, p);

@@ -44,6 +44,13 @@ TEST(BadInputCli, CheckLoadsTheMeshAsRunDoes) {
                      "faces were dropped.\"");
 }
 
+TEST(BadInputCli, LaserInsideTheTargetRefusedByCheck) {
+  // The merit maps refused this only mid-run ("laser ... inside the target's bounding sphere").
+  expect_both_refuse("--set geometry.laser_position_N_m.x=-0.5",
+                     "geometry.laser_position_N_m: distance 0.5 m is inside the target's "
+                     "bounding sphere (radius");
+}
+
 TEST(BadInputCli, MeritExpressionRefusedByCheck) {
   expect_both_refuse("--set 'optimiser.merit_expression=sqrt(-1)'",
                      "optimiser.merit_expression: evaluates to nan at Lx=-0.01");

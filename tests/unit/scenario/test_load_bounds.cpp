@@ -134,6 +134,21 @@ TEST(LoadBounds, JitterStepAndSigmasBounded) {
               HasSubstr("geometry.laser_position_N_m: distance 1e+300 m: allowed range (0, 100000] m"));
 }
 
+TEST(LoadBounds, OptimiserJitterRangesCheckedAtLoad) {
+  // Each angle is within its own bound, but together they exceed the optimiser's RMS range.
+  EXPECT_THAT(ref_error({{"jitter.angle_1.sigma_urad", "1e5"}, {"jitter.angle_2.sigma_urad", "1e5"}}),
+              HasSubstr("jitter: pointing RMS 0.1 rad (jitter.angle_1/2.sigma_urad and "
+                        "servicer/target_position.sigma_m at the laser distance 80 m): allowed "
+                        "[0, 0.1) rad (the optimiser's range)"));
+  EXPECT_THAT(ref_error({{"target_position.sigma_m", "1000"}}),
+              HasSubstr("jitter: pointing RMS 12.5 rad"));
+  // A huge erosion multiple overflowed the pixel radius (int) in the map filters.
+  EXPECT_THAT(ref_error({{"optimiser.erosion_jitter_multiple", "1e300"}}),
+              HasSubstr("optimiser.erosion_jitter_multiple = 1e+300: allowed range [0, 10]"));
+  EXPECT_THAT(ref_error({{"optimiser.lowpass_jitter_multiple", "11"}}),
+              HasSubstr("optimiser.lowpass_jitter_multiple = 11: allowed range [0, 10]"));
+}
+
 TEST(LoadBounds, BeamRangesAreTheBeamCoresRanges) {
   // Named after the scenario field, not after BeamConfig.
   EXPECT_THAT(ref_error({{"laser.waist_radius_mm", "20000"}}),
@@ -153,6 +168,7 @@ TEST(LoadBounds, ValuesAtTheBoundsBuildTheCores) {
                                        {"laser.pulse_energy_J", "1000"},
                                        {"jitter.angle_1.sigma_urad", "1e5"},
                                        {"jitter.time_step_s", "2e-5"},
+                                       {"geometry.laser_position_N_m.x", "-1e5"},
                                        {"target_position.sigma_m", "1000"}});
   EXPECT_NO_THROW(physics::validate(s.beam));
   EXPECT_NO_THROW(physics::OuProcess(s.jitter_1, 1, 0));
