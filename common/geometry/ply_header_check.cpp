@@ -210,6 +210,11 @@ class PlyCheck {
 
   void walk_binary() const {
     size_t at = body_;
+    // assimp 5.2 skips whitespace after end_header even in binary files, so a body starting
+    // with such a byte is read shifted (found by fuzzing: it then aborts in Triangulate).
+    if (at < data_.size() && std::isspace(static_cast<unsigned char>(data_[at])))
+      fail("body", "starts with a whitespace byte after end_header, which assimp would skip "
+                   "(misreading the binary data)");
     for (const Element& e : elements_) {
       for (long long i = 0; i < e.count; ++i) {
         for (const Property& p : e.properties) {
@@ -239,6 +244,9 @@ class PlyCheck {
         }
       }
     }
+    if (at != data_.size())
+      fail("body", std::to_string(data_.size() - at) + " bytes after the last element (a binary "
+                   "body must end where its elements end)");
   }
 
   void walk_ascii() const {

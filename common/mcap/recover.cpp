@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <map>
 #include <set>
 
 #include "mcap/reader.hpp"
@@ -13,7 +14,11 @@ RecoverReport recover(std::span<const std::uint8_t> in, MessageSink& out) {
   rep.input_bytes = in.size();
   if (in.size() < kMagic.size() || !std::equal(kMagic.begin(), kMagic.end(), in.begin()))
     throw FormatError("recover: input does not start with the MCAP magic");
-  std::set<std::uint16_t> schemas, channels;
+  std::set<std::uint16_t> schemas;
+  // Input channel id → the id the output writer gave it. The writer assigns every id itself,
+  // so input ids (0, or one reused after an auto-assigned one) can never collide there
+  // (found by fuzzing: a message on channel 0 threw out of recover).
+  std::map<std::uint16_t, std::uint16_t> channels;
   std::uint64_t kept_without_crc = 0;  // records no chunk CRC covers
   bool in_verified_chunk = false;
   auto handle = [&](const RecordView& r) {
@@ -28,16 +33,21 @@ RecoverReport recover(std::span<const std::uint8_t> in, MessageSink& out) {
       case Op::Channel: {
         auto c = decode_channel(r.content);
         if (c.schema_id != 0 && !schemas.count(c.schema_id)) c.schema_id = 0;
-        if (channels.insert(c.id).second) out.add_channel(c);
+        if (!channels.count(c.id)) {
+          const std::uint16_t input_id = c.id;
+          c.id = 0;
+          channels[input_id] = out.add_channel(c);
+        }
         break;
       }
       case Op::Message: {
         auto m = decode_message(r.content);
-        if (!channels.count(m.channel_id)) {
+        const auto ch = channels.find(m.channel_id);
+        if (ch == channels.end()) {
           ++rep.messages_orphaned;
           break;
         }
-        out.write(MessageRef{m.channel_id, m.sequence, m.log_time_ns, m.publish_time_ns, m.data});
+        out.write(MessageRef{ch->second, m.sequence, m.log_time_ns, m.publish_time_ns, m.data});
         ++rep.messages;
         break;
       }

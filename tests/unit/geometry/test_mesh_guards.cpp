@@ -126,6 +126,17 @@ TEST_F(PlyFiles, FaceIndicesCheckedAgainstTheVertexCount) {
   EXPECT_EQ(refusal(p3), "mesh '" + p3 + "': PLY element face 3: vertex index -1 out of range [0, 4)");
 }
 
+// Found by fuzz/fuzz_mesh_ply: a binary body starting with a newline, which assimp skips, so
+// it read the data one byte late and aborted (ai_assert in TriangulateProcess).
+TEST_F(PlyFiles, BinaryBodyAssimpWouldMisreadIsRefused) {
+  const std::string p = data("fuzz_ply_shifted_body.ply");
+  EXPECT_EQ(refusal(p), "mesh '" + p + "': PLY body: starts with a whitespace byte after "
+                        "end_header, which assimp would skip (misreading the binary data)");
+  const std::string extra = write("extra.ply", binary_tetra() + "xyz");
+  EXPECT_EQ(refusal(extra), "mesh '" + extra + "': PLY body: 3 bytes after the last element (a "
+                            "binary body must end where its elements end)");
+}
+
 TEST(MeshGuards, GltfOutOfRangeIndexRefusedNotDropped) {
   const std::string p = data("tetra_index_out_of_range.gltf");
   try {

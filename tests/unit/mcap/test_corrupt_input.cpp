@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 
 #include "mcap/data_crc.hpp"
 #include "mcap/reader.hpp"
@@ -149,4 +151,19 @@ TEST(McapCorruptInput, IndexOffsetPastTheEndIsAFormatError) {
     }
   }
   EXPECT_TRUE(refused);
+}
+
+// Found by fuzz/fuzz_mcap_recover: input channel ids were passed to the output writer, which
+// assigns its own; a message on channel 0 then threw "message on unknown channel id 0" out
+// of recover. The recovered file must always verify.
+TEST(McapCorruptInput, RecoverMapsChannelIdsAndNeverThrows) {
+  std::ifstream in(std::string(DESPIN_SOURCE_DIR) + "/tests/data/mcap/recover_channel_id_zero.mcap",
+                   std::ios::binary);
+  const Bytes f((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(f.empty());
+  Bytes out;
+  RecoverReport rep;
+  ASSERT_NO_THROW(rep = recover_into_memory(f, &out));
+  const Reader r(out);
+  EXPECT_EQ(r.verify().messages, rep.messages);
 }
