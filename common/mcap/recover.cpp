@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <map>
 #include <set>
 
 #include "mcap/reader.hpp"
@@ -13,8 +14,16 @@ RecoverReport recover(std::span<const std::uint8_t> in, MessageSink& out) {
   rep.input_bytes = in.size();
   if (in.size() < kMagic.size() || !std::equal(kMagic.begin(), kMagic.end(), in.begin()))
     throw FormatError("recover: input does not start with the MCAP magic");
-  std::set<std::uint16_t> schemas, channels;
+  std::set<std::uint16_t> schemas;
+  // Input channel id → the id the output writer gave it. The writer assigns every id itself,
+  // so input ids (0, or one reused after an auto-assigned one) can never collide there
+  // (found by fuzzing: a message on channel 0 threw out of recover).
+  std::map<std::uint16_t, std::uint16_t> channels;
+  std::uint64_t kept_without_crc = 0;  // records no chunk CRC covers
+  bool in_verified_chunk = false;
   auto handle = [&](const RecordView& r) {
+    if (!in_verified_chunk && (r.op == Op::Schema || r.op == Op::Channel || r.op == Op::Message))
+      ++kept_without_crc;
     switch (r.op) {
       case Op::Schema: {
         auto s = decode_schema(r.content);
@@ -24,16 +33,21 @@ RecoverReport recover(std::span<const std::uint8_t> in, MessageSink& out) {
       case Op::Channel: {
         auto c = decode_channel(r.content);
         if (c.schema_id != 0 && !schemas.count(c.schema_id)) c.schema_id = 0;
-        if (channels.insert(c.id).second) out.add_channel(c);
+        if (!channels.count(c.id)) {
+          const std::uint16_t input_id = c.id;
+          c.id = 0;
+          channels[input_id] = out.add_channel(c);
+        }
         break;
       }
       case Op::Message: {
         auto m = decode_message(r.content);
-        if (!channels.count(m.channel_id)) {
+        const auto ch = channels.find(m.channel_id);
+        if (ch == channels.end()) {
           ++rep.messages_orphaned;
           break;
         }
-        out.write(MessageRef{m.channel_id, m.sequence, m.log_time_ns, m.publish_time_ns, m.data});
+        out.write(MessageRef{ch->second, m.sequence, m.log_time_ns, m.publish_time_ns, m.data});
         ++rep.messages;
         break;
       }
@@ -52,13 +66,16 @@ RecoverReport recover(std::span<const std::uint8_t> in, MessageSink& out) {
     }
     if (rec.op == Op::DataEnd || rec.op == Op::Footer) {
       rep.reached_data_end = rec.op == Op::DataEnd;
+      if (rep.reached_data_end) rep.data_crc = check_data_crc(in.subspan(0, p)).state;
       rep.stop_reason = std::string(op_name(rec.op)) + " at offset " + std::to_string(at);
       rep.bytes_used = p;
       break;
     }
     try {
       if (rec.op == Op::Chunk) {
-        const Bytes records = decompress_chunk(decode_chunk(rec.content), at);
+        const ChunkHeader chunk = decode_chunk(rec.content);
+        const Bytes records = decompress_chunk(chunk, at);
+        in_verified_chunk = chunk.uncompressed_crc != 0;
         // Decode the whole chunk first so a damaged one contributes nothing.
         std::vector<RecordView> inner;
         std::size_t cp = 0;
@@ -75,8 +92,10 @@ RecoverReport recover(std::span<const std::uint8_t> in, MessageSink& out) {
     } catch (const FormatError&) {
       if (rec.op == Op::Chunk) ++rep.chunks_dropped;
     }
+    in_verified_chunk = false;
     rep.bytes_used = p;
   }
+  rep.unverified_records = rep.data_crc == DataCrcState::kMatch ? 0 : kept_without_crc;
   return rep;
 }
 
