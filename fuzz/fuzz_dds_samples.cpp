@@ -26,7 +26,7 @@ void decode(const uint8_t* data, size_t size) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size < 1 || size > (1u << 20)) return 0;
-  const uint8_t which = data[0] % 9;
+  const uint8_t which = data[0] % 10;  // one of the 10 topic types of the topology
   ++data;
   --size;
   switch (which) {
@@ -38,7 +38,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     case 5: decode<despin::RotationMeasurementPubSubType>(data, size); break;
     case 6: decode<despin::ServiceStatusPubSubType>(data, size); break;
     case 7: decode<despin::ScenarioAnnouncementPubSubType>(data, size); break;
-    default: decode<despin::RunControlPubSubType>(data, size); break;
+    case 8: decode<despin::RunControlPubSubType>(data, size); break;
+    default: decode<despin::PlantTruthPubSubType>(data, size); break;
   }
   return 0;
 }
