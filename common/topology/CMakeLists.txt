@@ -17,7 +17,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_file})
 file(READ ${_file} DESPIN_TOPOLOGY_TEXT)
 configure_file(topology_text.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded/topology_text.hpp @ONLY)
 
-add_library(despin_topology STATIC topology.cpp topology_docs.cpp)
+add_library(despin_topology STATIC topology.cpp topology_docs.cpp topology_security.cpp)
 target_include_directories(despin_topology PUBLIC ${DESPIN_SOURCE_DIR}/common
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/embedded)
 target_link_libraries(despin_topology PUBLIC despin_topology_proto PRIVATE despin_warnings)

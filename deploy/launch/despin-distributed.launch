@@ -25,7 +25,7 @@
 #   despin-recorder [ground, recording]
 #       reads  every topic
 #   despin-replay [ground, by hand]
-#       writes every topic
+#       writes RotationMeasurement
 #
 # Order does not matter: every service waits for its peers (--discovery-timeout) and for
 # RunControl START. `despin run SCENARIO --mode distributed` starts the 'always' services

@@ -1,1 +1,2 @@
 despin_add_test(NAME test_topology SOURCES test_topology.cpp LIBS despin_topology)
+despin_add_test(NAME test_topology_security SOURCES test_topology_security.cpp LIBS despin_topology)
