@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "despin.h"   // idlc output (despin_idl_cyclone)
+#include "cyclone/cyclone_security.hpp"
 #include "paths/share_dir.hpp"
 #include "topology/topology.hpp"
 
@@ -122,7 +123,7 @@ dds_return_t check(dds_return_t rc, const std::string& what) {
   return rc;
 }
 
-dds_entity_t create_participant() {
+dds_entity_t create_participant(const std::string& security_dir, const std::string& process) {
   if (!std::getenv("CYCLONEDDS_URI")) {
     const std::string def = paths::share_file("dds/cyclonedds-loopback.xml");
     if (def.empty())
@@ -130,6 +131,7 @@ dds_entity_t create_participant() {
                                "cyclonedds-loopback.xml beside the binary, or DESPIN_SHARE_DIR)");
     ::setenv("CYCLONEDDS_URI", ("file://" + def).c_str(), 1);
   }
+  if (!security_dir.empty()) enable_security(security_dir, process);
   const int domain = domain_id_from_env();
   return check(dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr),
                "dds_create_participant (domain " + std::to_string(domain) + ", CYCLONEDDS_URI " +

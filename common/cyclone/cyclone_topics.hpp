@@ -35,8 +35,10 @@ dds_qos_t* writer_qos(const CycloneTopic& t);
 
 // Creates a participant on DESPIN_DOMAIN_ID (default 0). When CYCLONEDDS_URI is unset it
 // is set to the source tree's deploy/dds/cyclonedds-loopback.xml first, so the ground
-// segment never binds to a non-loopback interface by default. Throws on failure.
-dds_entity_t create_participant();
+// segment never binds to a non-loopback interface by default. With a security_dir
+// (--security-dir, deploy/security/make-pki.sh) the participant uses DDS Security with the
+// identity of topology process `process` (cyclone/cyclone_security.hpp). Throws on failure.
+dds_entity_t create_participant(const std::string& security_dir = {}, const std::string& process = {});
 int domain_id_from_env();
 
 // Throws std::runtime_error("<what>: <dds_strretcode>") when rc < 0; returns rc.

@@ -9,4 +9,4 @@ add_library(despin_dds STATIC
   participant.cpp
 )
 target_include_directories(despin_dds PUBLIC ${DESPIN_SOURCE_DIR}/common)
-target_link_libraries(despin_dds PUBLIC despin_idl_fastdds despin_topology fastrtps fastcdr PRIVATE despin_paths despin_warnings)
+target_link_libraries(despin_dds PUBLIC despin_idl_fastdds despin_topology fastrtps fastcdr PRIVATE despin_security despin_paths despin_warnings)

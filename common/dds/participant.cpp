@@ -11,6 +11,8 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "security/identity_files.hpp"
+
 namespace despin::dds {
 
 namespace fdds = eprosima::fastdds::dds;
@@ -62,6 +64,25 @@ fdds::DomainParticipantQos load_participant_qos(const ProfileFile& file,
   return qos;
 }
 
+// The builtin DDS Security plugins with the process's files (checked first, so that a bad
+// certificate is one clear message rather than a failed create_participant).
+void add_security(fdds::DomainParticipantQos& qos, const ParticipantOptions& o) {
+  const std::string who = o.security_identity.empty() ? o.name : o.security_identity;
+  const security::IdentityFiles f = security::identity_files(o.security_dir, who);
+  security::check_identity(f);
+  auto& props = qos.properties().properties();
+  const auto set = [&](const std::string& name, const std::string& value) { props.emplace_back(name, value); };
+  set("dds.sec.auth.plugin", "builtin.PKI-DH");
+  set("dds.sec.auth.builtin.PKI-DH.identity_ca", "file://" + f.ca);
+  set("dds.sec.auth.builtin.PKI-DH.identity_certificate", "file://" + f.certificate);
+  set("dds.sec.auth.builtin.PKI-DH.private_key", "file://" + f.private_key);
+  set("dds.sec.access.plugin", "builtin.Access-Permissions");
+  set("dds.sec.access.builtin.Access-Permissions.permissions_ca", "file://" + f.ca);
+  set("dds.sec.access.builtin.Access-Permissions.governance", "file://" + f.governance);
+  set("dds.sec.access.builtin.Access-Permissions.permissions", "file://" + f.permissions);
+  set("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
 }  // namespace
 
 namespace detail {
@@ -82,12 +103,16 @@ ParticipantCore::ParticipantCore(const ParticipantOptions& options)
   fdds::DomainParticipantQos qos = load_participant_qos(profile, options.participant_profile);
   if (!options.allow_non_loopback) check_loopback_only(qos, options.participant_profile);
   if (!options.name.empty()) qos.name(options.name);
+  if (!options.security_dir.empty()) add_security(qos, options);
 
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   participant = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id), qos);
   if (participant == nullptr) {
     throw DdsError("create_participant failed on domain " + std::to_string(domain_id) +
-                   " with profile '" + options.participant_profile + "' of " + profile.path);
+                   " with profile '" + options.participant_profile + "' of " + profile.path +
+                   (options.security_dir.empty() ? std::string()
+                                                 : " and DDS Security from " + options.security_dir +
+                                                       " (see the Fast DDS log above)"));
   }
   publisher = participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber = participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);

@@ -38,6 +38,11 @@ struct ParticipantOptions {
   int domain_id = -1;             // < 0: DESPIN_DOMAIN_ID (0 when unset)
   std::string name;               // participant name shown in discovery, e.g. "despin-twin"
   bool allow_non_loopback = false;  // only for deploy/dds/fastdds-lan.xml (an explicit flag)
+  // --security-dir: a deploy/security/make-pki.sh directory; the participant then uses DDS
+  // Security (PKI-DH, Access-Permissions, AES-GCM-GMAC) with the identity of
+  // `security_identity` (a topology process; empty: `name`). Empty: no security.
+  std::string security_dir;
+  std::string security_identity;
 };
 
 namespace detail {

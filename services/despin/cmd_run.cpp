@@ -89,6 +89,13 @@ int run_mission(const RunArgs& args, CLI::App* cmd) {
   if (distributed) {
     services::DistributedOptions options = a->distributed;
     if (!a->no_record) options.record_path = out_dir + "/run.mcap";
+    if (options.security_dir.empty()) {
+      std::cerr << "despin run: INSECURE: DDS Security is off (any participant on the domain may command the "
+                   "laser); pass --security-dir DIR (docs/security.md)" << std::endl;
+    } else {
+      std::cerr << "despin run: DDS Security on (identities, permissions and governance from "
+                << options.security_dir << ")" << std::endl;
+    }
     auto d = services::run_distributed(scn, stop, options, progress);
     result = std::move(d.run);
     distributed_report = std::move(d.report);
@@ -166,6 +173,9 @@ void add_run_command(CLI::App& app, std::function<int()>& run) {
                   "distributed: SCHED_FIFO priority 1..99 for the supervisor and the services (0: normal; needs CAP_SYS_NICE)")
       ->check(CLI::Range(0, 99));
   cmd->add_option("--pid-file", a->distributed.pid_file, "distributed: write 'name pid' of every service here");
+  cmd->add_option("--security-dir", a->distributed.security_dir,
+                  "distributed: DDS Security for every participant, identities from this "
+                  "deploy/security/make-pki.sh directory (docs/security.md); without it the run is insecure and says so");
   cmd->callback([a, cmd, &run] {
     run = [a, cmd] {
       return guarded("run", [&] {

@@ -63,6 +63,10 @@ void add_service_flags(CLI::App& app, ServiceOptions& o) {
   app.add_option("--rt-priority", o.rt_priority,
                  "run under SCHED_FIFO with this priority (1..99; 0 = normal scheduling), for "
                  "real-time pacing on a loaded host; needs CAP_SYS_NICE")->check(CLI::Range(0, 99));
+  app.add_option("--security-dir", o.security_dir,
+                 "DDS Security: a deploy/security/make-pki.sh directory; the service authenticates "
+                 "as its topology process, with its permissions, all traffic encrypted (docs/security.md); "
+                 "without it the service runs without DDS Security");
   app.add_flag("--dds-allow-lan", o.allow_lan,
                "accept a non-loopback profile (deploy/dds/fastdds-lan.xml); never in tests");
 }
@@ -83,6 +87,7 @@ dds::ParticipantOptions participant_options(const ServiceOptions& o, const std::
   p.domain_id = o.domain_id;
   p.name = name;
   p.allow_non_loopback = o.allow_lan;
+  p.security_dir = o.security_dir;
   return p;
 }
 

@@ -31,6 +31,7 @@ struct ServiceOptions {
   double discovery_timeout_s = 30.0;  // --discovery-timeout
   double scenario_timeout_s = 60.0;   // --scenario-timeout
   bool allow_lan = false;             // --dds-allow-lan
+  std::string security_dir;           // --security-dir: DDS Security identities (make-pki.sh); empty: none
   int rt_priority = 0;                // --rt-priority: SCHED_FIFO priority 1..99 (0: normal scheduling)
 };
 

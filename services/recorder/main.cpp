@@ -12,6 +12,7 @@
 #include "mcap/recover.hpp"
 #include "mcap/split_writer.hpp"
 #include "recorder.hpp"
+#include "security/identity_files.hpp"
 
 namespace {
 volatile std::sig_atomic_t g_stop = 0;
@@ -31,6 +32,9 @@ int main(int argc, char** argv) {
   app.add_option("--split-duration", split_s, "start a new file after this log time [s] (0: never)")->check(CLI::Range(0.0, 1e9));
   app.add_option("--duration", duration_s, "stop after this wall time [s] (0: at SIGINT/SIGTERM)")->check(CLI::Range(0.0, 1e9));
   app.add_option("--flush-interval", flush_s, "close the open chunk and flush at least this often [s]")->check(CLI::Range(0.01, 3600.0));
+  std::string security_dir;
+  app.add_option("--security-dir", security_dir,
+                 "DDS Security: a deploy/security/make-pki.sh directory (identity despin-recorder; docs/security.md)");
   app.add_option("--queue", queue_mb, "write queue bound [MB]; samples beyond it are dropped and counted")->check(CLI::Range(0.001, 1e5));
 
   auto* rec = app.add_subcommand("recover", "rebuild a complete MCAP file from a truncated or damaged one");
@@ -54,6 +58,9 @@ int main(int argc, char** argv) {
           r.reached_data_end ? "true" : "false");
       return 0;
     }
+    // A bad identity stops the recorder before it creates any file.
+    if (!security_dir.empty())
+      despin::security::check_identity(despin::security::identity_files(security_dir, "despin-recorder"));
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     despin::mcap::SplittingWriter sink(
@@ -61,6 +68,7 @@ int main(int argc, char** argv) {
         despin::mcap::SplitOptions{static_cast<std::uint64_t>(split_mb * 1e6), static_cast<std::uint64_t>(split_s * 1e9)});
     despin::ground::RecorderOptions ro;
     ro.topics = topics;
+    ro.security_dir = security_dir;
     ro.flush_interval = std::chrono::milliseconds(static_cast<long>(flush_s * 1000));
     ro.max_queue_bytes = static_cast<std::size_t>(queue_mb * 1e6);
     despin::ground::Recorder recorder(sink, ro);

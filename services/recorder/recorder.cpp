@@ -17,7 +17,7 @@ constexpr std::uint32_t kBatch = 64;
 
 Recorder::Recorder(mcap::MessageSink& sink, RecorderOptions options) : sink_(sink), opt_(std::move(options)) {
   const auto selected = select_topics(opt_.topics);
-  participant_ = create_participant();
+  participant_ = create_participant(opt_.security_dir, "despin-recorder");
   try {
     waitset_ = check(dds_create_waitset(participant_), "dds_create_waitset");
     guard_ = check(dds_create_guardcondition(participant_), "dds_create_guardcondition");

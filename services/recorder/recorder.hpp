@@ -28,6 +28,7 @@ struct RecorderOptions {
   std::string topics;                                   // comma-separated, "" = all
   std::size_t max_queue_bytes = 256u << 20;
   std::chrono::milliseconds flush_interval{500};
+  std::string security_dir;                             // --security-dir; "" = no DDS Security
 };
 
 struct TopicCounters {

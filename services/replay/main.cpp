@@ -27,6 +27,9 @@ int main(int argc, char** argv) {
   app.add_option("--start", o.start_s, "start this many seconds after the first message")->check(CLI::Range(0.0, 1e12));
   app.add_option("--end", o.end_s, "stop at this many seconds after the first message")->check(CLI::Range(0.0, 1e12));
   app.add_flag("--loop", o.loop, "repeat until interrupted");
+  app.add_option("--security-dir", o.security_dir,
+                 "DDS Security: a deploy/security/make-pki.sh directory (identity despin-replay, which may publish "
+                 "only RotationMeasurement; docs/security.md)");
   app.add_option("--wait-readers", o.wait_for_readers, "wait for this many matched readers per topic first")->check(CLI::Range(0, 1000));
   app.add_option("--wait-timeout", o.wait_timeout_s, "give up waiting for readers after this [s]")->check(CLI::Range(0.0, 3600.0));
   CLI11_PARSE(app, argc, argv);

@@ -114,7 +114,7 @@ ReplayReport replay(const mcap::Reader& rec, const ReplayOptions& opt) {
   std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.log_time_ns < b.log_time_ns; });
   if (items.empty()) return rep;
 
-  const dds_entity_t participant = create_participant();
+  const dds_entity_t participant = create_participant(opt.security_dir, "despin-replay");
   try {
     for (auto& o : outputs) {
       const std::string name(o.topic->topic);

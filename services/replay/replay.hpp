@@ -23,6 +23,7 @@ struct ReplayOptions {
   bool loop = false;                   // repeat until stop is set
   int wait_for_readers = 0;            // before publishing, wait for this many matched
   double wait_timeout_s = 10.0;        //   readers on every replayed topic (0: do not wait)
+  std::string security_dir;            // --security-dir: DDS Security as despin-replay ("" = none)
   const std::atomic<bool>* stop = nullptr;
 };
 

@@ -75,18 +75,23 @@ class DistributedRun {
  private:
   std::vector<std::string> service_args() const {
     const std::string observers = run_.recording ? "despin,despin-recorder" : "despin";  // topology names
-    return {"--domain", std::to_string(participant_.domain_id()),
+    std::vector<std::string> args{"--domain", std::to_string(participant_.domain_id()),
             "--dds-profile", participant_.profile_file().path,
             "--target-id", monitor_.target_id(),
             "--observers", observers,
             "--discovery-timeout", std::to_string(t_.discovery_s),
             "--scenario-timeout", std::to_string(t_.discovery_s),
             "--rt-priority", std::to_string(options_.rt_priority)};
+    if (!options_.security_dir.empty()) {
+      args.push_back("--security-dir");
+      args.push_back(options_.security_dir);
+    }
+    return args;
   }
 
   void start_recorder() {
     if (!recorder_) return;
-    recorder_->start(participant_.domain_id());
+    recorder_->start(participant_.domain_id(), options_.security_dir);
     // The recorder listens before the scenario is announced and the run starts.
     if (!monitor_.wait_for_recorder(std::chrono::milliseconds(static_cast<int64_t>(t_.discovery_s * 1000)))) {
       throw std::runtime_error("despin-recorder did not subscribe within " + fmt_s(t_.discovery_s) +
@@ -233,6 +238,8 @@ DistributedResult run_distributed(const scenario::LoadedScenario& scn, const mis
   po.profile_file = options.dds_profile;
   po.domain_id = options.domain_id;
   po.name = "despin-supervisor";
+  po.security_dir = options.security_dir;
+  po.security_identity = "despin";  // the supervisor's process in the topology
   dds::Participant participant(po);
   DistributedRun run(participant, wakeup, scn, stop, options);
   return run.run(progress);

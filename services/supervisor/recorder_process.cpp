@@ -18,9 +18,11 @@ RecorderProcess::RecorderProcess(const std::string& dir, std::string record_path
   }
 }
 
-void RecorderProcess::start(int domain_id) {
+void RecorderProcess::start(int domain_id, const std::string& security_dir) {
   ::setenv("DESPIN_DOMAIN_ID", std::to_string(domain_id).c_str(), 1);
-  child_ = std::make_unique<ChildProcess>("despin-recorder", path_, std::vector<std::string>{"-o", record_path_},
+  std::vector<std::string> args{"-o", record_path_};
+  if (!security_dir.empty()) args.insert(args.end(), {"--security-dir", security_dir});
+  child_ = std::make_unique<ChildProcess>("despin-recorder", path_, args,
                                           record_path_ + ".counters.json");
 }
 

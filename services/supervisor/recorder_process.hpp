@@ -16,7 +16,7 @@ class RecorderProcess {
  public:
   // Throws naming the binary when it is missing; does not start it.
   RecorderProcess(const std::string& dir, std::string record_path);
-  void start(int domain_id);
+  void start(int domain_id, const std::string& security_dir = {});  // security_dir: --security-dir
   bool running();
   std::string description() const;  // "despin-recorder (pid N) exited with status 1"
   // SIGINT (the recorder closes its last chunk and writes the summary), SIGKILL after timeout_s.

@@ -23,6 +23,7 @@ struct DistributedOptions {
   int rt_priority = 0;              // SCHED_FIFO priority for the supervisor and the services (0: off)
   std::string pid_file;             // if set: "name pid" per service, one a line
   std::string record_path;          // if set: despin-recorder records every topic into this MCAP
+  std::string security_dir;         // if set: DDS Security for every participant of the run (make-pki.sh)
   SupervisorTimeouts timeouts;
 };
 
