@@ -50,7 +50,7 @@ class DistributedRun {
     try {
       start_recorder();
       monitor_.announce();
-      services_.start(service_args());
+      services_.start(service_args(), start_gap());
       if (!options_.pid_file.empty()) services_.write_pid_file(options_.pid_file);
       wait_until_ready();
       // Once more for the recorder: Cyclone DDS may not take the latched sample that Fast DDS
@@ -87,6 +87,15 @@ class DistributedRun {
       args.push_back(options_.security_dir);
     }
     return args;
+  }
+
+  // Secure runs with the (Cyclone DDS) recorder start the services one by one: when several
+  // Fast DDS 2.9 participants authenticate with a Cyclone 0.10 one at the same moment, some
+  // pairs finish the handshake but never exchange their crypto tokens, and stay unmatched
+  // (docs/security.md). Plain runs and secure runs without the recorder start all at once.
+  std::chrono::milliseconds start_gap() const {
+    const bool secure_with_recorder = !options_.security_dir.empty() && run_.recording;
+    return std::chrono::milliseconds(secure_with_recorder ? 500 : 0);
   }
 
   void start_recorder() {
