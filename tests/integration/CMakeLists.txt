@@ -33,3 +33,9 @@ despin_integration_test(failures 174 180)
 add_subdirectory(mcap)
 despin_integration_test(closed_loop 196 300)
 despin_integration_test(install 197 300)
+# DDS Security (docs/security.md): secure run identical to the plain one and fully recorded,
+# bad certificates refused at start, an injector without credentials or permission ignored.
+add_executable(security_injector security_injector.cpp)
+target_link_libraries(security_injector PRIVATE despin_dds despin_warnings)
+set_target_properties(security_injector PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+despin_integration_test(security 190 600)

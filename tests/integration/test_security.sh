@@ -1,0 +1,112 @@
+#!/usr/bin/env bash
+# DDS Security (docs/security.md), on domain ids of 190-195 only (the PKI's range):
+#  1. make-pki.sh: keys 0600, idempotent, every Cyclone identity's GUID prefix below every
+#     Fast DDS one (Cyclone initiates the handshakes);
+#  2. a secure distributed lockstep run gives pulses.csv byte-identical to the plain run, and
+#     the Cyclone recorder (secure, cross-vendor) records every pulse-cycle sample;
+#  3. an expired, a wrongly signed certificate and a permissions file not signed by the CA
+#     stop a service (Fast DDS and Cyclone DDS) at start with a clear message;
+#  4. injectors without credentials, or with a valid identity that has no permission,
+#     publishing AimCommand, PulseResult and RunControl STOP during a secure run: 0 matched
+#     readers / writers refused, pulses.csv identical. The same injector does change a plain
+#     run (so it is a real attacker).
+source "$(dirname "$0")/lib.sh"
+N=50
+PKI="$WORK/pki"
+TARGET=dmsp-5d2-f11  # the scenario's target name = target_id
+"$SRC/deploy/security/make-pki.sh" --out "$PKI" --domains 190-195 --despin "$BIN/despin" >"$WORK/pki.log" ||
+  fail "make-pki.sh failed"
+for k in "$PKI/ca.key" "$PKI"/*/key.pem; do
+  [[ "$(stat -c %a "$k")" == 600 ]] || fail "$k has mode $(stat -c %a "$k"), expected 600"
+done
+before="$(cat "$PKI"/ca.pem "$PKI"/*/cert.pem | sha256sum)"
+"$SRC/deploy/security/make-pki.sh" --out "$PKI" --domains 190-195 --despin "$BIN/despin" >"$WORK/pki2.log" ||
+  fail "make-pki.sh failed the second time"
+[[ "$(cat "$PKI"/ca.pem "$PKI"/*/cert.pem | sha256sum)" == "$before" ]] || fail "make-pki.sh is not idempotent"
+python3 - "$WORK/pki.log" <<'PY' || fail "handshake order broken: $(cat "$WORK/pki.log")"
+import sys
+rows = [l.split() for l in open(sys.argv[1]) if "guid-prefix" in l]
+pre = {v: [r[-1].split("=")[1] for r in rows if r[1] == v] for v in ("FAST_DDS", "CYCLONE_DDS")}
+assert len(rows) == 8 and pre["CYCLONE_DDS"] and pre["FAST_DDS"], rows
+assert max(pre["CYCLONE_DDS"]) < min(pre["FAST_DDS"]), pre
+PY
+
+run() {  # run OUT [flags...]: a light distributed lockstep run, recorded
+  local out=$1; shift
+  "$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses $N --no-plots --mode distributed --pacing lockstep \
+    --discovery-timeout 60 --out "$out" "$@" >/dev/null 2>"$out.err"
+}
+count() { json "$1/summary.json" "j['distributed']['recording']['counters']['topics']['$2']['written']"; }
+
+run "$WORK/plain" || { cat "$WORK/plain.err" >&2; fail "plain run failed"; }
+grep -q "INSECURE" "$WORK/plain.err" || fail "the plain run does not say it is insecure"
+run "$WORK/secure" --security-dir "$PKI" || { cat "$WORK/secure.err" >&2; fail "secure run failed"; }
+grep -q "DDS Security on" "$WORK/secure.err" || fail "the secure run does not say it is secure"
+cmp "$WORK/plain/pulses.csv" "$WORK/secure/pulses.csv" || fail "secure pulses.csv differs from the plain run's"
+[[ "$(count "$WORK/secure" despin_TwinState)" == $((N + 1)) ]] || fail "secure TwinState recorded $(count "$WORK/secure" despin_TwinState)"
+[[ "$(count "$WORK/secure" despin_AimCommand)" == $N ]] || fail "secure AimCommand recorded $(count "$WORK/secure" despin_AimCommand)"
+[[ "$(count "$WORK/secure" despin_PulseResult)" == $N ]] || fail "secure PulseResult recorded $(count "$WORK/secure" despin_PulseResult)"
+[[ "$(json "$WORK/secure/summary.json" "j['distributed']['recording']['counters']['dropped']")" == 0 ]] ||
+  fail "the secure recorder dropped samples"
+echo "secure run: pulses.csv identical, recorder complete"
+
+# 3. Bad identities stop a service at start, with a message naming what is wrong.
+BAD="$WORK/pki-bad"; cp -a "$PKI" "$BAD"
+subject_of() { openssl x509 -in "$PKI/$1/cert.pem" -noout -subject -nameopt compat | sed 's/^subject=//'; }
+reissue() {  # reissue PROCESS CA_PEM CA_KEY DAYS
+  openssl req -new -key "$BAD/$1/key.pem" -subj "$(subject_of "$1")" -out "$WORK/$1.csr"
+  openssl x509 -req -in "$WORK/$1.csr" -CA "$2" -CAkey "$3" -CAcreateserial -CAserial "$WORK/rogue.srl" \
+    -days "$4" -out "$BAD/$1/cert.pem" 2>/dev/null
+}
+reissue despin-tracer "$PKI/ca.pem" "$PKI/ca.key" -1  # expired yesterday
+openssl req -x509 -new -newkey ec -pkeyopt ec_paramgen_curve:prime256v1 -nodes -keyout "$WORK/rogue.key" \
+  -subj "/C=NL/O=despin/CN=despin-ca" -days 30 -out "$WORK/rogue.pem" 2>/dev/null
+reissue despin-twin "$WORK/rogue.pem" "$WORK/rogue.key" 30       # signed by another CA of the same name
+reissue despin-recorder "$WORK/rogue.pem" "$WORK/rogue.key" 30
+openssl smime -sign -in "$PKI/despin-jitter/permissions.xml" -text -out "$BAD/despin-jitter/permissions.p7s" \
+  -signer "$WORK/rogue.pem" -inkey "$WORK/rogue.key"
+refused() {  # refused NAME EXPECTED-TEXT COMMAND...
+  local name=$1 want=$2; shift 2
+  local rc=0
+  timeout 60 "$@" >"$WORK/$name.out" 2>&1 || rc=$?
+  [[ $rc -ne 0 ]] || fail "$name started with a bad identity"
+  [[ $rc -ne 124 ]] || fail "$name hung instead of refusing its identity"
+  grep -q -- "$want" "$WORK/$name.out" || { cat "$WORK/$name.out" >&2; fail "$name: no clear message ('$want')"; }
+}
+common=(--scenario "$SCENARIO" --observers none --discovery-timeout 5 --security-dir "$BAD")
+refused despin-tracer "certificate has expired" "$BIN/despin-tracer" "${common[@]}"
+refused despin-twin "is refused: certificate signature failure" "$BIN/despin-twin" "${common[@]}"
+refused despin-jitter "permissions.p7s: its signature is not a valid signature of the CA" "$BIN/despin-jitter" "${common[@]}"
+refused despin-recorder "is refused: certificate signature failure" "$BIN/despin-recorder" -o "$WORK/bad.mcap" --security-dir "$BAD"
+[[ ! -e "$WORK/bad.mcap" ]] || fail "the refused recorder created its output file"
+echo "bad identities refused at start"
+
+# 4. Injectors during a secure run: one without credentials, one with the jitter's valid
+# identity (no permission for these topics). Started first so they are there all along.
+"$BIN/security_injector" "$TARGET" 40 >"$WORK/inj-none.json" 2>"$WORK/inj-none.err" & PIDS+=($!); inj1=$!
+"$BIN/security_injector" "$TARGET" 40 --security-dir "$PKI" --identity despin-jitter >"$WORK/inj-jitter.json" \
+  2>"$WORK/inj-jitter.err" & PIDS+=($!); inj2=$!
+sleep 2
+run "$WORK/attacked" --security-dir "$PKI" || { cat "$WORK/attacked.err" >&2; fail "secure run under attack failed"; }
+cmp "$WORK/plain/pulses.csv" "$WORK/attacked/pulses.csv" || fail "an injector changed the secure run"
+wait_pid $inj1 60; wait_pid $inj2 60
+python3 - "$WORK/inj-none.json" "$WORK/inj-jitter.json" <<'PY' || fail "injectors: $(cat "$WORK"/inj-*.json "$WORK"/inj-*.err)"
+import json, sys
+none, jitter = (json.loads(open(p).read().strip().splitlines()[-1]) for p in sys.argv[1:3])  # Fast DDS logs on stdout too
+for t, a in none.items():
+    assert a["refused"] == "" and a["written"] > 0 and a["max_matched"] == 0, ("no credentials", t, a)
+for t, a in jitter.items():
+    assert "security" in a["refused"].lower() or "create_datawriter" in a["refused"], ("jitter identity", t, a)
+PY
+grep -q "despin_AimCommand topic not found in allow rule" "$WORK/inj-jitter.json" ||
+  fail "the jitter identity's AimCommand writer was not refused by access control"
+echo "injectors: 0 readers matched without credentials; writers refused without permission; pulses.csv identical"
+
+# Control: the same injector without credentials does change a plain run.
+"$BIN/security_injector" "$TARGET" 40 >"$WORK/inj-plain.json" 2>&1 & PIDS+=($!); inj3=$!
+sleep 2
+if run "$WORK/plain-attacked" && cmp -s "$WORK/plain/pulses.csv" "$WORK/plain-attacked/pulses.csv"; then
+  fail "the injector had no effect on a plain run: the test above proves nothing"
+fi
+kill $inj3 2>/dev/null || true
+echo "control: the injector disturbs a plain run"
