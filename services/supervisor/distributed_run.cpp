@@ -48,9 +48,16 @@ class DistributedRun {
 
   DistributedResult run(const mission::ProgressFn& progress) {
     try {
-      start_recorder();
-      monitor_.announce();
-      services_.start(service_args(), start_gap());
+      if (recorder_joins_last()) {
+        monitor_.announce();
+        services_.start(service_args());
+        wait_for_heartbeats();
+        start_recorder();
+      } else {
+        start_recorder();
+        monitor_.announce();
+        services_.start(service_args());
+      }
       if (!options_.pid_file.empty()) services_.write_pid_file(options_.pid_file);
       wait_until_ready();
       // Once more for the recorder: Cyclone DDS may not take the latched sample that Fast DDS
@@ -89,18 +96,36 @@ class DistributedRun {
     return args;
   }
 
-  // Secure runs with the (Cyclone DDS) recorder start the services one by one: when several
-  // Fast DDS 2.9 participants authenticate with a Cyclone 0.10 one at the same moment, some
-  // pairs finish the handshake but never exchange their crypto tokens, and stay unmatched
-  // (docs/security.md). Plain runs and secure runs without the recorder start all at once.
-  std::chrono::milliseconds start_gap() const {
-    const bool secure_with_recorder = !options_.security_dir.empty() && run_.recording;
-    return std::chrono::milliseconds(secure_with_recorder ? 500 : 0);
+  // Secure runs start the (Cyclone DDS) recorder after every service has authenticated with
+  // the supervisor: when a Fast DDS 2.9 participant authenticates with a Cyclone 0.10 one
+  // while it is still authenticating with other Fast DDS peers, the pair sometimes finishes
+  // the handshake but never matches its secure builtin endpoints (docs/security.md). The
+  // recorder still gets the latched scenario and run state, and the run starts only once the
+  // services have matched it.
+  bool recorder_joins_last() const { return recorder_ && !options_.security_dir.empty(); }
+
+  void wait_for_heartbeats() {
+    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                             std::chrono::duration<double>(t_.discovery_s));
+    for (;;) {
+      const uint64_t gen = wakeup_.generation();
+      if (wakeup_.stop_requested()) throw Interrupted("interrupted before the run started; services stopped");
+      check_children();
+      monitor_.take_status();
+      std::string silent;
+      for (const auto& name : services_.names())
+        if (!monitor_.status().count(name)) silent += (silent.empty() ? "" : ", ") + name;
+      if (silent.empty()) return;
+      if (Clock::now() >= deadline)
+        throw std::runtime_error("no heartbeat after " + fmt_s(t_.discovery_s) + " from " + silent);
+      wakeup_.wait(gen, Clock::now() + std::chrono::milliseconds(50));
+    }
   }
 
   void start_recorder() {
     if (!recorder_) return;
     recorder_->start(participant_.domain_id(), options_.security_dir);
+    recorder_started_ = true;
     // The recorder listens before the scenario is announced and the run starts.
     if (!monitor_.wait_for_recorder(std::chrono::milliseconds(static_cast<int64_t>(t_.discovery_s * 1000)))) {
       throw std::runtime_error("despin-recorder did not subscribe within " + fmt_s(t_.discovery_s) +
@@ -112,7 +137,7 @@ class DistributedRun {
   void check_children() {
     if (wakeup_.stop_requested())
       throw Interrupted("interrupted at seq " + std::to_string(monitor_.last_seq()) + "; services stopped");
-    if (recorder_ && !recorder_->running())
+    if (recorder_ && recorder_started_ && !recorder_->running())
       throw std::runtime_error(recorder_->description() + "; the services were stopped");
     for (const std::string& what : services_.take_ended()) {
       if (t_.replace_grace_s <= 0.0 || !started_) {
@@ -226,6 +251,7 @@ class DistributedRun {
   std::optional<RecorderProcess> recorder_;
   std::vector<std::string> dead_;
   bool started_ = false;
+  bool recorder_started_ = false;
   Clock::time_point t_start_ = Clock::now();
 };
 

@@ -9,7 +9,6 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
-#include <thread>
 
 namespace despin::services {
 
@@ -35,11 +34,9 @@ ProcessGroup::ProcessGroup(std::string dir, std::vector<std::string> names)
   }
 }
 
-void ProcessGroup::start(const std::vector<std::string>& args, std::chrono::milliseconds gap) {
-  for (const auto& name : names_) {
-    if (!children_.empty() && gap.count() > 0) std::this_thread::sleep_for(gap);
+void ProcessGroup::start(const std::vector<std::string>& args) {
+  for (const auto& name : names_)
     children_.push_back(std::make_unique<ChildProcess>(name, (fs::path(dir_) / name).string(), args));
-  }
 }
 
 void ProcessGroup::write_pid_file(const std::string& path) const {

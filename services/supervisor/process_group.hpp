@@ -3,7 +3,6 @@
 // (RunControl STOP by the caller, then SIGTERM, then SIGKILL), every child reaped.
 #pragma once
 
-#include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,8 +17,7 @@ class ProcessGroup {
   // Checks that every binary exists in `dir` before anything starts (throws naming it).
   ProcessGroup(std::string dir, std::vector<std::string> names);
 
-  // The same flags for every service; `gap` between two starts (see distributed_run.cpp).
-  void start(const std::vector<std::string>& args, std::chrono::milliseconds gap = {});
+  void start(const std::vector<std::string>& args);  // the same flags for every service
   void write_pid_file(const std::string& path) const;
   const std::vector<std::string>& names() const { return names_; }
 
