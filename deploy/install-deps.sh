@@ -19,6 +19,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev     # tests and benchmarks
   iproute2 procps                    # ip netns for multi-host tests, pkill/ps
   python3                            # integration test scripts read summary.json
+  openssl libssl-dev                 # DDS Security: make-pki.sh, identity checks at start
 )
 
 # Node.js runs the independent MCAP reader test (tests/mcap-reader); Debian's packages only
