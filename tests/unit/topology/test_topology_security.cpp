@@ -76,7 +76,8 @@ TEST(TopologySecurity, TheRecorderSubscribesToAllAndPublishesNothing) {
 TEST(TopologySecurity, TheReplayMayNotDriveThePulseCycle) {
   const auto pub = read_back(permissions_of("despin-replay"), "publish");
   EXPECT_EQ(pub, (std::set<std::string>{"despin_RotationMeasurement"}));
-  EXPECT_TRUE(read_back(permissions_of("despin-replay"), "subscribe").empty());
+  // It reads its own samples back on a private partition to learn the type (docs/mcap.md).
+  EXPECT_EQ(read_back(permissions_of("despin-replay"), "subscribe"), pub);
 }
 
 TEST(TopologySecurity, GovernanceEncryptsEverythingOnTheDomainRange) {
