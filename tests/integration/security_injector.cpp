@@ -2,6 +2,9 @@
 // AimCommands pointing away from the target, PulseResults with a large ΔL and a RunControl
 // STOP for one target during a run, as fast as it can.
 //   security_injector TARGET_ID SECONDS [--security-dir DIR --identity PROCESS]
+//   security_injector --listen N SECONDS --security-dir DIR --identity PROCESS
+//     (the Cyclone -> Fast DDS direction: counts RotationMeasurements, e.g. from a secure
+//     despin-replay, until N or SECONDS; prints {"received":K})
 // Without --security-dir it has no credentials; with one it authenticates as PROCESS (whose
 // permissions may refuse it the writers). Prints one JSON line: per topic whether its writer
 // was created ("refused" holds the reason otherwise), samples written, the most readers
@@ -14,6 +17,7 @@
 #include <thread>
 
 #include "dds/participant.hpp"
+#include "dds/reader.hpp"
 #include "dds/writer.hpp"
 
 namespace {
@@ -41,9 +45,32 @@ std::string json(const char* name, const Attempt& a) {
          ",\"max_matched\":" + std::to_string(a.max_matched) + "}";
 }
 
+int listen(int argc, char** argv) {
+  if (argc != 8) {
+    std::fprintf(stderr, "usage: security_injector --listen N SECONDS --security-dir DIR --identity PROCESS\n");
+    return 2;
+  }
+  despin::dds::ParticipantOptions po;
+  po.name = "despin-listener";
+  po.security_dir = argv[5];
+  po.security_identity = argv[7];
+  despin::dds::Participant participant(po);
+  despin::dds::Reader<despin::RotationMeasurement> in(participant);
+  const long want = std::atol(argv[2]);
+  long received = 0;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(std::atof(argv[3]));
+  while (received < want && std::chrono::steady_clock::now() < end) {
+    received += static_cast<long>(in.take_all().size());
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  std::printf("{\"received\":%ld}\n", received);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::strcmp(argv[1], "--listen") == 0) return listen(argc, argv);
   if (argc != 3 && argc != 7) {
     std::fprintf(stderr, "usage: security_injector TARGET_ID SECONDS [--security-dir DIR --identity PROCESS]\n");
     return 2;

@@ -9,7 +9,9 @@
 #  4. injectors without credentials, or with a valid identity that has no permission,
 #     publishing AimCommand, PulseResult and RunControl STOP during a secure run: 0 matched
 #     readers / writers refused, pulses.csv identical. The same injector does change a plain
-#     run (so it is a real attacker).
+#     run (so it is a real attacker);
+#  5. Cyclone -> Fast DDS secure data (replay -> Fast DDS reader), and the replay refused
+#     every pulse-cycle topic.
 source "$(dirname "$0")/lib.sh"
 N=50
 PKI="$WORK/pki"
@@ -80,6 +82,30 @@ refused despin-jitter "permissions.p7s: its signature is not a valid signature o
 refused despin-recorder "is refused: certificate signature failure" "$BIN/despin-recorder" -o "$WORK/bad.mcap" --security-dir "$BAD"
 [[ ! -e "$WORK/bad.mcap" ]] || fail "the refused recorder created its output file"
 echo "bad identities refused at start"
+
+# 5. Cyclone -> Fast DDS, secure: a secure closed-loop run records the plant's
+# RotationMeasurements; the secure replay republishes them to a Fast DDS reader holding the
+# twin's identity: every one arrives. A replay of a whole recording is refused.
+"$BIN/despin" run "$SRC/deploy/scenarios/dmsp-closed-loop.pbtxt" --set optimiser.map_resolution=32 \
+  --set laser.rays_per_pulse=2000 --set optimiser.candidates=2 --pulses $N --no-plots --mode distributed \
+  --pacing lockstep --discovery-timeout 60 --out "$WORK/closed" --security-dir "$PKI" >/dev/null 2>"$WORK/closed.err" ||
+  { cat "$WORK/closed.err" >&2; fail "secure closed-loop run failed"; }
+M="$(count "$WORK/closed" despin_RotationMeasurement)"
+[[ $M -gt 0 ]] || fail "the secure closed-loop recording has no RotationMeasurement"
+"$BIN/security_injector" --listen "$M" 60 --security-dir "$PKI" --identity despin-twin >"$WORK/listen.json" 2>&1 &
+PIDS+=($!); listener=$!
+"$BIN/despin-replay" "$WORK/closed/run.mcap" --security-dir "$PKI" --topics despin_RotationMeasurement \
+  --as-fast-as-possible --wait-readers 1 --wait-timeout 30 >"$WORK/replay.json" 2>"$WORK/replay.err" ||
+  { cat "$WORK/replay.err" >&2; fail "secure replay of RotationMeasurement failed"; }
+wait_pid $listener 70
+[[ "$(tail -1 "$WORK/listen.json")" == "{\"received\":$M}" ]] ||
+  fail "Fast DDS reader got $(tail -1 "$WORK/listen.json") of $M replayed RotationMeasurements"
+rc=0
+timeout 60 "$BIN/despin-replay" "$WORK/secure/run.mcap" --security-dir "$PKI" --as-fast-as-possible \
+  >"$WORK/replay-all.out" 2>&1 || rc=$?
+[[ $rc -ne 0 && $rc -ne 124 ]] || fail "the secure replay of a whole recording was not refused (exit $rc)"
+grep -q "Not Allowed By Security" "$WORK/replay-all.out" || fail "replay refusal unclear: $(cat "$WORK/replay-all.out")"
+echo "Cyclone -> Fast DDS secure: $M of $M RotationMeasurements; replay of the pulse cycle refused"
 
 # 4. Injectors during a secure run: one without credentials, one with the jitter's valid
 # identity (no permission for these topics). Started first so they are there all along.
