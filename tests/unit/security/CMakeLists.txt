@@ -1,0 +1,1 @@
+despin_add_test(NAME test_identity_files SOURCES test_identity_files.cpp LIBS despin_security)
