@@ -122,10 +122,29 @@ class DistributedRun {
     }
   }
 
+  // Even so, a secure pair sometimes stays unmatched (docs/security.md: seen in about 1 of 4
+  // secure recorded runs): when the services are still not ready 10 s after the recorder
+  // joined, a new recorder participant authenticates afresh with the now idle services.
+  // Before START, so nothing of the run is lost; at most kRecorderAttempts, said every time.
+  static constexpr int kRecorderAttempts = 3;
+  bool recorder_stuck() const {
+    return recorder_joins_last() && recorder_attempts_ < kRecorderAttempts &&
+           Clock::now() - recorder_started_at_ > std::chrono::seconds(10);
+  }
+  void restart_recorder(const std::string& waiting) {
+    std::cerr << "despin run: secure services not ready 10 s after despin-recorder joined (" << waiting
+              << "); restarting the recorder (attempt " << recorder_attempts_ + 1 << " of " << kRecorderAttempts
+              << ", docs/security.md)" << std::endl;
+    recorder_->stop(t_.recorder_stop_s);
+    start_recorder();
+  }
+
   void start_recorder() {
     if (!recorder_) return;
     recorder_->start(participant_.domain_id(), options_.security_dir);
     recorder_started_ = true;
+    recorder_started_at_ = Clock::now();
+    ++recorder_attempts_;
     // The recorder listens before the scenario is announced and the run starts.
     if (!monitor_.wait_for_recorder(std::chrono::milliseconds(static_cast<int64_t>(t_.discovery_s * 1000)))) {
       throw std::runtime_error("despin-recorder did not subscribe within " + fmt_s(t_.discovery_s) +
@@ -160,6 +179,7 @@ class DistributedRun {
       monitor_.take_status();
       const std::string waiting = monitor_.not_ready(services_.names());
       if (waiting.empty()) return;
+      if (recorder_stuck()) restart_recorder(waiting);
       if (Clock::now() >= deadline)
         throw std::runtime_error("services not ready after " + fmt_s(t_.discovery_s) + ": " + waiting);
       wakeup_.wait(gen, Clock::now() + std::chrono::milliseconds(50));
@@ -252,6 +272,8 @@ class DistributedRun {
   std::vector<std::string> dead_;
   bool started_ = false;
   bool recorder_started_ = false;
+  int recorder_attempts_ = 0;
+  Clock::time_point recorder_started_at_ = Clock::now();
   Clock::time_point t_start_ = Clock::now();
 };
 
