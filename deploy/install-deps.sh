@@ -20,6 +20,7 @@ PACKAGES=(
   clang libclang-rt-14-dev           # fuzz targets: libFuzzer, ASan, UBSan (fuzz/)
   iproute2 procps                    # ip netns for multi-host tests, pkill/ps
   python3                            # integration test scripts read summary.json
+  openssl libssl-dev                 # DDS Security: make-pki.sh, identity checks at start
 )
 
 # Node.js runs the independent MCAP reader test (tests/mcap-reader); Debian's packages only

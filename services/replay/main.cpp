@@ -31,6 +31,9 @@ int main(int argc, char** argv) {
   bool ignore_crc = false;
   app.add_flag("--ignore-crc", ignore_crc,
                "replay even if the data-section CRC does not match (forensics: corrupt samples may be published)");
+  app.add_option("--security-dir", o.security_dir,
+                 "DDS Security: a deploy/security/make-pki.sh directory (identity despin-replay, which may publish "
+                 "only RotationMeasurement; docs/security.md)");
   app.add_option("--wait-readers", o.wait_for_readers, "wait for this many matched readers per topic first")->check(CLI::Range(0, 1000));
   app.add_option("--wait-timeout", o.wait_timeout_s, "give up waiting for readers after this [s]")->check(CLI::Range(0.0, 3600.0));
   CLI11_PARSE(app, argc, argv);

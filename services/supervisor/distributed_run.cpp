@@ -48,9 +48,16 @@ class DistributedRun {
 
   DistributedResult run(const mission::ProgressFn& progress) {
     try {
-      start_recorder();
-      monitor_.announce();
-      services_.start(service_args());
+      if (recorder_joins_last()) {
+        monitor_.announce();
+        services_.start(service_args());
+        wait_for_heartbeats();
+        start_recorder();
+      } else {
+        start_recorder();
+        monitor_.announce();
+        services_.start(service_args());
+      }
       if (!options_.pid_file.empty()) services_.write_pid_file(options_.pid_file);
       wait_until_ready();
       // Once more for the recorder (belt and braces since the transient-local fix of
@@ -75,18 +82,69 @@ class DistributedRun {
  private:
   std::vector<std::string> service_args() const {
     const std::string observers = run_.recording ? "despin,despin-recorder" : "despin";  // topology names
-    return {"--domain", std::to_string(participant_.domain_id()),
+    std::vector<std::string> args{"--domain", std::to_string(participant_.domain_id()),
             "--dds-profile", participant_.profile_file().path,
             "--target-id", monitor_.target_id(),
             "--observers", observers,
             "--discovery-timeout", std::to_string(t_.discovery_s),
             "--scenario-timeout", std::to_string(t_.discovery_s),
             "--rt-priority", std::to_string(options_.rt_priority)};
+    if (!options_.security_dir.empty()) {
+      args.push_back("--security-dir");
+      args.push_back(options_.security_dir);
+    }
+    return args;
+  }
+
+  // Secure runs start the (Cyclone DDS) recorder after every service has authenticated with
+  // the supervisor: when a Fast DDS 2.9 participant authenticates with a Cyclone 0.10 one
+  // while it is still authenticating with other Fast DDS peers, the pair sometimes finishes
+  // the handshake but never matches its secure builtin endpoints (docs/security.md). The
+  // recorder still gets the latched scenario and run state, and the run starts only once the
+  // services have matched it.
+  bool recorder_joins_last() const { return recorder_ && !options_.security_dir.empty(); }
+
+  void wait_for_heartbeats() {
+    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                             std::chrono::duration<double>(t_.discovery_s));
+    for (;;) {
+      const uint64_t gen = wakeup_.generation();
+      if (wakeup_.stop_requested()) throw Interrupted("interrupted before the run started; services stopped");
+      check_children();
+      monitor_.take_status();
+      std::string silent;
+      for (const auto& name : services_.names())
+        if (!monitor_.status().count(name)) silent += (silent.empty() ? "" : ", ") + name;
+      if (silent.empty()) return;
+      if (Clock::now() >= deadline)
+        throw std::runtime_error("no heartbeat after " + fmt_s(t_.discovery_s) + " from " + silent);
+      wakeup_.wait(gen, Clock::now() + std::chrono::milliseconds(50));
+    }
+  }
+
+  // Even so, a secure pair sometimes stays unmatched (docs/security.md: seen in about 1 of 4
+  // secure recorded runs): when the services are still not ready 10 s after the recorder
+  // joined, a new recorder participant authenticates afresh with the now idle services.
+  // Before START, so nothing of the run is lost; at most kRecorderAttempts, said every time.
+  static constexpr int kRecorderAttempts = 3;
+  bool recorder_stuck() const {
+    return recorder_joins_last() && recorder_attempts_ < kRecorderAttempts &&
+           Clock::now() - recorder_started_at_ > std::chrono::seconds(10);
+  }
+  void restart_recorder(const std::string& waiting) {
+    std::cerr << "despin run: secure services not ready 10 s after despin-recorder joined (" << waiting
+              << "); restarting the recorder (attempt " << recorder_attempts_ + 1 << " of " << kRecorderAttempts
+              << ", docs/security.md)" << std::endl;
+    recorder_->stop(t_.recorder_stop_s);
+    start_recorder();
   }
 
   void start_recorder() {
     if (!recorder_) return;
-    recorder_->start(participant_.domain_id());
+    recorder_->start(participant_.domain_id(), options_.security_dir);
+    recorder_started_ = true;
+    recorder_started_at_ = Clock::now();
+    ++recorder_attempts_;
     // The recorder listens before the scenario is announced and the run starts.
     if (!monitor_.wait_for_recorder(std::chrono::milliseconds(static_cast<int64_t>(t_.discovery_s * 1000)))) {
       throw std::runtime_error("despin-recorder did not subscribe within " + fmt_s(t_.discovery_s) +
@@ -98,7 +156,7 @@ class DistributedRun {
   void check_children() {
     if (wakeup_.stop_requested())
       throw Interrupted("interrupted at seq " + std::to_string(monitor_.last_seq()) + "; services stopped");
-    if (recorder_ && !recorder_->running())
+    if (recorder_ && recorder_started_ && !recorder_->running())
       throw std::runtime_error(recorder_->description() + "; the services were stopped");
     for (const std::string& what : services_.take_ended()) {
       if (t_.replace_grace_s <= 0.0 || !started_) {
@@ -121,6 +179,7 @@ class DistributedRun {
       monitor_.take_status();
       const std::string waiting = monitor_.not_ready(services_.names());
       if (waiting.empty()) return;
+      if (recorder_stuck()) restart_recorder(waiting);
       if (Clock::now() >= deadline)
         throw std::runtime_error("services not ready after " + fmt_s(t_.discovery_s) + ": " + waiting);
       wakeup_.wait(gen, Clock::now() + std::chrono::milliseconds(50));
@@ -212,6 +271,9 @@ class DistributedRun {
   std::optional<RecorderProcess> recorder_;
   std::vector<std::string> dead_;
   bool started_ = false;
+  bool recorder_started_ = false;
+  int recorder_attempts_ = 0;
+  Clock::time_point recorder_started_at_ = Clock::now();
   Clock::time_point t_start_ = Clock::now();
 };
 
@@ -233,6 +295,8 @@ DistributedResult run_distributed(const scenario::LoadedScenario& scn, const mis
   po.profile_file = options.dds_profile;
   po.domain_id = options.domain_id;
   po.name = "despin-supervisor";
+  po.security_dir = options.security_dir;
+  po.security_identity = "despin";  // the supervisor's process in the topology
   dds::Participant participant(po);
   DistributedRun run(participant, wakeup, scn, stop, options);
   return run.run(progress);
