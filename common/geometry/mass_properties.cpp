@@ -1,6 +1,7 @@
 // Volume integrals of a closed triangle mesh by the divergence theorem: the solid is the
 // signed sum of tetrahedra (r0, a, b, c) over the faces, r0 a reference point.
 #include "geometry/mass_properties.hpp"
+#include "geometry/format_point.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <array>
@@ -13,13 +14,6 @@
 namespace despin::geometry {
 
 namespace {
-
-std::string fmt_point(const Vec3& p) {
-  std::ostringstream s;
-  s.precision(9);
-  s << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
-  return s.str();
-}
 
 // Canonical vertex ids by exact position, so duplicated vertices at one place weld.
 std::vector<int> weld_by_position(const TargetMesh& mesh) {
@@ -78,7 +72,7 @@ MassProperties compute_mass_properties(const TargetMesh& mesh, double mass_kg) {
     s << who << ": the mesh is not closed: " << closed.open_edge_count << " open edge"
       << (closed.open_edge_count == 1 ? "" : "s") << " of " << closed.edge_count
       << " (an edge must be shared by exactly two faces with opposite orientation), e.g. edge "
-      << fmt_point(closed.example_open_edge_a_m) << " - " << fmt_point(closed.example_open_edge_b_m)
+      << format_point(closed.example_open_edge_a_m) << " - " << format_point(closed.example_open_edge_b_m)
       << " used " << closed.example_uses_forward << "x forward and "
       << closed.example_uses_backward << "x backward";
     throw std::runtime_error(s.str());

@@ -1,6 +1,7 @@
 // Mesh loading with assimp: triangles in the file's winding, vertices welded by exact
 // position across the file's sub-meshes (OBJ splits per material), materials resolved by name.
 #include "geometry/mesh_loader.hpp"
+#include "geometry/format_point.hpp"
 
 #include "geometry/assimp_import.hpp"
 #include "geometry/mesh_winding.hpp"
@@ -26,13 +27,6 @@ std::string join(const std::vector<std::string>& names) {
   std::string out;
   for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
   return out;
-}
-
-std::string fmt_point(const Vec3& p) {
-  std::ostringstream s;
-  s.precision(9);
-  s << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
-  return s.str();
 }
 
 Mat3 linear_part(const aiMatrix4x4& m) {
@@ -142,7 +136,7 @@ TargetMesh load_target_mesh(const std::string& path, const physics::MaterialLibr
       if (!x.allFinite())
         throw std::runtime_error(who + ": vertex " + std::to_string(v) + " of sub-mesh '" + sub +
                                  "' (0-based, after joining identical vertices) is not finite: " +
-                                 fmt_point(Vec3(p.x, p.y, p.z)) + " in file units");
+                                 format_point(Vec3(p.x, p.y, p.z)) + " in file units");
       const auto [it, inserted] = weld.try_emplace({x.x(), x.y(), x.z()},
                                                    static_cast<int>(mesh.vertices_m.size()));
       if (inserted) mesh.vertices_m.push_back(x);
@@ -167,9 +161,9 @@ TargetMesh load_target_mesh(const std::string& path, const physics::MaterialLibr
         if (degenerate == 0) {
           std::ostringstream s;
           s << "face " << f << " of sub-mesh '" << sub << "' with vertices "
-            << fmt_point(mesh.vertices_m[static_cast<size_t>(t[0])]) << ", "
-            << fmt_point(mesh.vertices_m[static_cast<size_t>(t[1])]) << ", "
-            << fmt_point(mesh.vertices_m[static_cast<size_t>(t[2])]) << " has area " << area
+            << format_point(mesh.vertices_m[static_cast<size_t>(t[0])]) << ", "
+            << format_point(mesh.vertices_m[static_cast<size_t>(t[1])]) << ", "
+            << format_point(mesh.vertices_m[static_cast<size_t>(t[2])]) << " has area " << area
             << " m^2";
           first_degenerate = s.str();
         }

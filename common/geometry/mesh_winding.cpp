@@ -1,5 +1,6 @@
 // Winding checks (see mesh_winding.hpp).
 #include "geometry/mesh_winding.hpp"
+#include "geometry/format_point.hpp"
 
 #include <array>
 #include <map>
@@ -9,17 +10,6 @@
 #include <vector>
 
 namespace despin::geometry {
-namespace {
-
-std::string fmt_point(const Vec3& p) {
-  std::ostringstream s;
-  s.precision(9);
-  s << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
-  return s.str();
-}
-
-}  // namespace
-
 WindingReport check_winding(const TargetMesh& mesh) {
   WindingReport r;
   if (mesh.vertices_m.empty() || mesh.triangles.empty()) return r;
@@ -78,7 +68,7 @@ void require_outward_winding(const TargetMesh& mesh) {
     s << who << ": inconsistent winding: " << r.inconsistent_edge_count << " edge"
       << (r.inconsistent_edge_count == 1 ? " is" : "s are")
       << " traversed in the same direction by both faces that share it, e.g. "
-      << fmt_point(r.example_edge_a_m) << " - " << fmt_point(r.example_edge_b_m)
+      << format_point(r.example_edge_a_m) << " - " << format_point(r.example_edge_b_m)
       << " m; those faces' normals disagree about which side is "
          "outside. Re-orient the faces consistently (counter-clockwise seen from outside)";
     throw std::runtime_error(s.str());

@@ -1,5 +1,6 @@
 #include "distributed_run.hpp"
 
+#include <functional>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -105,6 +106,17 @@ class DistributedRun {
   bool recorder_joins_last() const { return recorder_ && !options_.security_dir.empty(); }
 
   void wait_for_heartbeats() {
+    wait_for("no heartbeat after", [&] {
+      std::string silent;
+      for (const auto& name : services_.names())
+        if (!monitor_.status().count(name)) silent += (silent.empty() ? "" : ", ") + name;
+      return silent.empty() ? silent : " from " + silent;
+    });
+  }
+
+  // Polls `pending` (what is still missing, "" when done) until done or the discovery timeout;
+  // a dead child or a signal ends the wait at once.
+  void wait_for(const std::string& timeout_text, const std::function<std::string()>& pending) {
     const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                              std::chrono::duration<double>(t_.discovery_s));
     for (;;) {
@@ -112,12 +124,10 @@ class DistributedRun {
       if (wakeup_.stop_requested()) throw Interrupted("interrupted before the run started; services stopped");
       check_children();
       monitor_.take_status();
-      std::string silent;
-      for (const auto& name : services_.names())
-        if (!monitor_.status().count(name)) silent += (silent.empty() ? "" : ", ") + name;
-      if (silent.empty()) return;
+      const std::string missing = pending();
+      if (missing.empty()) return;
       if (Clock::now() >= deadline)
-        throw std::runtime_error("no heartbeat after " + fmt_s(t_.discovery_s) + " from " + silent);
+        throw std::runtime_error(timeout_text + " " + fmt_s(t_.discovery_s) + missing);
       wakeup_.wait(gen, Clock::now() + std::chrono::milliseconds(50));
     }
   }
@@ -170,20 +180,11 @@ class DistributedRun {
   }
 
   void wait_until_ready() {
-    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                             std::chrono::duration<double>(t_.discovery_s));
-    for (;;) {
-      const uint64_t gen = wakeup_.generation();
-      if (wakeup_.stop_requested()) throw Interrupted("interrupted before the run started; services stopped");
-      check_children();
-      monitor_.take_status();
+    wait_for("services not ready after", [&] {
       const std::string waiting = monitor_.not_ready(services_.names());
-      if (waiting.empty()) return;
-      if (recorder_stuck()) restart_recorder(waiting);
-      if (Clock::now() >= deadline)
-        throw std::runtime_error("services not ready after " + fmt_s(t_.discovery_s) + ": " + waiting);
-      wakeup_.wait(gen, Clock::now() + std::chrono::milliseconds(50));
-    }
+      if (!waiting.empty() && recorder_stuck()) restart_recorder(waiting);
+      return waiting.empty() ? waiting : ": " + waiting;
+    });
   }
 
   bool lockstep() const { return scn_.proto.run().pacing() == scenario::PACING_LOCKSTEP; }
