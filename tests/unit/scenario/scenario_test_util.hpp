@@ -84,4 +84,9 @@ std::string error_of(F&& f) {
   return "";
 }
 
+// The message of loading the reference scenario with `ov` (fails the test when it loads).
+inline std::string reference_error(std::vector<Override> ov) {
+  return error_of([&] { load_reference(std::move(ov)); });
+}
+
 }  // namespace despin::scenario::test

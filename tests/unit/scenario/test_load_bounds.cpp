@@ -17,10 +17,6 @@ namespace {
 using test::error_of;
 using ::testing::HasSubstr;
 
-std::string ref_error(std::vector<Override> ov) {
-  return error_of([&] { test::load_reference(std::move(ov)); });
-}
-
 std::string file_error(const std::string& extra_target, const std::string& extra = "") {
   test::TempDir dir;
   const auto path = dir.write("s.pbtxt", test::valid_scenario_text(extra_target) + extra);
@@ -82,11 +78,11 @@ TEST(LoadBounds, HugeAndTinySpinAxisNormalisedWithoutOverflow) {
 
 TEST(LoadBounds, SpinPeriodAgainstPulseRate) {
   // 1 µs at 50 Hz is 2e-5 pulses per revolution; the propagator would take 1e7 steps a pulse.
-  EXPECT_THAT(ref_error({{"target.spin.period_s", "1e-6"}}),
+  EXPECT_THAT(test::reference_error({{"target.spin.period_s", "1e-6"}}),
               HasSubstr("target.spin.period_s = 1e-06 s: allowed range [0.08, 1000000] s (at "
                         "least 4 pulses and at most 1000000000000 rays per spin period at "
                         "laser.rep_rate_hz = 50 Hz, laser.rays_per_pulse = 20000)"));
-  EXPECT_THAT(ref_error({{"target.spin.period_s", "1e300"}}),
+  EXPECT_THAT(test::reference_error({{"target.spin.period_s", "1e300"}}),
               HasSubstr("target.spin.period_s = 1e+300 s: allowed range [0.08, 1000000] s"));
 }
 
@@ -98,62 +94,62 @@ TEST(LoadBounds, AngularVelocityAgainstPulseRate) {
 }
 
 TEST(LoadBounds, StopConditionsWithinMissionTime) {
-  EXPECT_THAT(ref_error({{"run.pulses", "18446744073709551615"}}),
+  EXPECT_THAT(test::reference_error({{"run.pulses", "18446744073709551615"}}),
               HasSubstr("run.pulses = 18446744073709551615: allowed range [1, 15778800000] "
                         "(the 10-year mission-time limit at laser.rep_rate_hz = 50 Hz)"));
-  EXPECT_THAT(ref_error({{"run.pulses", "-1"}}),
+  EXPECT_THAT(test::reference_error({{"run.pulses", "-1"}}),
               HasSubstr("override 'run.pulses=-1': bad value '-1' for field 'run.pulses' of "
                         "type uint64"));
-  EXPECT_THAT(ref_error({{"run.duration_s", "1e300"}}),
+  EXPECT_THAT(test::reference_error({{"run.duration_s", "1e300"}}),
               HasSubstr("run.duration_s = 1e+300 s: allowed range [0.02, 315576000] s (one pulse "
                         "interval at laser.rep_rate_hz = 50 Hz to the 10-year mission-time limit)"));
   // Shorter than one pulse interval: would fire nothing and report zeros with exit 0.
-  EXPECT_THAT(ref_error({{"run.duration_s", "1e-7"}}),
+  EXPECT_THAT(test::reference_error({{"run.duration_s", "1e-7"}}),
               HasSubstr("run.duration_s = 1e-07 s: allowed range [0.02, 315576000] s"));
-  EXPECT_THAT(ref_error({{"run.revolutions", "1e300"}}),
+  EXPECT_THAT(test::reference_error({{"run.revolutions", "1e300"}}),
               HasSubstr("run.revolutions = 1e+300: allowed range [0.0026315789473684214, "
                         "41523157.89473684] (one pulse interval at laser.rep_rate_hz = 50 Hz to "
                         "the 10-year mission-time limit, at the initial rate"));
-  EXPECT_THAT(ref_error({{"run.until_capture", "true"}, {"run.max_duration_s", "1e12"}}),
+  EXPECT_THAT(test::reference_error({{"run.until_capture", "true"}, {"run.max_duration_s", "1e12"}}),
               HasSubstr("run.max_duration_s = 1000000000000 s: allowed range [0.02, 315576000] s"));
-  EXPECT_THAT(ref_error({{"run.seed", "18446744073709551616"}}),
+  EXPECT_THAT(test::reference_error({{"run.seed", "18446744073709551616"}}),
               HasSubstr("override 'run.seed=18446744073709551616': bad value "
                         "'18446744073709551616' for field 'run.seed' of type uint64"));
 }
 
 TEST(LoadBounds, JitterStepAndSigmasBounded) {
   // A 1 ns OU step at 50 Hz would be 2e7 steps per pulse interval.
-  EXPECT_THAT(ref_error({{"jitter.time_step_s", "1e-9"}}),
+  EXPECT_THAT(test::reference_error({{"jitter.time_step_s", "1e-9"}}),
               HasSubstr("jitter.time_step_s = 1e-09 s: allowed range [2e-05, inf) s (at most 1000 "
                         "jitter steps per pulse interval at laser.rep_rate_hz = 50 Hz)"));
-  EXPECT_THAT(ref_error({{"jitter.angle_1.sigma_urad", "1e300"}}),
+  EXPECT_THAT(test::reference_error({{"jitter.angle_1.sigma_urad", "1e300"}}),
               HasSubstr("jitter.angle_1.sigma_urad = 1e+300 urad: allowed range [0, 100000] urad"));
-  EXPECT_THAT(ref_error({{"target_position.sigma_m", "1e30"}}),
+  EXPECT_THAT(test::reference_error({{"target_position.sigma_m", "1e30"}}),
               HasSubstr("target_position.sigma_m = 1e+30 m: allowed range [0, 1000] m"));
-  EXPECT_THAT(ref_error({{"geometry.laser_position_N_m.x", "-1e300"}}),
+  EXPECT_THAT(test::reference_error({{"geometry.laser_position_N_m.x", "-1e300"}}),
               HasSubstr("geometry.laser_position_N_m: distance 1e+300 m: allowed range (0, 100000] m"));
 }
 
 TEST(LoadBounds, OptimiserJitterRangesCheckedAtLoad) {
   // Each angle is within its own bound, but together they exceed the optimiser's RMS range.
-  EXPECT_THAT(ref_error({{"jitter.angle_1.sigma_urad", "1e5"}, {"jitter.angle_2.sigma_urad", "1e5"}}),
+  EXPECT_THAT(test::reference_error({{"jitter.angle_1.sigma_urad", "1e5"}, {"jitter.angle_2.sigma_urad", "1e5"}}),
               HasSubstr("jitter: pointing RMS 0.1 rad (jitter.angle_1/2.sigma_urad and "
                         "servicer/target_position.sigma_m at the laser distance 80 m): allowed "
                         "[0, 0.1) rad (the optimiser's range)"));
-  EXPECT_THAT(ref_error({{"target_position.sigma_m", "1000"}}),
+  EXPECT_THAT(test::reference_error({{"target_position.sigma_m", "1000"}}),
               HasSubstr("jitter: pointing RMS 12.5 rad"));
   // A huge erosion multiple overflowed the pixel radius (int) in the map filters.
-  EXPECT_THAT(ref_error({{"optimiser.erosion_jitter_multiple", "1e300"}}),
+  EXPECT_THAT(test::reference_error({{"optimiser.erosion_jitter_multiple", "1e300"}}),
               HasSubstr("optimiser.erosion_jitter_multiple = 1e+300: allowed range [0, 10]"));
-  EXPECT_THAT(ref_error({{"optimiser.lowpass_jitter_multiple", "11"}}),
+  EXPECT_THAT(test::reference_error({{"optimiser.lowpass_jitter_multiple", "11"}}),
               HasSubstr("optimiser.lowpass_jitter_multiple = 11: allowed range [0, 10]"));
 }
 
 TEST(LoadBounds, BeamRangesAreTheBeamCoresRanges) {
   // Named after the scenario field, not after BeamConfig.
-  EXPECT_THAT(ref_error({{"laser.waist_radius_mm", "20000"}}),
+  EXPECT_THAT(test::reference_error({{"laser.waist_radius_mm", "20000"}}),
               HasSubstr("laser.waist_radius_mm = 20000 mm: allowed range (0, 10000] mm"));
-  EXPECT_THAT(ref_error({{"laser.aperture_radius_mm", "2e5"}}),
+  EXPECT_THAT(test::reference_error({{"laser.aperture_radius_mm", "2e5"}}),
               HasSubstr("laser.aperture_radius_mm = 200000 mm: allowed range (0, 100000] mm"));
 }
 
@@ -177,12 +173,12 @@ TEST(LoadBounds, ValuesAtTheBoundsBuildTheCores) {
 
 // The merit expression is compiled and test-evaluated at load (check refuses what run would).
 TEST(LoadBounds, MeritExpressionCheckedAtLoad) {
-  EXPECT_THAT(ref_error({{"optimiser.merit_expression", "foo + 1"}}),
+  EXPECT_THAT(test::reference_error({{"optimiser.merit_expression", "foo + 1"}}),
               HasSubstr("dmsp-5d2-f11.pbtxt: optimiser.merit_expression: Unexpected token \"foo\" "
                         "found at position 0:\n  foo + 1\n  ^"));
-  EXPECT_THAT(ref_error({{"optimiser.merit_expression", "Lz = 1"}}),
+  EXPECT_THAT(test::reference_error({{"optimiser.merit_expression", "Lz = 1"}}),
               HasSubstr("optimiser.merit_expression: assignment is not allowed"));
-  EXPECT_THAT(ref_error({{"optimiser.merit_expression", "0/0"}}),
+  EXPECT_THAT(test::reference_error({{"optimiser.merit_expression", "0/0"}}),
               HasSubstr("optimiser.merit_expression: evaluates to nan at Lx=-0.01"));
 }
 

@@ -14,10 +14,6 @@ namespace {
 using test::error_of;
 using ::testing::HasSubstr;
 
-std::string ref_error(std::vector<Override> ov) {
-  return error_of([&] { test::load_reference(std::move(ov)); });
-}
-
 std::string abs_data(const std::string& name) {
   return std::filesystem::path(test::data(name)).lexically_normal().string();
 }
@@ -42,12 +38,12 @@ TEST(ScenarioErrors, MissingFileNamed) {
 }
 
 TEST(ScenarioErrors, NegativeEnergy) {
-  EXPECT_THAT(ref_error({{"laser.pulse_energy_J", "-0.42"}}),
+  EXPECT_THAT(test::reference_error({{"laser.pulse_energy_J", "-0.42"}}),
               HasSubstr("dmsp-5d2-f11.pbtxt: laser.pulse_energy_J = -0.42 J: allowed range (0, 1000] J"));
 }
 
 TEST(ScenarioErrors, ZeroRepRate) {
-  const std::string msg = ref_error({{"laser.rep_rate_hz", "0"}});
+  const std::string msg = test::reference_error({{"laser.rep_rate_hz", "0"}});
   EXPECT_THAT(msg, HasSubstr("laser.rep_rate_hz = 0 Hz: allowed range (0, 100000] Hz"));
   // The derived default (time step 1/rep) is not filled from an invalid rate, so the zero
   // rate is the only problem reported.
@@ -55,11 +51,11 @@ TEST(ScenarioErrors, ZeroRepRate) {
 }
 
 TEST(ScenarioErrors, NanAndInfinityRejectedEverywhere) {
-  EXPECT_THAT(ref_error({{"laser.waist_radius_mm", "nan"}}),
+  EXPECT_THAT(test::reference_error({{"laser.waist_radius_mm", "nan"}}),
               HasSubstr("laser.waist_radius_mm = nan mm: must be a finite number"));
-  EXPECT_THAT(ref_error({{"geometry.laser_position_N_m.y", "inf"}}),
+  EXPECT_THAT(test::reference_error({{"geometry.laser_position_N_m.y", "inf"}}),
               HasSubstr("geometry.laser_position_N_m.y = inf m: must be a finite number"));
-  EXPECT_THAT(ref_error({{"target.center_of_mass_B_m.z", "-inf"}}),
+  EXPECT_THAT(test::reference_error({{"target.center_of_mass_B_m.z", "-inf"}}),
               HasSubstr("target.center_of_mass_B_m.z = -inf m: must be a finite number"));
   // NaN written in the file itself (text format accepts 'nan').
   test::TempDir dir;
@@ -71,41 +67,41 @@ TEST(ScenarioErrors, NanAndInfinityRejectedEverywhere) {
 }
 
 TEST(ScenarioErrors, M2BelowOne) {
-  EXPECT_THAT(ref_error({{"laser.m2", "0.99"}}),
+  EXPECT_THAT(test::reference_error({{"laser.m2", "0.99"}}),
               HasSubstr("laser.m2 = 0.99: allowed range [1, 100]"));
 }
 
 TEST(ScenarioErrors, FocusBehindAperture) {
-  EXPECT_THAT(ref_error({{"laser.focus_distance_m", "-5"}}),
+  EXPECT_THAT(test::reference_error({{"laser.focus_distance_m", "-5"}}),
               HasSubstr("laser.focus_distance_m = -5 m: allowed range (0, 1000000] m (focus behind the aperture"));
-  EXPECT_THAT(ref_error({{"laser.focus_distance_m", "0"}}), HasSubstr("focus behind the aperture"));
+  EXPECT_THAT(test::reference_error({{"laser.focus_distance_m", "0"}}), HasSubstr("focus behind the aperture"));
 }
 
 TEST(ScenarioErrors, LaserRangeBoundaries) {
   // Inclusive/exclusive ends exactly as documented.
   EXPECT_NO_THROW(test::load_reference({{"laser.wavelength_nm", "100"}}));
   EXPECT_NO_THROW(test::load_reference({{"laser.wavelength_nm", "20000"}}));
-  EXPECT_THAT(ref_error({{"laser.wavelength_nm", "99.9"}}),
+  EXPECT_THAT(test::reference_error({{"laser.wavelength_nm", "99.9"}}),
               HasSubstr("laser.wavelength_nm = 99.9 nm: allowed range [100, 20000] nm"));
   EXPECT_NO_THROW(test::load_reference({{"laser.rays_per_pulse", "100"}}));
-  EXPECT_THAT(ref_error({{"laser.rays_per_pulse", "99"}}),
+  EXPECT_THAT(test::reference_error({{"laser.rays_per_pulse", "99"}}),
               HasSubstr("laser.rays_per_pulse = 99: allowed range [100, 10000000]"));
-  EXPECT_THAT(ref_error({{"laser.rays_per_pulse", "10000001"}}),
+  EXPECT_THAT(test::reference_error({{"laser.rays_per_pulse", "10000001"}}),
               HasSubstr("laser.rays_per_pulse = 10000001"));
   EXPECT_NO_THROW(test::load_reference({{"laser.efficiency_total", "1"}}));
-  EXPECT_THAT(ref_error({{"laser.efficiency_total", "1.001"}}),
+  EXPECT_THAT(test::reference_error({{"laser.efficiency_total", "1.001"}}),
               HasSubstr("laser.efficiency_total = 1.001: allowed range (0, 1]"));
   EXPECT_NO_THROW(test::load_reference({{"laser.pulse_energy_J", "1000"}}));
-  EXPECT_THAT(ref_error({{"laser.pulse_energy_J", "1000.5"}}), HasSubstr("(0, 1000] J"));
-  EXPECT_THAT(ref_error({{"laser.pulse_length_ns", "0"}}),
+  EXPECT_THAT(test::reference_error({{"laser.pulse_energy_J", "1000.5"}}), HasSubstr("(0, 1000] J"));
+  EXPECT_THAT(test::reference_error({{"laser.pulse_length_ns", "0"}}),
               HasSubstr("laser.pulse_length_ns = 0 ns: allowed range (0, 1000000] ns"));
-  EXPECT_THAT(ref_error({{"laser.waist_radius_mm", "0"}}), HasSubstr("laser.waist_radius_mm = 0 mm"));
-  EXPECT_THAT(ref_error({{"laser.aperture_radius_mm", "-1"}}),
+  EXPECT_THAT(test::reference_error({{"laser.waist_radius_mm", "0"}}), HasSubstr("laser.waist_radius_mm = 0 mm"));
+  EXPECT_THAT(test::reference_error({{"laser.aperture_radius_mm", "-1"}}),
               HasSubstr("laser.aperture_radius_mm = -1 mm"));
 }
 
 TEST(ScenarioErrors, MissingMeshNamesResolvedPath) {
-  const std::string msg = ref_error({{"target.mesh_path", "missing/nowhere.obj"}});
+  const std::string msg = test::reference_error({{"target.mesh_path", "missing/nowhere.obj"}});
   const std::string resolved = std::filesystem::path(test::source("deploy/scenarios/missing/nowhere.obj"))
                                    .lexically_normal()
                                    .string();
@@ -113,7 +109,7 @@ TEST(ScenarioErrors, MissingMeshNamesResolvedPath) {
 }
 
 TEST(ScenarioErrors, UnknownMaterialListsKnownOnes) {
-  const std::string msg = ref_error({{"target.default_material", "unobtainium"}});
+  const std::string msg = test::reference_error({{"target.default_material", "unobtainium"}});
   EXPECT_THAT(msg, HasSubstr("target.default_material = 'unobtainium': unknown material"));
   EXPECT_THAT(msg, HasSubstr("aluminium, aluminium_tabulated, solar_cell"));
 
@@ -127,54 +123,54 @@ TEST(ScenarioErrors, UnknownMaterialListsKnownOnes) {
 }
 
 TEST(ScenarioErrors, MissingOrBrokenMaterialLibrary) {
-  EXPECT_THAT(ref_error({{"material_library_path", "nope.pbtxt"}}),
+  EXPECT_THAT(test::reference_error({{"material_library_path", "nope.pbtxt"}}),
               HasSubstr("material_library_path = '" +
                         std::filesystem::path(test::source("deploy/scenarios/nope.pbtxt")).string() +
                         "': file not found"));
   test::TempDir dir;
   const auto lib = dir.write("lib.pbtxt", "material {\n  name: \"x\"\n  colour: 3\n}\n");
-  const std::string msg = ref_error({{"material_library_path", lib}});
+  const std::string msg = test::reference_error({{"material_library_path", lib}});
   EXPECT_THAT(msg, HasSubstr(lib + ":3:3: "));
   EXPECT_THAT(msg, HasSubstr("colour"));
 }
 
 TEST(ScenarioErrors, TargetPhysicsChecks) {
-  EXPECT_THAT(ref_error({{"target.mass_kg", "0"}}),
+  EXPECT_THAT(test::reference_error({{"target.mass_kg", "0"}}),
               HasSubstr("target.mass_kg = 0 kg: allowed range (0, inf) kg"));
-  EXPECT_THAT(ref_error({{"target.inertia_B_kgm2.izz", "-1"}}),
+  EXPECT_THAT(test::reference_error({{"target.inertia_B_kgm2.izz", "-1"}}),
               HasSubstr("must be symmetric positive definite"));
   // 1500 + 1700 < 3300: no real body has these principal moments.
-  EXPECT_THAT(ref_error({{"target.inertia_B_kgm2.izz", "3300"}}),
+  EXPECT_THAT(test::reference_error({{"target.inertia_B_kgm2.izz", "3300"}}),
               HasSubstr("violate the triangle inequality"));
   EXPECT_NO_THROW(test::load_reference({{"target.inertia_B_kgm2.izz", "3200"}}));  // flat plate
-  EXPECT_THAT(ref_error({{"target.spin.period_s", "0"}}),
+  EXPECT_THAT(test::reference_error({{"target.spin.period_s", "0"}}),
               HasSubstr("target.spin.period_s = 0 s: allowed range (0, inf) s"));
-  EXPECT_THAT(ref_error({{"target.spin.axis_B.z", "0"}}), HasSubstr("spin axis must be non-zero"));
-  EXPECT_THAT(ref_error({{"target.initial_attitude.q_BN.w", "0.9"}}),
+  EXPECT_THAT(test::reference_error({{"target.spin.axis_B.z", "0"}}), HasSubstr("spin axis must be non-zero"));
+  EXPECT_THAT(test::reference_error({{"target.initial_attitude.q_BN.w", "0.9"}}),
               HasSubstr("target.initial_attitude.q_BN = 0.9: quaternion norm must be within 1e-6 of 1"));
-  EXPECT_THAT(ref_error({{"target.name", ""}}), HasSubstr("target.name: empty"));
+  EXPECT_THAT(test::reference_error({{"target.name", ""}}), HasSubstr("target.name: empty"));
 }
 
 TEST(ScenarioErrors, JitterOptimiserRunChecks) {
-  EXPECT_THAT(ref_error({{"jitter.angle_2.sigma_urad", "-1"}}),
+  EXPECT_THAT(test::reference_error({{"jitter.angle_2.sigma_urad", "-1"}}),
               HasSubstr("jitter.angle_2.sigma_urad = -1 urad: allowed range [0, 100000] urad"));
-  EXPECT_THAT(ref_error({{"jitter.angle_1.tau_s", "0"}}), HasSubstr("jitter.angle_1.tau_s = 0 s"));
-  EXPECT_THAT(ref_error({{"jitter.time_step_s", "0"}}), HasSubstr("jitter.time_step_s = 0 s"));
-  EXPECT_THAT(ref_error({{"target_position.tau_s", "-2"}}), HasSubstr("target_position.tau_s = -2 s"));
-  EXPECT_THAT(ref_error({{"optimiser.map_resolution", "15"}}),
+  EXPECT_THAT(test::reference_error({{"jitter.angle_1.tau_s", "0"}}), HasSubstr("jitter.angle_1.tau_s = 0 s"));
+  EXPECT_THAT(test::reference_error({{"jitter.time_step_s", "0"}}), HasSubstr("jitter.time_step_s = 0 s"));
+  EXPECT_THAT(test::reference_error({{"target_position.tau_s", "-2"}}), HasSubstr("target_position.tau_s = -2 s"));
+  EXPECT_THAT(test::reference_error({{"optimiser.map_resolution", "15"}}),
               HasSubstr("optimiser.map_resolution = 15: allowed range [16, 1024]"));
   EXPECT_NO_THROW(test::load_reference({{"optimiser.map_resolution", "1024"}}));
-  EXPECT_THAT(ref_error({{"optimiser.candidates", "65"}}),
+  EXPECT_THAT(test::reference_error({{"optimiser.candidates", "65"}}),
               HasSubstr("optimiser.candidates = 65: allowed range [1, 64]"));
-  EXPECT_THAT(ref_error({{"optimiser.merit_expression", "  "}}),
+  EXPECT_THAT(test::reference_error({{"optimiser.merit_expression", "  "}}),
               HasSubstr("optimiser.merit_expression: empty"));
-  EXPECT_THAT(ref_error({{"run.revolutions", "0"}}), HasSubstr("run.revolutions = 0: allowed range (0, inf)"));
-  EXPECT_THAT(ref_error({{"run.pulses", "0"}}), HasSubstr("run.pulses = 0"));
-  EXPECT_THAT(ref_error({{"run.duration_s", "-1"}}), HasSubstr("run.duration_s = -1 s"));
-  EXPECT_THAT(ref_error({{"run.until_capture", "false"}}), HasSubstr("run.until_capture = false"));
-  EXPECT_THAT(ref_error({{"run.capture_rate_deg_s", "0"}}),
+  EXPECT_THAT(test::reference_error({{"run.revolutions", "0"}}), HasSubstr("run.revolutions = 0: allowed range (0, inf)"));
+  EXPECT_THAT(test::reference_error({{"run.pulses", "0"}}), HasSubstr("run.pulses = 0"));
+  EXPECT_THAT(test::reference_error({{"run.duration_s", "-1"}}), HasSubstr("run.duration_s = -1 s"));
+  EXPECT_THAT(test::reference_error({{"run.until_capture", "false"}}), HasSubstr("run.until_capture = false"));
+  EXPECT_THAT(test::reference_error({{"run.capture_rate_deg_s", "0"}}),
               HasSubstr("run.capture_rate_deg_s = 0 deg/s"));
-  EXPECT_THAT(ref_error({{"run.time_scale", "0"}}), HasSubstr("run.time_scale = 0: allowed range (0, 1000000]"));
+  EXPECT_THAT(test::reference_error({{"run.time_scale", "0"}}), HasSubstr("run.time_scale = 0: allowed range (0, 1000000]"));
 }
 
 TEST(ScenarioErrors, StopConditionRequired) {
