@@ -3,6 +3,9 @@ project(despin VERSION 0.1.0 LANGUAGES C CXX)
 
 option(DESPIN_BUILD_TESTS "Build the GoogleTest programs and register them with CTest" ON)
 option(DESPIN_BUILD_BENCHMARKS "Build the Google Benchmark programs under bench/" ON)
+# Shifts every integration test's DDS domain id, so two checkouts can run their tests at once on one
+# machine without hearing each other (default 0: the ids written in tests/integration/).
+set(DESPIN_TEST_DOMAIN_OFFSET 0 CACHE STRING "Added to every integration test's DDS domain id (0..232 after the shift)")
 option(DESPIN_BUILD_FUZZERS "Build the libFuzzer targets under fuzz/ (clang; own build dir, see fuzz/README.md)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

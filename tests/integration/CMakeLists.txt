@@ -11,8 +11,9 @@ endif()
 set(_bin ${CMAKE_BINARY_DIR}/bin)
 set(_deps despin despin-twin despin-jitter despin-optimiser despin-tracer despin-plant despin-recorder despin-replay)
 
-function(despin_integration_test script domain timeout)
+function(despin_integration_test script domain_in_tree timeout)
   set(name integration_${script})
+  math(EXPR domain "${domain_in_tree} + ${DESPIN_TEST_DOMAIN_OFFSET}")
   add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_${script}.sh ${_bin} ${DESPIN_SOURCE_DIR}
            WORKING_DIRECTORY ${DESPIN_SOURCE_DIR})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "${_env};DESPIN_DOMAIN_ID=${domain}"

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# DDS Security (docs/security.md), on domain ids of 190-195 only (the PKI's range):
+# DDS Security (docs/security.md), on domain ids DESPIN_DOMAIN_ID..+5 only (the PKI's range):
 #  1. make-pki.sh: keys 0600, idempotent, every Cyclone identity's GUID prefix below every
 #     Fast DDS one (Cyclone initiates the handshakes);
 #  2. a secure distributed lockstep run gives pulses.csv byte-identical to the plain run, and
@@ -16,13 +16,14 @@ source "$(dirname "$0")/lib.sh"
 N=50
 PKI="$WORK/pki"
 TARGET=dmsp-5d2-f11  # the scenario's target name = target_id
-"$SRC/deploy/security/make-pki.sh" --out "$PKI" --domains 190-195 --despin "$BIN/despin" >"$WORK/pki.log" ||
+PKI_DOMAINS="$DESPIN_DOMAIN_ID-$((DESPIN_DOMAIN_ID + 5))"
+"$SRC/deploy/security/make-pki.sh" --out "$PKI" --domains "$PKI_DOMAINS" --despin "$BIN/despin" >"$WORK/pki.log" ||
   fail "make-pki.sh failed"
 for k in "$PKI/ca.key" "$PKI"/*/key.pem; do
   [[ "$(stat -c %a "$k")" == 600 ]] || fail "$k has mode $(stat -c %a "$k"), expected 600"
 done
 before="$(cat "$PKI"/ca.pem "$PKI"/*/cert.pem | sha256sum)"
-"$SRC/deploy/security/make-pki.sh" --out "$PKI" --domains 190-195 --despin "$BIN/despin" >"$WORK/pki2.log" ||
+"$SRC/deploy/security/make-pki.sh" --out "$PKI" --domains "$PKI_DOMAINS" --despin "$BIN/despin" >"$WORK/pki2.log" ||
   fail "make-pki.sh failed the second time"
 [[ "$(cat "$PKI"/ca.pem "$PKI"/*/cert.pem | sha256sum)" == "$before" ]] || fail "make-pki.sh is not idempotent"
 python3 - "$WORK/pki.log" <<'PY' || fail "handshake order broken: $(cat "$WORK/pki.log")"

@@ -11,8 +11,9 @@ if(NODE AND EXISTS ${_reader}/node_modules/@mcap/core)
   set(_node_check "${NODE} ${_reader}/check-mcap.mjs")
 endif()
 
-function(despin_mcap_test script domain)
+function(despin_mcap_test script domain_in_tree)
   set(name integration_mcap_${script})
+  math(EXPR domain "${domain_in_tree} + ${DESPIN_TEST_DOMAIN_OFFSET}")
   add_test(NAME ${name}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_${script}.sh ${CMAKE_BINARY_DIR}/bin ${DESPIN_SOURCE_DIR})
   set_tests_properties(${name} PROPERTIES
