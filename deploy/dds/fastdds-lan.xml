@@ -1,14 +1,16 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!--
   despin Fast DDS profiles for a multi-host rig (e.g. onboard services on a flight-like
-  computer, ground segment on a workstation). NEVER loaded by default or by any test:
-  despin::dds::Participant refuses it unless the program is started with an explicit
-  permission (ParticipantOptions::allow_non_loopback, a command-line flag of the service).
+  computer, ground segment on a workstation). NEVER loaded by default: despin::dds::Participant
+  refuses it unless the program is started with an explicit permission
+  (ParticipantOptions::allow_non_loopback: --dds-allow-lan of a service, `despin run --hosts`).
 
-  Edit before use:
-    - interfaceWhiteList: the address of this host's rig-network interface;
-    - initialPeersList: every host of the rig (unicast discovery, no multicast, so the
-      traffic stays on the hosts you list).
+  Bound to the rig interface only: the transport's whitelist, the metatraffic and default
+  unicast locators are this host's rig address, discovery is unicast to the rig's hosts
+  (initialPeersList), and no multicast locator is set, so nothing is sent to any other
+  interface or group. 192.168.10.11 is THIS host, 192.168.10.12 the other one: EDIT both
+  (one initialPeersList locator per host of the rig). deploy/hosts/netns-hosts.sh makes the
+  test hosts' copies from this file by replacing exactly these two addresses.
   The data profiles below are the same as in fastdds-loopback.xml (same names, same QoS):
   swapping files changes where packets go, never what the services do. Keep them in step.
 -->
@@ -18,10 +20,7 @@
       <transport_descriptor>
         <transport_id>despin_udp_rig</transport_id>
         <type>UDPv4</type>
-        <interfaceWhiteList>
-          <address>127.0.0.1</address>
-          <address>192.168.10.11</address>  <!-- this host on the rig network: EDIT -->
-        </interfaceWhiteList>
+        <interfaceWhiteList><address>192.168.10.11</address></interfaceWhiteList>  <!-- EDIT: this host -->
         <maxInitialPeersRange>32</maxInitialPeersRange>
       </transport_descriptor>
     </transport_descriptors>
@@ -31,12 +30,17 @@
         <userTransports><transport_id>despin_udp_rig</transport_id></userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>
+          <metatrafficUnicastLocatorList>
+            <locator><udpv4><address>192.168.10.11</address></udpv4></locator>  <!-- EDIT: this host -->
+          </metatrafficUnicastLocatorList>
           <initialPeersList>
-            <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
-            <locator><udpv4><address>192.168.10.11</address></udpv4></locator>  <!-- EDIT -->
-            <locator><udpv4><address>192.168.10.12</address></udpv4></locator>  <!-- EDIT -->
+            <locator><udpv4><address>192.168.10.11</address></udpv4></locator>  <!-- EDIT: this host -->
+            <locator><udpv4><address>192.168.10.12</address></udpv4></locator>  <!-- EDIT: the other host -->
           </initialPeersList>
         </builtin>
+        <defaultUnicastLocatorList>
+          <locator><udpv4><address>192.168.10.11</address></udpv4></locator>  <!-- EDIT: this host -->
+        </defaultUnicastLocatorList>
       </rtps>
     </participant>
 

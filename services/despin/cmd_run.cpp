@@ -192,6 +192,11 @@ void add_run_command(CLI::App& app, std::function<int()>& run) {
                   "distributed: SCHED_FIFO priority 1..99 for the supervisor and the services (0: normal; needs CAP_SYS_NICE)")
       ->check(CLI::Range(0, 99));
   cmd->add_option("--pid-file", a->distributed.pid_file, "distributed: write 'name pid' of every service here");
+  cmd->add_option("--hosts", a->distributed.hosts_file,
+                  "distributed: rig file of deploy/hosts/netns-hosts.sh: every process runs in its host's network "
+                  "namespace with that host's LAN profile (docs/hil.md)")->check(CLI::ExistingFile);
+  cmd->add_option("--place", a->distributed.place,
+                  "distributed, with --hosts: PROCESS=HOST moves a process to another host of the rig (repeatable)");
   cmd->add_option("--security-dir", a->distributed.security_dir,
                   "distributed: DDS Security for every participant, identities from this "
                   "deploy/security/make-pki.sh directory (docs/security.md); without it the run is insecure and says so");

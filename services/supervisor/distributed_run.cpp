@@ -9,6 +9,7 @@
 #include "kit/service_shell.hpp"
 #include "kit/stop_signals.hpp"
 #include "mission/estimation/estimator_config.hpp"
+#include "host_placement.hpp"
 #include "process_group.hpp"
 #include "recorder_process.hpp"
 #include "run_monitor.hpp"
@@ -40,24 +41,33 @@ const char* pacing_name(scenario::Pacing p) {
 class DistributedRun {
  public:
   DistributedRun(dds::Participant& p, Wakeup& wakeup, const scenario::LoadedScenario& scn,
-                 const mission::StopRule& stop, const DistributedOptions& options)
+                 const mission::StopRule& stop, const DistributedOptions& options, const HostPlacement& hosts)
       : participant_(p), wakeup_(wakeup), scn_(scn), stop_(stop), options_(options), t_(options.timeouts),
-        run_(run_set(scn, options)), dir_(service_dir(options.service_dir)),
+        run_(run_set(scn, options)), dir_(service_dir(options.service_dir)), hosts_(hosts),
         services_(dir_, services_for(scn)), monitor_(p, wakeup, scn, stop.max_pulses, run_) {
-    if (run_.recording) recorder_.emplace(dir_, options.record_path);
+    if (run_.recording) {
+      recorder_.emplace(dir_, options.record_path);
+      recorder_->set_launcher(launcher());
+    }
   }
 
   DistributedResult run(const mission::ProgressFn& progress) {
     try {
       if (recorder_joins_last()) {
         monitor_.announce();
-        services_.start(service_args());
+        services_.start(service_args(), launcher());
         wait_for_heartbeats();
         start_recorder();
       } else {
         start_recorder();
         monitor_.announce();
-        services_.start(service_args());
+        services_.start(service_args(), launcher());
+      }
+      if (hosts_.active()) {
+        std::vector<std::string> placed{"despin"};
+        placed.insert(placed.end(), services_.names().begin(), services_.names().end());
+        if (recorder_) placed.push_back("despin-recorder");
+        std::cerr << "despin run: hosts " << hosts_.describe(placed) << std::endl;
       }
       if (!options_.pid_file.empty()) services_.write_pid_file(options_.pid_file);
       wait_until_ready();
@@ -81,6 +91,12 @@ class DistributedRun {
   }
 
  private:
+  Launcher launcher() const {
+    return [this](const std::string& name, const std::string& path, std::vector<std::string> args) {
+      return hosts_.launch(name, path, std::move(args));
+    };
+  }
+
   std::vector<std::string> service_args() const {
     const std::string observers = run_.recording ? "despin,despin-recorder" : "despin";  // topology names
     std::vector<std::string> args{"--domain", std::to_string(participant_.domain_id()),
@@ -267,6 +283,7 @@ class DistributedRun {
   SupervisorTimeouts t_;
   topology::RunSet run_;
   std::string dir_;
+  const HostPlacement& hosts_;
   ProcessGroup services_;
   RunMonitor monitor_;
   std::optional<RecorderProcess> recorder_;
@@ -289,17 +306,21 @@ std::vector<std::string> services_for(const scenario::LoadedScenario& scn) {
 
 DistributedResult run_distributed(const scenario::LoadedScenario& scn, const mission::StopRule& stop,
                                   const DistributedOptions& options, const mission::ProgressFn& progress) {
+  // On a rig the supervisor joins its own host's namespace first (before any thread exists).
+  const HostPlacement hosts = options.hosts_file.empty() ? HostPlacement() : HostPlacement(options.hosts_file, options.place);
+  hosts.enter("despin");
   set_rt_priority(options.rt_priority, "despin run");
   Wakeup wakeup;
   StopSignals signals([&](int) { wakeup.request_stop(); });  // before any DDS thread exists
   dds::ParticipantOptions po;
-  po.profile_file = options.dds_profile;
+  po.profile_file = hosts.active() ? hosts.host("despin").fastdds_profile : options.dds_profile;
+  po.allow_non_loopback = hosts.active();  // the rig profile: the host's rig address only
   po.domain_id = options.domain_id;
   po.name = "despin-supervisor";
   po.security_dir = options.security_dir;
   po.security_identity = "despin";  // the supervisor's process in the topology
   dds::Participant participant(po);
-  DistributedRun run(participant, wakeup, scn, stop, options);
+  DistributedRun run(participant, wakeup, scn, stop, options, hosts);
   return run.run(progress);
 }
 

@@ -34,9 +34,12 @@ ProcessGroup::ProcessGroup(std::string dir, std::vector<std::string> names)
   }
 }
 
-void ProcessGroup::start(const std::vector<std::string>& args) {
-  for (const auto& name : names_)
-    children_.push_back(std::make_unique<ChildProcess>(name, (fs::path(dir_) / name).string(), args));
+void ProcessGroup::start(const std::vector<std::string>& args, const Launcher& launch) {
+  for (const auto& name : names_) {
+    LaunchCommand c{(fs::path(dir_) / name).string(), args};
+    if (launch) c = launch(name, c.path, c.args);
+    children_.push_back(std::make_unique<ChildProcess>(name, c.path, c.args));
+  }
 }
 
 void ProcessGroup::write_pid_file(const std::string& path) const {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "child_process.hpp"
+#include "launch_command.hpp"
 #include "supervisor_options.hpp"
 
 namespace despin::services {
@@ -17,7 +18,8 @@ class ProcessGroup {
   // Checks that every binary exists in `dir` before anything starts (throws naming it).
   ProcessGroup(std::string dir, std::vector<std::string> names);
 
-  void start(const std::vector<std::string>& args);  // the same flags for every service
+  // The same flags for every service; `launch` (if set) says how each is started on its host.
+  void start(const std::vector<std::string>& args, const Launcher& launch = {});
   void write_pid_file(const std::string& path) const;
   const std::vector<std::string>& names() const { return names_; }
 

@@ -22,8 +22,9 @@ void RecorderProcess::start(int domain_id, const std::string& security_dir) {
   ::setenv("DESPIN_DOMAIN_ID", std::to_string(domain_id).c_str(), 1);
   std::vector<std::string> args{"-o", record_path_};
   if (!security_dir.empty()) args.insert(args.end(), {"--security-dir", security_dir});
-  child_ = std::make_unique<ChildProcess>("despin-recorder", path_, args,
-                                          record_path_ + ".counters.json");
+  LaunchCommand c{path_, args};
+  if (launch_) c = launch_("despin-recorder", c.path, c.args);
+  child_ = std::make_unique<ChildProcess>("despin-recorder", c.path, c.args, record_path_ + ".counters.json");
 }
 
 bool RecorderProcess::running() { return child_ && child_->running(); }

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "child_process.hpp"
+#include "launch_command.hpp"
 
 namespace despin::services {
 
@@ -17,6 +18,7 @@ class RecorderProcess {
   // Throws naming the binary when it is missing; does not start it.
   RecorderProcess(const std::string& dir, std::string record_path);
   void start(int domain_id, const std::string& security_dir = {});  // security_dir: --security-dir
+  void set_launcher(Launcher launch) { launch_ = std::move(launch); }  // on its host (host_placement.hpp)
   bool running();
   std::string description() const;  // "despin-recorder (pid N) exited with status 1"
   // SIGINT (the recorder closes its last chunk and writes the summary), SIGKILL after timeout_s.
@@ -27,6 +29,7 @@ class RecorderProcess {
  private:
   std::string path_, record_path_;
   std::unique_ptr<ChildProcess> child_;
+  Launcher launch_;
   bool exited_cleanly_ = false;
 };
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace despin::services {
 
@@ -24,6 +25,8 @@ struct DistributedOptions {
   std::string pid_file;             // if set: "name pid" per service, one a line
   std::string record_path;          // if set: despin-recorder records every topic into this MCAP
   std::string security_dir;         // if set: DDS Security for every participant of the run (make-pki.sh)
+  std::string hosts_file;           // if set: the rig file of deploy/hosts/netns-hosts.sh (docs/hil.md)
+  std::vector<std::string> place;   // PROCESS=HOST: moves a process to another host of the rig
   SupervisorTimeouts timeouts;
 };
 

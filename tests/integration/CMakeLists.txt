@@ -41,3 +41,6 @@ add_executable(security_injector security_injector.cpp)
 target_link_libraries(security_injector PRIVATE despin_dds despin_warnings)
 set_target_properties(security_injector PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 despin_integration_test(security 190 600)
+# Two test hosts of network namespaces (deploy/hosts/, docs/hil.md): need root; skipped (exit 77,
+# with the reason) where ip netns is not permitted.
+despin_integration_test(hosts 178 300 SKIP_RETURN_CODE 77)
