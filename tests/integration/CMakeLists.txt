@@ -44,3 +44,4 @@ despin_integration_test(security 190 600)
 # Two test hosts of network namespaces (deploy/hosts/, docs/hil.md): need root; skipped (exit 77,
 # with the reason) where ip netns is not permitted.
 despin_integration_test(hosts 178 300 SKIP_RETURN_CODE 77)
+despin_integration_test(hosts_outage 179 300 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
