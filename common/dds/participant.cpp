@@ -11,6 +11,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "dds/test_loss.hpp"
 #include "security/identity_files.hpp"
 
 namespace despin::dds {
@@ -102,6 +103,12 @@ ParticipantCore::ParticipantCore(const ParticipantOptions& options)
   }
   fdds::DomainParticipantQos qos = load_participant_qos(profile, options.participant_profile);
   if (!options.allow_non_loopback) check_loopback_only(qos, options.participant_profile);
+  if (const int drop = test_drop_percent(); drop > 0) {
+    if (!options.allow_non_loopback)
+      throw LoopbackGuardError("DESPIN_TEST_DROP_PERCENT: the lossy test transport listens on every interface; "
+                               "only on the namespaced test hosts (despin run --hosts, docs/hil.md)");
+    use_lossy_transport(qos, drop);
+  }
   if (!options.name.empty()) qos.name(options.name);
   if (!options.security_dir.empty()) add_security(qos, options);
 

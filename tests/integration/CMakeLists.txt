@@ -45,3 +45,7 @@ despin_integration_test(security 190 600)
 # with the reason) where ip netns is not permitted.
 despin_integration_test(hosts 178 300 SKIP_RETURN_CODE 77)
 despin_integration_test(hosts_outage 179 300 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+despin_integration_test(hosts_loss 180 400 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+# 100 Hz for 60 s, recording on: one host, and split over the two test hosts.
+despin_integration_test(realtime_100hz 181 150 RUN_SERIAL TRUE)
+despin_integration_test(hosts_realtime_100hz 182 150 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
