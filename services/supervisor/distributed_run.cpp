@@ -93,7 +93,12 @@ class DistributedRun {
  private:
   Launcher launcher() const {
     return [this](const std::string& name, const std::string& path, std::vector<std::string> args) {
-      return hosts_.launch(name, path, std::move(args));
+      LaunchCommand c = hosts_.launch(name, path, std::move(args));
+      // The recorder is off the pulse path (zstd, disk): inheriting the supervisor's SCHED_FIFO it
+      // held a core at the services' priority for milliseconds and the twin missed its slot
+      // (docs/hil.md, 100 Hz). It runs with normal scheduling.
+      if (options_.rt_priority > 0 && name == "despin-recorder") c = with_normal_scheduling(std::move(c));
+      return c;
     };
   }
 

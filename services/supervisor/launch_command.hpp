@@ -17,4 +17,11 @@ struct LaunchCommand {
 // (process name, binary path, flags) -> what to execute.
 using Launcher = std::function<LaunchCommand(const std::string&, const std::string&, std::vector<std::string>)>;
 
+// `c` started with normal (SCHED_OTHER) scheduling, whatever the supervisor's: chrt (util-linux).
+inline LaunchCommand with_normal_scheduling(LaunchCommand c) {
+  std::vector<std::string> args{"--other", "0", c.path};
+  args.insert(args.end(), c.args.begin(), c.args.end());
+  return {"/usr/bin/chrt", std::move(args)};
+}
+
 }  // namespace despin::services

@@ -1,0 +1,69 @@
+// bench/distributed, real time: the DMSP pulse cycle at 100 Hz in realtime pacing for 60 s
+// (6000 pulses, light settings as bench_distributed's arg 0, jitter 40 µrad), recording on,
+// the services under SCHED_FIFO 20 as on a rig. Arg 0: one host (loopback); arg 1: split over
+// the two test hosts (tracer and recorder on the ground host; needs DESPIN_HOSTS_FILE, i.e. run
+// inside deploy/hosts/netns-hosts.sh run, else skipped). Counters: deadline misses (goal 0) and
+// the p50/p99/max of state-to-result (goal p99 < 5 ms); the baseline of the same run is the
+// 10 ms slot: p99 / slot is printed, and split / one-host p99 when both ran.
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+#include <benchmark/benchmark.h>
+
+#include "distributed_run.hpp"
+#include "scenario/scenario_loader.hpp"
+
+namespace {
+
+using namespace despin;
+
+double g_p99_ms[2] = {0.0, 0.0};
+
+void BM_Realtime100Hz(benchmark::State& st) {
+  const int split = static_cast<int>(st.range(0));
+  services::DistributedOptions opt;
+  opt.service_dir = DESPIN_BIN_DIR;
+  opt.rt_priority = 20;
+  if (split) {
+    const char* rig = std::getenv("DESPIN_HOSTS_FILE");
+    if (rig == nullptr) {
+      st.SkipWithError("split: run inside deploy/hosts/netns-hosts.sh run (DESPIN_HOSTS_FILE unset)");
+      return;
+    }
+    opt.hosts_file = rig;
+    opt.place = {"despin-tracer=ground"};
+  }
+  const auto dir = std::filesystem::temp_directory_path() / ("despin-bench-rt-" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  opt.record_path = (dir / "run.mcap").string();
+  const std::vector<scenario::Override> ov{
+      {"optimiser.map_resolution", "32"}, {"laser.rays_per_pulse", "2000"}, {"optimiser.candidates", "2"},
+      {"jitter.angle_1.sigma_urad", "40"}, {"jitter.angle_2.sigma_urad", "40"}, {"laser.rep_rate_hz", "100"},
+      {"run.pacing", "PACING_REALTIME"}, {"run.duration_s", "60"}};
+  const auto scn = scenario::load_scenario(DESPIN_SOURCE_DIR "/deploy/scenarios/dmsp-5d2-f11.pbtxt", ov);
+  const auto stop = mission::stop_rule(scn);
+  for (auto _ : st) {
+    auto r = services::run_distributed(scn, stop, opt);
+    const auto& lat = r.report["latency_ms"]["state_to_result"];
+    st.counters["pulses"] = r.report["pulses"].get<double>();
+    st.counters["deadline_misses"] = r.report["deadline_misses"].get<double>();
+    st.counters["p50_ms"] = lat["p50_ms"].get<double>();
+    st.counters["p99_ms"] = g_p99_ms[split] = lat["p99_ms"].get<double>();
+    st.counters["max_ms"] = lat["max_ms"].get<double>();
+    st.counters["p99_per_slot"] = g_p99_ms[split] / 10.0;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+struct PrintRatio {
+  ~PrintRatio() {
+    if (g_p99_ms[0] > 0 && g_p99_ms[1] > 0)
+      std::cout << "100 Hz p99 state-to-result: split / one host = " << g_p99_ms[1] << " / " << g_p99_ms[0]
+                << " ms = " << g_p99_ms[1] / g_p99_ms[0] << std::endl;
+  }
+} g_print_ratio;
+
+}  // namespace
+
+BENCHMARK(BM_Realtime100Hz)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
