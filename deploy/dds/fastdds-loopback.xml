@@ -44,8 +44,9 @@
 
     <!-- Pulse-cycle topics (TwinState, PointingDisturbance, AimCommand, PulseResult,
          RotationMeasurement): every sample matters (lockstep, bit-identical streams), so
-         reliable; keep-last 64 per instance bounds memory while leaving far more slack than
-         the one-or-two-pulse pipeline needs. The services' readers are volatile (a late
+         reliable. Writers keep the last 1024 per instance: 10 s at 100 Hz, so a reader cut off
+         by a link outage that long (the ground recorder, docs/hil.md) still gets every sample
+         when the link is back; readers keep 64, far more than the one-or-two-pulse pipeline. The services' readers are volatile (a late
          joiner starts from the next pulse; the scenario and run control are latched
          separately). The writers are transient-local so that a transient-local reader (the
          ground recorder) gets from the history what the writer sent before the reader's side
@@ -54,7 +55,7 @@
          matched yet, and a volatile reader never asks for it again (docs/mcap.md). -->
     <data_writer profile_name="despin_pulse_cycle">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>1024</depth></historyQos>
       </topic>
       <qos>
         <reliability>

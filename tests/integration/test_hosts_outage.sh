@@ -4,7 +4,10 @@
 # Lockstep: the run waits (the twin names the vanished tracer and pauses) and resumes;
 # pulses.csv is byte-identical to the in-process run. Real time (50 Hz, 600 pulses): the twin
 # keeps propagating on the wall clock, the ~250 slots of the outage are counted deadline misses
-# applied as held pulses, the run continues and ends on time.
+# applied as held pulses, the run continues and ends on time; the recorder on the ground host
+# gets every onboard sample once the link is back (writers keep 1024), so the recording marks
+# the gap explicitly: `despin report` names the misses and rebuilds the same pulses.csv, held
+# rows included.
 source "$(dirname "$0")/lib.sh"
 source "$(dirname "$0")/hosts_lib.sh"
 in_rig "$@"
@@ -52,3 +55,8 @@ python3 -c "import sys; w=float(sys.argv[1]); sys.exit(0 if 11.9 <= w <= 12.2 el
   || fail "not paced through the outage"
 [[ "$(json "$S" 'j["distributed"]["services"]["despin-twin"]["deadline_misses"]')" == "$misses" ]] \
   || fail "the twin's own count of deadline misses differs"
+"$BIN/despin" report "$WORK/rt/run.mcap" --out "$WORK/report" >/dev/null 2>"$WORK/report.log" \
+  || { cat "$WORK/report.log" >&2; fail "despin report of the outage recording failed"; }
+grep -q "$misses pulses were deadline misses" "$WORK/report.log" || { cat "$WORK/report.log" >&2; fail "the report does not name the gap"; }
+cmp "$WORK/rt/pulses.csv" "$WORK/report/pulses.csv" || fail "the recording does not rebuild the run's pulses.csv"
+echo "recording: every state recorded, the report names $misses deadline misses and rebuilds pulses.csv"
