@@ -2,7 +2,9 @@
 // (6000 pulses, light settings as bench_distributed's arg 0, jitter 40 µrad), recording on,
 // the services under SCHED_FIFO 20 as on a rig. Arg 0: one host (loopback); arg 1: split over
 // the two test hosts (tracer and recorder on the ground host; needs DESPIN_HOSTS_FILE, i.e. run
-// inside deploy/hosts/netns-hosts.sh run, else skipped). Counters: deadline misses (goal 0) and
+// inside deploy/hosts/netns-hosts.sh run, else skipped; one profile file per process, so run
+// /0 and /1 as two invocations: --benchmark_filter=BM_Realtime100Hz/0, then inside the rig
+// --benchmark_filter=BM_Realtime100Hz/1). Counters: deadline misses (goal 0) and
 // the p50/p99/max of state-to-result (goal p99 < 5 ms); the baseline of the same run is the
 // 10 ms slot: p99 / slot is printed, and split / one-host p99 when both ran.
 #include <cstdlib>
@@ -44,10 +46,16 @@ void BM_Realtime100Hz(benchmark::State& st) {
   const auto scn = scenario::load_scenario(DESPIN_SOURCE_DIR "/deploy/scenarios/dmsp-5d2-f11.pbtxt", ov);
   const auto stop = mission::stop_rule(scn);
   for (auto _ : st) {
-    auto r = services::run_distributed(scn, stop, opt);
-    const auto& lat = r.report["latency_ms"]["state_to_result"];
-    st.counters["pulses"] = r.report["pulses"].get<double>();
-    st.counters["deadline_misses"] = r.report["deadline_misses"].get<double>();
+    nlohmann::json r;
+    try {
+      r = services::run_distributed(scn, stop, opt).report;
+    } catch (const std::exception& e) {
+      st.SkipWithError(e.what());
+      break;
+    }
+    const auto& lat = r["latency_ms"]["state_to_result"];
+    st.counters["pulses"] = r["pulses"].get<double>();
+    st.counters["deadline_misses"] = r["deadline_misses"].get<double>();
     st.counters["p50_ms"] = lat["p50_ms"].get<double>();
     st.counters["p99_ms"] = g_p99_ms[split] = lat["p99_ms"].get<double>();
     st.counters["max_ms"] = lat["max_ms"].get<double>();
