@@ -1,6 +1,6 @@
 // despin-recorder's core: Cyclone DDS readers on despin topics take each sample as its
-// serialized CDR (dds_takecdr + ddsi_serdata_to_ser: the 4-byte encapsulation header and
-// the payload exactly as the publisher sent them) and a writer thread hands them to an
+// serialized CDR (cyclone/raw_sample_readers.hpp: the 4-byte encapsulation header and the
+// payload exactly as the publisher sent them) and a writer thread hands them to an
 // mcap::MessageSink. log_time = receive time, publish_time = the sample's source
 // timestamp (both ns since the Unix epoch). Between the two threads a bounded queue
 // (max_queue_bytes) drops new samples when full and counts every drop per topic. The
@@ -14,12 +14,14 @@
 #include <cstdint>
 #include <deque>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "cyclone/cyclone_topics.hpp"
+#include "cyclone/raw_sample_readers.hpp"
 #include "mcap/message_sink.hpp"
 
 namespace despin::ground {
@@ -65,20 +67,17 @@ class Recorder {
   };
   struct Input {
     const CycloneTopic* topic;
-    dds_entity_t reader = 0;
     std::uint16_t channel = 0;
     std::uint32_t sequence = 0;
   };
-  void take_loop();
+  void on_samples(std::size_t input, std::vector<RawSample>&& batch);
   void write_loop();
-  void take_from(Input& in);
 
   mcap::MessageSink& sink_;
   RecorderOptions opt_;
   dds_entity_t participant_ = 0;
-  dds_entity_t waitset_ = 0;
-  dds_entity_t guard_ = 0;
   std::vector<Input> inputs_;
+  std::unique_ptr<RawSampleReaders> readers_;   // the taking thread; stopped before the writer
   std::map<std::uint16_t, std::size_t> input_of_channel_;
 
   mutable std::mutex mu_;
@@ -89,8 +88,7 @@ class Recorder {
   std::string error_;
   bool stopping_ = false;
   bool taking_done_ = false;
-  std::atomic<bool> stop_taking_{false};
-  std::thread taker_, writer_;
+  std::thread writer_;
   bool stopped_ = false;
 };
 
