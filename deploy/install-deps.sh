@@ -21,6 +21,7 @@ PACKAGES=(
   iproute2 procps                    # ip netns for multi-host tests, pkill/ps
   python3                            # integration test scripts read summary.json
   openssl libssl-dev                 # DDS Security: make-pki.sh, identity checks at start
+  libboost-dev                       # despin-console: Boost.Beast (HTTP + WebSocket framing, header-only)
 )
 
 # Node.js runs the independent MCAP reader test (tests/mcap-reader); Debian's packages only
@@ -52,5 +53,13 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 if [ ! -d "$here/tests/mcap-reader/node_modules/@mcap/core" ]; then
   if ! npm ci --prefix "$here/tests/mcap-reader" --no-audit --no-fund --loglevel=error; then
     echo "install-deps: WARNING: npm ci failed; the independent MCAP reader test will be skipped" >&2
+  fi
+fi
+
+# npm packages of the console's end-to-end tests (@foxglove/ws-protocol, @mcap/core, ws,
+# puppeteer-core), pinned by tests/console/package-lock.json; only when they are not there yet.
+if [ ! -d "$here/tests/console/node_modules/@foxglove/ws-protocol" ]; then
+  if ! npm ci --prefix "$here/tests/console" --no-audit --no-fund --loglevel=error; then
+    echo "install-deps: WARNING: npm ci in tests/console failed; the console's Node tests are not registered" >&2
   fi
 fi

@@ -7,6 +7,7 @@ add_subdirectory(tracer)
 # Ground segment on Cyclone DDS.
 add_subdirectory(recorder)
 add_subdirectory(replay)
+add_subdirectory(console)
 add_subdirectory(despin)
 add_subdirectory(plant)
 # Multi-process integration tests of the services (tests/integration/, run by ctest).

@@ -1,0 +1,82 @@
+#include "console.hpp"
+
+#include <chrono>
+
+#include "mcap/despin_schemas.hpp"
+
+namespace despin::console {
+
+Console::Console(ConsoleOptions options) : opt_(std::move(options)) {
+  const auto selected = ground::select_topics(opt_.topics);
+  std::uint32_t id = 0;
+  for (const ground::CycloneTopic* t : selected) {
+    const mcap::Schema schema = mcap::despin_schema(t->type);
+    auto c = std::make_unique<Channel>();
+    c->info = ChannelInfo{++id, std::string(t->topic), "cdr", schema.name, schema.data, schema.encoding};
+    channels_.push_back(std::move(c));
+  }
+  session_id_ = std::to_string(std::chrono::system_clock::now().time_since_epoch().count());
+  server_ = std::make_unique<WsServer>(opt_.server, ServerHooks{[this] { return greeting(); },
+                                                                [this](std::uint32_t id) { return advertised(id); }});
+  participant_ = ground::create_participant(opt_.security_dir, "despin-console");
+  try {
+    readers_ = std::make_unique<ground::RawSampleReaders>(
+        participant_, selected, [this](std::size_t i, std::vector<ground::RawSample>&& b) { on_samples(i, std::move(b)); });
+  } catch (...) {
+    dds_delete(participant_);
+    throw;
+  }
+  readers_->start();
+}
+
+Console::~Console() { stop(); }
+
+void Console::stop() {
+  if (stopped_) return;
+  stopped_ = true;
+  readers_->stop();
+  dds_delete(participant_);
+  server_->stop();
+}
+
+std::vector<std::string> Console::greeting() const {
+  std::vector<ChannelInfo> on;
+  for (const auto& c : channels_)
+    if (c->advertised) on.push_back(c->info);
+  return {server_info_json("despin-console", session_id_), advertise_json(on)};
+}
+
+bool Console::advertised(std::uint32_t id) const {
+  return id >= 1 && id <= channels_.size() && channels_[id - 1]->advertised;
+}
+
+void Console::on_samples(std::size_t i, std::vector<ground::RawSample>&& batch) {
+  Channel& c = *channels_[i];
+  c.received += batch.size();
+  if (!c.advertised) return;  // a late sample of a topic already gone: nobody can be subscribed
+  for (auto& s : batch)
+    server_->publish(c.info.id, s.log_time_ns, std::make_shared<const std::vector<std::uint8_t>>(std::move(s.data)));
+}
+
+void Console::poll() {
+  for (std::size_t i = 0; i < channels_.size(); ++i) {
+    Channel& c = *channels_[i];
+    const int writers = readers_->matched_writers(i);
+    if (writers > 0) {
+      c.had_writers = true;
+      if (!c.advertised.exchange(true)) server_->send_text_all(advertise_json({c.info}));
+    } else if (c.had_writers && c.advertised.exchange(false)) {
+      server_->unadvertise(c.info.id);
+    }
+  }
+}
+
+std::vector<ChannelCounters> Console::counters() const {
+  std::vector<ChannelCounters> out;
+  for (std::size_t i = 0; i < channels_.size(); ++i)
+    out.push_back({channels_[i]->info.topic, channels_[i]->received.load(), readers_->matched_writers(i),
+                   channels_[i]->advertised.load()});
+  return out;
+}
+
+}  // namespace despin::console

@@ -1,0 +1,72 @@
+// despin-console's core: Cyclone DDS readers take every despin topic as raw CDR (the
+// recorder's path, cyclone/raw_sample_readers.hpp) and a Foxglove WebSocket server
+// (ws_server.hpp) forwards each sample, unchanged, to the clients subscribed to its channel.
+// Channels are the topology's topics (ids 1..n in topology order), encoding "cdr",
+// schemaEncoding "omgidl", schema = the whole idl/despin.idl, the MCAP recording's schemas
+// (mcap/despin_schemas.hpp). Every channel is advertised from the start, so a client can
+// subscribe before the run begins; a channel whose writers were all matched and then all
+// went away is unadvertised, and advertised again (same id) when a writer returns.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cyclone/raw_sample_readers.hpp"
+#include "foxglove_protocol.hpp"
+#include "ws_server.hpp"
+
+namespace despin::console {
+
+struct ConsoleOptions {
+  ServerOptions server;
+  std::string topics;        // comma-separated, "" = every topic
+  std::string security_dir;  // DDS Security as despin-console; "" = none
+};
+
+struct ChannelCounters {
+  std::string topic;
+  std::uint64_t received = 0;  // samples taken from DDS
+  int writers = 0;             // matched writers now
+  bool advertised = true;
+};
+
+class Console {
+ public:
+  explicit Console(ConsoleOptions options);
+  ~Console();
+  Console(const Console&) = delete;
+  Console& operator=(const Console&) = delete;
+
+  // Follows the writers of each topic: unadvertises a topic whose writers all left,
+  // advertises it again when one returns. Call it periodically (the CLI: every 200 ms).
+  void poll();
+  std::uint16_t port() const { return server_->port(); }
+  std::vector<ChannelCounters> counters() const;
+  ServerStats server_stats() const { return server_->stats(); }
+  void stop();
+
+ private:
+  struct Channel {
+    ChannelInfo info;
+    std::atomic<bool> advertised{true};
+    std::atomic<std::uint64_t> received{0};
+    bool had_writers = false;
+  };
+  std::vector<std::string> greeting() const;
+  bool advertised(std::uint32_t id) const;
+  void on_samples(std::size_t i, std::vector<ground::RawSample>&& batch);
+
+  ConsoleOptions opt_;
+  std::vector<std::unique_ptr<Channel>> channels_;   // index = channel id - 1
+  std::unique_ptr<WsServer> server_;                 // before the readers, stopped after them
+  dds_entity_t participant_ = 0;                     // deleted by stop(), after the readers
+  std::unique_ptr<ground::RawSampleReaders> readers_;
+  std::string session_id_;
+  bool stopped_ = false;
+};
+
+}  // namespace despin::console

@@ -1,0 +1,97 @@
+// despin-console: the ground station's live feed (docs/console.md).
+//   despin-console [--address 127.0.0.1] [--port 8765] [--topics A,B] [--page-dir DIR]
+//                  [--security-dir DIR] [--duration S] [--allow-remote]
+// Stops on SIGINT/SIGTERM (or after --duration) and prints one JSON line of counters.
+#include "console_cli.hpp"
+
+#include <CLI/CLI.hpp>
+#include <utility>
+#include <boost/asio/ip/address.hpp>
+#include <nlohmann/json.hpp>
+
+#include <csignal>
+#include <cstdio>
+#include <ctime>
+#include <iostream>
+
+#include "console.hpp"
+#include "paths/share_dir.hpp"
+#include "security/identity_files.hpp"
+
+namespace despin::console {
+namespace {
+
+// The page's folders: the page itself at "/", its npm packages at "/npm/".
+std::vector<Mount> page_mounts(const std::string& dir) {
+  return {{"/", dir}, {"/npm/", std::filesystem::path(dir) / "node_modules"}};
+}
+
+std::string counters_json(const Console& c) {
+  nlohmann::json topics = nlohmann::json::object();
+  for (const auto& t : c.counters())
+    topics[t.topic] = {{"received", t.received}, {"writers", t.writers}, {"advertised", t.advertised}};
+  const ServerStats s = c.server_stats();
+  return nlohmann::json{{"topics", topics},
+                        {"clients", s.clients},
+                        {"frames_sent", s.frames_sent},
+                        {"dropped", s.dropped},
+                        {"http_requests", s.http_requests}}
+      .dump();
+}
+
+}  // namespace
+
+int console_main(int argc, char** argv) {
+  CLI::App app{"despin-console: live Foxglove WebSocket feed and operator page of despin's DDS topics (Cyclone DDS)"};
+  ConsoleOptions o;
+  int port = 8765;
+  double duration_s = 0;
+  bool allow_remote = false;
+  std::string page_dir = paths::share_dir().empty() ? "" : paths::share_dir() + "/console";
+  app.add_option("--address", o.server.address, "address to listen on (loopback unless --allow-remote)");
+  app.add_option("--port", port, "TCP port of the page and the WebSocket (0: any free port)")->check(CLI::Range(0, 65535));
+  app.add_option("--topics", o.topics, "comma-separated topics (default: every despin topic)");
+  app.add_option("--page-dir", page_dir, "folder of the operator page (default share/despin/console)");
+  app.add_option("--security-dir", o.security_dir,
+                 "DDS Security: a deploy/security/make-pki.sh directory (identity despin-console; docs/security.md)");
+  app.add_option("--duration", duration_s, "stop after this wall time [s] (0: at SIGINT/SIGTERM)")->check(CLI::Range(0.0, 1e9));
+  app.add_flag("--allow-remote", allow_remote, "allow an --address outside 127.0.0.0/8 (operators on another host)");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    boost::system::error_code ec;
+    const auto addr = boost::asio::ip::make_address(o.server.address, ec);
+    if (ec) throw std::invalid_argument("--address \"" + o.server.address + "\" is not an IP address");
+    if (!addr.is_loopback() && !allow_remote)
+      throw std::invalid_argument("--address " + o.server.address +
+                                  " is not a loopback address (127.0.0.0/8, ::1); --allow-remote permits it");
+    o.server.port = static_cast<std::uint16_t>(port);
+    o.server.mounts = page_mounts(page_dir);
+    if (!o.security_dir.empty())
+      security::check_identity(security::identity_files(o.security_dir, "despin-console"));
+    // SIGINT/SIGTERM blocked before any thread exists; the main loop takes them with sigtimedwait.
+    sigset_t stop_set;
+    sigemptyset(&stop_set);
+    sigaddset(&stop_set, SIGINT);
+    sigaddset(&stop_set, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &stop_set, nullptr);
+
+    Console console(o);
+    std::fprintf(stderr, "despin-console: operator page http://%s:%u/ , Foxglove WebSocket ws://%s:%u/\n",
+                 o.server.address.c_str(), console.port(), o.server.address.c_str(), console.port());
+    const auto t0 = std::chrono::steady_clock::now();
+    const timespec tick{0, 200'000'000};
+    while (sigtimedwait(&stop_set, nullptr, &tick) < 0) {
+      console.poll();
+      if (duration_s > 0 && std::chrono::steady_clock::now() - t0 >= std::chrono::duration<double>(duration_s)) break;
+    }
+    console.stop();
+    std::cout << counters_json(console) << std::endl;
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "despin-console: %s\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace despin::console
