@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# despin-console's Foxglove WebSocket feed during a distributed lockstep run that is also
+# recorded: a Foxglove client (tests/console/check-feed.mjs, @foxglove/ws-protocol) connected
+# before the run sees every topic advertised with its omgidl schema, and every payload it
+# receives is byte-identical to the recorder's MCAP message of the same run, in order.
+source "$(dirname "$0")/lib.sh"
+: "${DESPIN_CONSOLE_NODE:?ctest sets DESPIN_CONSOLE_NODE (node and tests/console/node_modules)}"
+N=40
+"$BIN/despin-console" --port 0 >"$WORK/console.json" 2>"$WORK/console.err" &
+CONSOLE=$!
+PIDS+=("$CONSOLE")
+for _ in $(seq 100); do grep -q "operator page" "$WORK/console.err" && break; sleep 0.1; done
+port="$(sed -n 's|.*ws://127.0.0.1:\([0-9]*\)/.*|\1|p' "$WORK/console.err")"
+[[ -n "$port" ]] || { cat "$WORK/console.err" >&2; fail "despin-console did not start"; }
+
+$DESPIN_CONSOLE_NODE "$SRC/tests/console/check-feed.mjs" "ws://127.0.0.1:$port/" "$WORK/run/run.mcap" "$WORK/done" \
+  >"$WORK/feed.json" 2>"$WORK/feed.err" &
+FEED=$!
+PIDS+=("$FEED")
+for _ in $(seq 200); do grep -q "waiting for the run" "$WORK/feed.err" && break; kill -0 $FEED 2>/dev/null || break; sleep 0.1; done
+grep -q "waiting for the run" "$WORK/feed.err" || { cat "$WORK/feed.json" "$WORK/feed.err" >&2; fail "the client did not subscribe"; }
+
+"$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses $N --no-plots --out "$WORK/run" --mode distributed \
+  --pacing lockstep >/dev/null
+touch "$WORK/done"
+wait $FEED || { cat "$WORK/feed.json" "$WORK/feed.err" >&2; fail "live feed differs from the recording"; }
+kill -TERM "$CONSOLE"
+wait_pid "$CONSOLE" 10
+python3 - "$WORK/console.json" "$WORK/feed.json" $N <<'PY'
+import json, sys
+console, feed, n = json.load(open(sys.argv[1])), json.load(open(sys.argv[2])), int(sys.argv[3])
+assert console["dropped"] == 0, f"console dropped {console['dropped']} frames"
+f = feed["forwarded"]
+assert f["despin_PulseResult"] == n and f["despin_AimCommand"] == n, f
+assert f["despin_TwinState"] == n + 1, f
+print(f"console feed: {feed['channels']} channels, {sum(f.values())} messages identical to the recording")
+PY
