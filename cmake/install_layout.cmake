@@ -6,7 +6,7 @@ include(GNUInstallDirs)
 set(_share ${CMAKE_BINARY_DIR}/share/despin)
 file(MAKE_DIRECTORY ${_share})
 foreach(_link IN ITEMS "dds=deploy/dds" "scenarios=deploy/scenarios" "materials.pbtxt=deploy/materials.pbtxt"
-                       "meshes=meshes" "topology=deploy/topology")
+                       "meshes=meshes" "topology=deploy/topology" "console=services/console/page")
   string(REPLACE "=" ";" _pair ${_link})
   list(GET _pair 0 _name)
   list(GET _pair 1 _target)
@@ -16,6 +16,14 @@ endforeach()
 set(_data ${CMAKE_INSTALL_DATADIR}/despin)
 install(DIRECTORY deploy/dds/ DESTINATION ${_data}/dds FILES_MATCHING PATTERN "*.xml" PATTERN "README.md")
 install(FILES deploy/materials.pbtxt DESTINATION ${_data})
+# The operator page of despin-console (docs/console.md): its files, the bundle made by
+# install-deps.sh, and the uPlot files it loads from /npm/.
+install(FILES services/console/page/index.html services/console/page/console.css services/console/page/console.js
+              services/console/page/plots.js DESTINATION ${_data}/console)
+install(DIRECTORY services/console/page/vendor/ DESTINATION ${_data}/console/vendor OPTIONAL)
+install(FILES services/console/page/node_modules/uplot/dist/uPlot.iife.min.js
+              services/console/page/node_modules/uplot/dist/uPlot.min.css
+        DESTINATION ${_data}/console/node_modules/uplot/dist OPTIONAL)
 install(DIRECTORY deploy/topology/ DESTINATION ${_data}/topology)
 install(DIRECTORY meshes/ DESTINATION ${_data}/meshes
         FILES_MATCHING PATTERN "*.obj" PATTERN "*.mtl" PATTERN "*.gltf" PATTERN "*.bin" PATTERN "*.md"

@@ -22,6 +22,7 @@ PACKAGES=(
   python3                            # integration test scripts read summary.json
   openssl libssl-dev                 # DDS Security: make-pki.sh, identity checks at start
   libboost-dev                       # despin-console: Boost.Beast (HTTP + WebSocket framing, header-only)
+  chromium                           # the console page's test: headless browser for puppeteer-core
 )
 
 # Node.js runs the independent MCAP reader test (tests/mcap-reader); Debian's packages only
@@ -61,5 +62,13 @@ fi
 if [ ! -d "$here/tests/console/node_modules/@foxglove/ws-protocol" ]; then
   if ! npm ci --prefix "$here/tests/console" --no-audit --no-fund --loglevel=error; then
     echo "install-deps: WARNING: npm ci in tests/console failed; the console's Node tests are not registered" >&2
+  fi
+fi
+# The operator page's npm packages (uPlot, the omgidl and ws-protocol libraries; esbuild bundles
+# the latter into services/console/page/vendor/despin-deps.js, served by despin-console).
+page="$here/services/console/page"
+if [ ! -s "$page/vendor/despin-deps.js" ] || [ ! -d "$page/node_modules/uplot" ]; then
+  if ! { npm ci --prefix "$page" --no-audit --no-fund --loglevel=error && npm run --prefix "$page" build >/dev/null; }; then
+    echo "install-deps: WARNING: the console page's npm packages failed to install; its page will not load" >&2
   fi
 fi

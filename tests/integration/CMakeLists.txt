@@ -50,4 +50,11 @@ despin_integration_test(security 190 600)
 # The operator console (docs/console.md): its Foxglove WebSocket feed equals the recording.
 if(DESPIN_CONSOLE_NODE_TESTS)
   despin_integration_test(console_feed 185 300)
+  # The operator page in headless Debian Chromium (puppeteer-core, no browser download).
+  find_program(DESPIN_CHROMIUM chromium PATHS /usr/bin NO_DEFAULT_PATH)
+  if(DESPIN_CHROMIUM)
+    despin_integration_test(console_page 186 300)
+  else()
+    message(STATUS "/usr/bin/chromium missing (deploy/install-deps.sh): integration_console_page not registered")
+  endif()
 endif()

@@ -1,0 +1,120 @@
+// The operator page's live side: a Foxglove WebSocket client (@foxglove/ws-protocol) on the
+// console's own port, each messageData payload decoded in the page with its advertised
+// omgidl schema (@foxglove/omgidl-serialization), the plots of plots.js fed per pulse seq.
+// window.despin exposes the decoded state for the page test (tests/console/check-page.mjs).
+"use strict";
+(() => {
+  const { FoxgloveClient, MessageReader, parseIDL } = window.despinDeps;
+  const { plots, put } = window.despinPlots;
+  const DEG = 180 / Math.PI;
+  const WANTED = ["despin_TwinState", "despin_PulseResult", "despin_AimCommand", "despin_ServiceStatus",
+    "despin_ScenarioAnnouncement", "despin_RunControl"];
+  const SERVICE_STATES = ["STARTING", "READY", "RUNNING", "PAUSED", "STOPPING", "FAILED"];
+  const RUN_COMMANDS = ["START", "PAUSE", "RESUME", "STOP"];
+  const $ = (id) => document.getElementById(id);
+  const state = {
+    connected: false, captureRate_deg_s: NaN, run: "—", services: new Map(), messages: 0,
+    received: { state: new Map(), aim: new Map(), pulse: new Map() },  // seq -> receive time [ms]
+    cum: { dLz: 0, fired: 0, onTarget: 0, restricted: 0, missed: 0 }, lastPulseSeq: -1, pulseTimes: [],
+  };
+  window.despin = state;
+
+  const onState = (m, t_ms) => {
+    const w = m.omega_BN_B_rad_s;
+    const seq = Number(m.seq);
+    state.received.state.set(seq, t_ms);
+    put(plots.omega, seq, [w[0] * DEG, w[1] * DEG, w[2] * DEG]);
+    const norm = Math.hypot(w[0], w[1], w[2]) * DEG;
+    put(plots.norm, seq, [norm, state.captureRate_deg_s]);
+    $("applied").textContent = String(m.pulses_applied);
+    $("rate").textContent = norm.toFixed(3);
+    $("capture").textContent = m.capture_reached ? "reached" : "not yet";
+    if (m.end_of_run) setRun("ended");
+  };
+  const onPulse = (m, t_ms) => {
+    const seq = Number(m.seq);
+    if (seq <= state.lastPulseSeq) return;  // sums run in seq order; a repeat is ignored
+    state.lastPulseSeq = seq;
+    state.received.pulse.set(seq, t_ms);
+    const c = state.cum;
+    c.dLz += m.delta_L_B_kgm2_s[2];
+    c.fired += m.energy_fired_J;
+    c.onTarget += m.energy_on_target_J;
+    c.restricted += m.energy_restricted_J;
+    c.missed += m.energy_missed_J;
+    put(plots.dl, seq, [m.delta_L_B_kgm2_s[2], c.dLz]);
+    put(plots.energy, seq, [c.fired, c.onTarget, c.restricted, c.missed]);
+    state.pulseTimes.push(t_ms);
+    if (state.pulseTimes.length > 11) state.pulseTimes.shift();
+    const n = state.pulseTimes.length - 1;
+    const rate = n > 0 ? (1000 * n) / (state.pulseTimes[n] - state.pulseTimes[0] || Infinity) : null;
+    const ts = state.received.state.get(seq), ta = state.received.aim.get(seq);
+    put(plots.timing, seq, [ts !== undefined && ta !== undefined ? ta - ts : null, ta !== undefined ? t_ms - ta : null, rate]);
+  };
+  const onAim = (m, t_ms) => state.received.aim.set(Number(m.seq), t_ms);
+  const onStatus = (m) => {
+    state.services.set(m.service_name, m);
+    const rows = [...state.services.values()].sort((a, b) => a.service_name.localeCompare(b.service_name));
+    $("service-rows").innerHTML = "";
+    for (const s of rows) {
+      const tr = document.createElement("tr");
+      const st = SERVICE_STATES[s.state] ?? String(s.state);
+      for (const [v, cls] of [[s.service_name], [st, st], [s.last_seq], [s.samples_in], [s.samples_out],
+        [s.deadline_misses], [s.liveliness_lost], [s.detail]]) {
+        const td = document.createElement("td");
+        td.textContent = String(v);
+        if (cls) td.className = cls;
+        tr.appendChild(td);
+      }
+      $("service-rows").appendChild(tr);
+    }
+  };
+  const onScenario = (m) => {
+    const c = /capture_rate_deg_s:\s*([-+0-9.eE]+)/.exec(m.scenario_text);
+    state.captureRate_deg_s = c ? Number(c[1]) : NaN;
+    const p = plots.norm;  // the line spans every state already plotted
+    p.data[2] = p.data[0].map(() => state.captureRate_deg_s);
+    p.dirty = true;
+  };
+  const setRun = (what) => {
+    state.run = what;
+    $("run").textContent = what;
+  };
+  const onControl = (m) => setRun(RUN_COMMANDS[m.command] ?? String(m.command));
+  const HANDLERS = { despin_TwinState: onState, despin_PulseResult: onPulse, despin_AimCommand: onAim,
+    despin_ServiceStatus: onStatus, despin_ScenarioAnnouncement: onScenario, despin_RunControl: onControl };
+
+  const connect = () => {
+    const url = `${location.protocol === "https:" ? "wss" : "ws"}://${location.host}/`;
+    const client = new FoxgloveClient({ ws: new WebSocket(url, [FoxgloveClient.SUPPORTED_SUBPROTOCOL]) });
+    const subs = new Map();  // subscription id -> { topic, reader }
+    client.on("open", () => {
+      state.connected = true;
+      $("link").textContent = "live";
+      $("link").className = "badge live";
+    });
+    client.on("close", () => {
+      state.connected = false;
+      $("link").textContent = "disconnected, retrying";
+      $("link").className = "badge down";
+      setTimeout(connect, 1000);
+    });
+    client.on("advertise", (channels) => {
+      for (const c of channels) {
+        if (!WANTED.includes(c.topic) || c.encoding !== "cdr" || c.schemaEncoding !== "omgidl") continue;
+        const reader = new MessageReader(c.schemaName, parseIDL(c.schema));
+        subs.set(client.subscribe(c.id), { topic: c.topic, reader, channel: c.id });
+      }
+    });
+    client.on("unadvertise", (ids) => {
+      for (const [sid, s] of subs) if (ids.includes(s.channel)) subs.delete(sid);
+    });
+    client.on("message", ({ subscriptionId, timestamp, data }) => {
+      const s = subs.get(subscriptionId);
+      if (!s) return;
+      state.messages++;
+      HANDLERS[s.topic](s.reader.readMessage(data), Number(timestamp) / 1e6);  // receive time [ms]
+    });
+  };
+  connect();
+})();

@@ -1,0 +1,95 @@
+// The operator page in headless Debian Chromium (puppeteer-core, no browser download) during
+// a distributed lockstep run: node check-page.mjs PAGE_URL RUN_DIR DONE_FILE SCREENSHOT_PREFIX
+// 1. loads the page from despin-console before the run and waits until it is live;
+// 2. when DONE_FILE exists (the run has ended) and the page has been quiet for 1 s, reads
+//    what the page's uPlot charts hold and compares it with RUN_DIR/pulses.csv: for every
+//    pulse k, ω_B (°/s) of state k, ΔL_B,z of pulse k and its cumulative sum, and the
+//    cumulative energy books (fired, on target, restricted, missed), exactly (the page and
+//    this test apply the same double operations to the same doubles);
+// 3. checks the services table and saves SCREENSHOT_PREFIX-live.png.
+// Prints one JSON line and exits 0, or prints "FAIL: ..." and exits 1.
+import { existsSync, readFileSync } from "node:fs";
+import { setTimeout as sleep } from "node:timers/promises";
+import puppeteer from "puppeteer-core";
+
+const fail = async (why) => {
+  console.log(`FAIL: ${why}`);
+  if (browser) await browser.close();
+  process.exit(1);
+};
+const [url, runDir, doneFile, shotPrefix] = process.argv.slice(2);
+let browser;
+if (!shotPrefix) await fail("usage: check-page.mjs PAGE_URL RUN_DIR DONE_FILE SCREENSHOT_PREFIX");
+browser = await puppeteer.launch({
+  executablePath: process.env.DESPIN_CHROMIUM ?? "/usr/bin/chromium",
+  headless: true,
+  args: ["--no-sandbox", "--disable-gpu", "--proxy-server=127.0.0.1:9", "--proxy-bypass-list=127.0.0.1"],
+});
+const page = await browser.newPage();
+await page.setViewport({ width: 1400, height: 1100 });
+const pageErrors = [];
+page.on("pageerror", (e) => pageErrors.push(e.message));
+page.on("requestfailed", (r) => pageErrors.push(`request failed: ${r.url()}`));
+const res = await page.goto(url, { waitUntil: "load" });
+if (!res.ok()) await fail(`GET ${url}: ${res.status()}`);
+await page.waitForFunction(() => window.despin?.connected === true, { timeout: 20000 }).catch(() => fail("page never connected"));
+console.error("check-page: page live; waiting for the run");
+
+const t0 = Date.now();
+while (!existsSync(doneFile)) {
+  if (Date.now() - t0 > 600000) await fail("DONE_FILE did not appear within 600 s");
+  await sleep(100);
+}
+let last = -1;
+for (;;) {  // quiet for 1 s
+  const n = await page.evaluate(() => window.despin.messages);
+  if (n === last) break;
+  last = n;
+  await sleep(1000);
+}
+await sleep(300);  // one more animation frame for setData
+if (pageErrors.length) await fail(`page errors: ${pageErrors.join("; ")}`);
+const drawn = await page.evaluate(() => {
+  const out = {};
+  for (const [k, p] of Object.entries(window.despinPlots.plots)) out[k] = p.chart.data.map((a) => Array.from(a));
+  out.services = [...window.despin.services.keys()];
+  return out;
+});
+
+// pulses.csv: one row per pulse k (docs/architecture.md).
+const [head, ...rows] = readFileSync(`${runDir}/pulses.csv`, "utf8").trim().split("\n");
+const col = Object.fromEntries(head.split(",").map((h, i) => [h, i]));
+const csv = rows.map((r) => r.split(",").map(Number));
+const DEG = 180 / Math.PI;
+const at = (series, seq) => {
+  const i = series[0].indexOf(seq);
+  return i < 0 ? undefined : series.slice(1).map((s) => s[i]);
+};
+const cum = { dLz: 0, fired: 0, onTarget: 0, restricted: 0, missed: 0 };
+for (const r of csv) {
+  const k = r[col.seq];
+  const w = at(drawn.omega, k);
+  if (!w) await fail(`ω plot has no point for pulse ${k}`);
+  const want = ["omega_B_x_rad_s", "omega_B_y_rad_s", "omega_B_z_rad_s"].map((c) => r[col[c]] * DEG);
+  if (w.some((v, i) => v !== want[i])) await fail(`pulse ${k}: ω plotted ${w}, pulses.csv ${want}`);
+  const n = at(drawn.norm, k);
+  const wantNorm = Math.hypot(...["omega_B_x_rad_s", "omega_B_y_rad_s", "omega_B_z_rad_s"].map((c) => r[col[c]])) * DEG;
+  if (n[0] !== wantNorm) await fail(`pulse ${k}: |ω| plotted ${n[0]}, pulses.csv ${wantNorm}`);
+  cum.dLz += r[col.dL_B_z_kgm2_s];
+  cum.fired += r[col.energy_fired_J];
+  cum.onTarget += r[col.energy_on_target_J];
+  cum.restricted += r[col.energy_restricted_J];
+  cum.missed += r[col.energy_missed_J];
+  const d = at(drawn.dl, k);
+  if (!d || d[0] !== r[col.dL_B_z_kgm2_s] || d[1] !== cum.dLz) await fail(`pulse ${k}: ΔL_z plotted ${d}, pulses.csv ${r[col.dL_B_z_kgm2_s]} (cumulative ${cum.dLz})`);
+  const e = at(drawn.energy, k);
+  const we = [cum.fired, cum.onTarget, cum.restricted, cum.missed];
+  if (!e || e.some((v, i) => v !== we[i])) await fail(`pulse ${k}: energy books plotted ${e}, pulses.csv ${we}`);
+}
+const capture = drawn.norm[2][0];
+if (!(capture > 0)) await fail(`no capture-rate line (${capture})`);
+for (const s of ["despin-twin", "despin-jitter", "despin-optimiser", "despin-tracer"])
+  if (!drawn.services.includes(s)) await fail(`services table lacks ${s} (${drawn.services})`);
+await page.screenshot({ path: `${shotPrefix}-live.png`, fullPage: true });
+await browser.close();
+console.log(JSON.stringify({ pulses: csv.length, plotted_states: drawn.omega[0].length, capture_rate_deg_s: capture, services: drawn.services }));

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# despin-console's operator page in headless Debian Chromium (tests/console/check-page.mjs,
+# puppeteer-core) during a distributed lockstep run: the page is served by the console from
+# its local npm packages, decodes the live CDR itself, and what its uPlot charts hold equals
+# the run's pulses.csv. Screenshots go to $DESPIN_CONSOLE_SHOTS (docs/img to refresh the
+# docs' pictures) or the work folder.
+source "$(dirname "$0")/lib.sh"
+: "${DESPIN_CONSOLE_NODE:?ctest sets DESPIN_CONSOLE_NODE (node and tests/console/node_modules)}"
+[[ -s "$SRC/services/console/page/vendor/despin-deps.js" ]] || fail "no page bundle: run deploy/install-deps.sh"
+SHOTS="${DESPIN_CONSOLE_SHOTS:-$WORK}"
+N=60
+"$BIN/despin-console" --port 0 >"$WORK/console.json" 2>"$WORK/console.err" &
+CONSOLE=$!
+PIDS+=("$CONSOLE")
+for _ in $(seq 100); do grep -q "operator page" "$WORK/console.err" && break; sleep 0.1; done
+port="$(sed -n 's|.*http://127.0.0.1:\([0-9]*\)/.*|\1|p' "$WORK/console.err")"
+[[ -n "$port" ]] || { cat "$WORK/console.err" >&2; fail "despin-console did not start"; }
+
+$DESPIN_CONSOLE_NODE "$SRC/tests/console/check-page.mjs" "http://127.0.0.1:$port/" "$WORK/run" "$WORK/done" \
+  "$SHOTS/console" >"$WORK/page.json" 2>"$WORK/page.err" &
+PAGE=$!
+PIDS+=("$PAGE")
+for _ in $(seq 300); do grep -q "page live" "$WORK/page.err" && break; kill -0 $PAGE 2>/dev/null || break; sleep 0.1; done
+grep -q "page live" "$WORK/page.err" || { cat "$WORK/page.json" "$WORK/page.err" >&2; fail "the page did not go live"; }
+
+"$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses $N --no-plots --out "$WORK/run" --mode distributed \
+  --pacing lockstep >/dev/null
+touch "$WORK/done"
+wait $PAGE || { cat "$WORK/page.json" "$WORK/page.err" >&2; fail "the page's plots differ from pulses.csv"; }
+kill -TERM "$CONSOLE"
+wait_pid "$CONSOLE" 10
+echo "console page: $(cat "$WORK/page.json")"
