@@ -59,13 +59,15 @@ void Console::on_samples(std::size_t i, std::vector<ground::RawSample>&& batch) 
 }
 
 void Console::poll() {
+  server_->history().prune(static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count()));
   for (std::size_t i = 0; i < channels_.size(); ++i) {
     Channel& c = *channels_[i];
     const int writers = readers_->matched_writers(i);
     if (writers > 0) {
       c.had_writers = true;
       if (!c.advertised.exchange(true)) server_->send_text_all(advertise_json({c.info}));
-    } else if (c.had_writers && c.advertised.exchange(false)) {
+    } else if (c.had_writers && server_->history().count(c.info.id) == 0 && c.advertised.exchange(false)) {
       server_->unadvertise(c.info.id);
     }
   }

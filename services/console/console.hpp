@@ -4,8 +4,11 @@
 // Channels are the topology's topics (ids 1..n in topology order), encoding "cdr",
 // schemaEncoding "omgidl", schema = the whole idl/despin.idl, the MCAP recording's schemas
 // (mcap/despin_schemas.hpp). Every channel is advertised from the start, so a client can
-// subscribe before the run begins; a channel whose writers were all matched and then all
-// went away is unadvertised, and advertised again (same id) when a writer returns.
+// subscribe before the run begins. A new subscription first gets the channel's history (the
+// ring buffer of ws_server/history.hpp: the last --history seconds), then live samples. A
+// channel whose writers were all matched and then all went away is unadvertised once its
+// history has expired too (a page opened after the run still shows it), and advertised
+// again (same id) when a writer returns.
 #pragma once
 
 #include <atomic>
@@ -41,8 +44,9 @@ class Console {
   Console(const Console&) = delete;
   Console& operator=(const Console&) = delete;
 
-  // Follows the writers of each topic: unadvertises a topic whose writers all left,
-  // advertises it again when one returns. Call it periodically (the CLI: every 200 ms).
+  // Expires old history and follows the writers of each topic: unadvertises a topic whose
+  // writers all left and whose history is empty, advertises it again when a writer
+  // returns. Call it periodically (the CLI: every 200 ms).
   void poll();
   std::uint16_t port() const { return server_->port(); }
   std::vector<ChannelCounters> counters() const;

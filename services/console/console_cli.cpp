@@ -1,6 +1,6 @@
 // despin-console: the ground station's live feed (docs/console.md).
 //   despin-console [--address 127.0.0.1] [--port 8765] [--topics A,B] [--page-dir DIR]
-//                  [--security-dir DIR] [--duration S] [--allow-remote]
+//                  [--history S] [--history-mb MB] [--security-dir DIR] [--duration S] [--allow-remote]
 // Stops on SIGINT/SIGTERM (or after --duration) and prints one JSON line of counters.
 #include "console_cli.hpp"
 
@@ -55,6 +55,10 @@ int console_main(int argc, char** argv) {
   app.add_option("--security-dir", o.security_dir,
                  "DDS Security: a deploy/security/make-pki.sh directory (identity despin-console; docs/security.md)");
   app.add_option("--duration", duration_s, "stop after this wall time [s] (0: at SIGINT/SIGTERM)")->check(CLI::Range(0.0, 1e9));
+  double history_s = 600, history_mb = 256;
+  app.add_option("--history", history_s, "ring buffer: a late subscriber first gets this many seconds [s] (0: off)")
+      ->check(CLI::Range(0.0, 86400.0));
+  app.add_option("--history-mb", history_mb, "ring buffer bound over all topics [MB]")->check(CLI::Range(0.0, 1e5));
   app.add_flag("--allow-remote", allow_remote, "allow an --address outside 127.0.0.0/8 (operators on another host)");
   CLI11_PARSE(app, argc, argv);
 
@@ -66,6 +70,8 @@ int console_main(int argc, char** argv) {
       throw std::invalid_argument("--address " + o.server.address +
                                   " is not a loopback address (127.0.0.0/8, ::1); --allow-remote permits it");
     o.server.port = static_cast<std::uint16_t>(port);
+    o.server.history_age = std::chrono::seconds(static_cast<long>(history_s));
+    o.server.history_max_bytes = static_cast<std::size_t>(history_mb * 1e6);
     o.server.mounts = page_mounts(page_dir);
     if (!o.security_dir.empty())
       security::check_identity(security::identity_files(o.security_dir, "despin-console"));

@@ -57,7 +57,8 @@ bool as_u32(const json& v, std::uint32_t& out) {
 }  // namespace
 
 std::vector<std::string> Subscriptions::apply(std::string_view text,
-                                              const std::function<bool(std::uint32_t)>& advertised) {
+                                              const std::function<bool(std::uint32_t)>& advertised,
+                                              std::vector<std::pair<std::uint32_t, std::uint32_t>>* added) {
   const json m = json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (m.is_discarded() || !m.is_object()) return {"malformed message: not a JSON object"};
   if (!m.contains("op") || !m["op"].is_string()) return {"malformed message: no \"op\" string"};
@@ -85,6 +86,7 @@ std::vector<std::string> Subscriptions::apply(std::string_view text,
       } else {
         by_id_[id] = channel;
         by_channel_[channel] = id;
+        if (added) added->emplace_back(id, channel);
       }
     }
   } else if (op == "unsubscribe") {

@@ -11,6 +11,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace despin::console {
@@ -45,8 +46,10 @@ class Subscriptions {
 
   // Applies one text message from the client. `advertised` says whether a channel id is on
   // offer. Returns the problems to report back as status messages (empty: all applied).
-  // A malformed message or an unknown op changes nothing.
-  std::vector<std::string> apply(std::string_view text, const std::function<bool(std::uint32_t)>& advertised);
+  // A malformed message or an unknown op changes nothing. `added` (optional) receives the
+  // (subscription id, channel id) of each new subscription.
+  std::vector<std::string> apply(std::string_view text, const std::function<bool(std::uint32_t)>& advertised,
+                                 std::vector<std::pair<std::uint32_t, std::uint32_t>>* added = nullptr);
 
   // The subscription on a channel, or -1.
   std::int64_t subscription_of(std::uint32_t channel_id) const;

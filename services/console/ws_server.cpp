@@ -29,6 +29,7 @@ class WsSession;
 struct WsServer::Impl : std::enable_shared_from_this<WsServer::Impl> {
   ServerOptions opt;
   ServerHooks hooks;
+  std::unique_ptr<History> history;
   net::io_context ioc{1};
   tcp::acceptor acceptor{ioc};
   std::set<std::shared_ptr<WsSession>> sessions;  // I/O thread only
@@ -70,13 +71,15 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
 
   void send_sample(std::uint32_t channel, std::uint64_t log_ns, const std::vector<std::uint8_t>& payload) {
     const std::int64_t sub = subs_.subscription_of(channel);
-    if (sub < 0) return;
+    if (sub >= 0) send_frame(static_cast<std::uint32_t>(sub), log_ns, payload);
+  }
+
+  void send_frame(std::uint32_t sub, std::uint64_t log_ns, const std::vector<std::uint8_t>& payload) {
     if (queued_ + payload.size() + 13 > server_.opt.max_queue_bytes_per_client) {
       ++server_.dropped;
       return;
     }
-    auto f = std::make_shared<const std::vector<std::uint8_t>>(
-        message_data_frame(static_cast<std::uint32_t>(sub), log_ns, payload));
+    auto f = std::make_shared<const std::vector<std::uint8_t>>(message_data_frame(sub, log_ns, payload));
     queued_ += f->size();
     queue_.push_back({true, nullptr, f});
     write_next();
@@ -87,6 +90,13 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   void close() {
     beast::error_code ec;
     beast::get_lowest_layer(ws_).socket().close(ec);
+  }
+
+  // Sends what is queued, then a close frame (going away): a stopping console still
+  // delivers every frame it accepted.
+  void finish() {
+    finishing_ = true;
+    if (!writing_ && queue_.empty()) close_gracefully();
   }
 
  private:
@@ -104,16 +114,27 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
         self->send_text(status_json(StatusLevel::Error, "binary client messages are not supported (no clientPublish)"));
       } else {
         const std::string text = beast::buffers_to_string(self->in_.data());
-        for (auto& p : self->subs_.apply(text, self->server_.hooks.advertised))
+        std::vector<std::pair<std::uint32_t, std::uint32_t>> added;
+        for (auto& p : self->subs_.apply(text, self->server_.hooks.advertised, &added))
           self->send_text(status_json(StatusLevel::Error, p));
+        for (const auto& [sub, channel] : added)  // what it missed, then live (same thread: no gap, no repeat)
+          for (const auto& h : self->server_.history->samples(channel)) self->send_frame(sub, h.log_time_ns, *h.payload);
       }
       self->in_.consume(self->in_.size());
       self->read();
     });
   }
 
+  void close_gracefully() {
+    ws_.async_close(websocket::close_code::going_away, [self = shared_from_this()](beast::error_code) { self->gone(); });
+  }
+
   void write_next() {
-    if (writing_ || queue_.empty()) return;
+    if (writing_) return;
+    if (queue_.empty()) {
+      if (finishing_) close_gracefully();
+      return;
+    }
     writing_ = true;
     const Out& o = queue_.front();
     ws_.binary(o.binary);
@@ -143,6 +164,7 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   std::deque<Out> queue_;
   std::size_t queued_ = 0;
   bool writing_ = false;
+  bool finishing_ = false;
 };
 
 // One plain HTTP connection: reads a request with size limits, then serves a file or hands
@@ -238,6 +260,7 @@ void WsServer::Impl::accept() {
 WsServer::WsServer(ServerOptions options, ServerHooks hooks) : impl_(std::make_shared<Impl>()) {
   impl_->opt = std::move(options);
   impl_->hooks = std::move(hooks);
+  impl_->history = std::make_unique<History>(impl_->opt.history_age, impl_->opt.history_max_bytes);
   const std::string where = impl_->opt.address + ":" + std::to_string(impl_->opt.port);
   try {
     const tcp::endpoint ep(net::ip::make_address(impl_->opt.address), impl_->opt.port);
@@ -259,6 +282,13 @@ void WsServer::stop() {
     net::post(impl_->ioc, [impl = impl_] {
       beast::error_code ec;
       impl->acceptor.close(ec);
+      for (auto& s : impl->sessions) s->finish();
+    });
+    // Up to 2 s for the clients to take what is queued for them.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+    while (impl_->clients.load() > 0 && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    net::post(impl_->ioc, [impl = impl_] {
       for (auto& s : impl->sessions) s->close();
       impl->sessions.clear();
       impl->ioc.stop();
@@ -271,6 +301,7 @@ std::uint16_t WsServer::port() const { return impl_->acceptor.local_endpoint().p
 
 void WsServer::publish(std::uint32_t channel, std::uint64_t log_ns, std::shared_ptr<const std::vector<std::uint8_t>> payload) {
   net::post(impl_->ioc, [impl = impl_, channel, log_ns, payload = std::move(payload)] {
+    impl->history->add(channel, {log_ns, payload});
     for (auto& s : impl->sessions) s->send_sample(channel, log_ns, *payload);
   });
 }
@@ -289,6 +320,8 @@ void WsServer::unadvertise(std::uint32_t channel) {
     }
   });
 }
+
+History& WsServer::history() { return *impl_->history; }
 
 ServerStats WsServer::stats() const {
   return {impl_->clients.load(), impl_->frames_sent.load(), impl_->dropped.load(), impl_->http_requests.load()};

@@ -12,12 +12,14 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "history.hpp"
 #include "http_files.hpp"
 
 namespace despin::console {
@@ -30,6 +32,8 @@ struct ServerOptions {
   std::size_t max_request_header_bytes = 8 * 1024;
   std::size_t max_request_body_bytes = 16 * 1024;
   std::size_t max_ws_message_bytes = 64 * 1024;
+  std::chrono::seconds history_age{600};             // ring buffer: a late subscriber gets this much
+  std::size_t history_max_bytes = 256u << 20;        // ... within this many bytes over all channels
 };
 
 struct ServerHooks {
@@ -56,13 +60,17 @@ class WsServer {
   WsServer& operator=(const WsServer&) = delete;
 
   std::uint16_t port() const;  // the bound port
-  // One sample on a channel to every client subscribed to it.
+  // One sample on a channel to every client subscribed to it, and into the history (a new
+  // subscription first gets its channel's history, then the live samples).
   void publish(std::uint32_t channel_id, std::uint64_t log_time_ns, std::shared_ptr<const std::vector<std::uint8_t>> payload);
   // A text message (advertise, status...) to every client.
   void send_text_all(std::string text);
   // Unadvertises a channel to every client and drops their subscriptions on it.
   void unadvertise(std::uint32_t channel_id);
   ServerStats stats() const;
+  History& history();
+  // Stops accepting, gives every client up to 2 s to take what is queued for it (then a
+  // close frame, going away), and ends the I/O thread. Idempotent.
   void stop();
 
   struct Impl;  // ws_server.cpp

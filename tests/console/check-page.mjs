@@ -6,7 +6,9 @@
 //    pulse k, ω_B (°/s) of state k, ΔL_B,z of pulse k and its cumulative sum, and the
 //    cumulative energy books (fired, on target, restricted, missed), exactly (the page and
 //    this test apply the same double operations to the same doubles);
-// 3. checks the services table and saves SCREENSHOT_PREFIX-live.png.
+// 3. checks the services table and saves SCREENSHOT_PREFIX-live.png;
+// 4. opens a second page after the run (a late joiner): from the console's history it must
+//    draw exactly what the first page drew, every chart and series.
 // Prints one JSON line and exits 0, or prints "FAIL: ..." and exits 1.
 import { existsSync, readFileSync } from "node:fs";
 import { setTimeout as sleep } from "node:timers/promises";
@@ -35,26 +37,31 @@ if (!res.ok()) await fail(`GET ${url}: ${res.status()}`);
 await page.waitForFunction(() => window.despin?.connected === true, { timeout: 20000 }).catch(() => fail("page never connected"));
 console.error("check-page: page live; waiting for the run");
 
+const readPlots = (p) =>
+  p.evaluate(() => {
+    const out = {};
+    for (const [k, p] of Object.entries(window.despinPlots.plots)) out[k] = p.chart.data.map((a) => Array.from(a));
+    out.services = [...window.despin.services.keys()];
+    return out;
+  });
+const quiet = async (p) => {
+  let last = -1;
+  for (;;) {
+    const n = await p.evaluate(() => window.despin.messages);
+    if (n === last) return;
+    last = n;
+    await sleep(1000);
+  }
+};
 const t0 = Date.now();
 while (!existsSync(doneFile)) {
   if (Date.now() - t0 > 600000) await fail("DONE_FILE did not appear within 600 s");
   await sleep(100);
 }
-let last = -1;
-for (;;) {  // quiet for 1 s
-  const n = await page.evaluate(() => window.despin.messages);
-  if (n === last) break;
-  last = n;
-  await sleep(1000);
-}
+await quiet(page);
 await sleep(300);  // one more animation frame for setData
 if (pageErrors.length) await fail(`page errors: ${pageErrors.join("; ")}`);
-const drawn = await page.evaluate(() => {
-  const out = {};
-  for (const [k, p] of Object.entries(window.despinPlots.plots)) out[k] = p.chart.data.map((a) => Array.from(a));
-  out.services = [...window.despin.services.keys()];
-  return out;
-});
+const drawn = await readPlots(page);
 
 // pulses.csv: one row per pulse k (docs/architecture.md).
 const [head, ...rows] = readFileSync(`${runDir}/pulses.csv`, "utf8").trim().split("\n");
@@ -91,5 +98,17 @@ if (!(capture > 0)) await fail(`no capture-rate line (${capture})`);
 for (const s of ["despin-twin", "despin-jitter", "despin-optimiser", "despin-tracer"])
   if (!drawn.services.includes(s)) await fail(`services table lacks ${s} (${drawn.services})`);
 await page.screenshot({ path: `${shotPrefix}-live.png`, fullPage: true });
+
+const late = await browser.newPage();
+await late.setViewport({ width: 1400, height: 1100 });
+await late.goto(url, { waitUntil: "load" });
+await late.waitForFunction(() => window.despin?.connected === true && window.despin.messages > 0, { timeout: 20000 })
+  .catch(() => fail("the late page got nothing from the history"));
+await quiet(late);
+await sleep(300);
+const lateDrawn = await readPlots(late);
+for (const k of ["omega", "norm", "dl", "energy", "timing"])
+  if (JSON.stringify(lateDrawn[k]) !== JSON.stringify(drawn[k])) await fail(`late page: chart ${k} differs from the live page's`);
 await browser.close();
-console.log(JSON.stringify({ pulses: csv.length, plotted_states: drawn.omega[0].length, capture_rate_deg_s: capture, services: drawn.services }));
+console.log(JSON.stringify({ pulses: csv.length, plotted_states: drawn.omega[0].length, capture_rate_deg_s: capture,
+  services: drawn.services, late_page_identical: true }));

@@ -15,7 +15,7 @@
   const state = {
     connected: false, captureRate_deg_s: NaN, run: "—", services: new Map(), messages: 0,
     received: { state: new Map(), aim: new Map(), pulse: new Map() },  // seq -> receive time [ms]
-    cum: { dLz: 0, fired: 0, onTarget: 0, restricted: 0, missed: 0 }, lastPulseSeq: -1, pulseTimes: [],
+    cum: { dLz: 0, fired: 0, onTarget: 0, restricted: 0, missed: 0 }, lastPulseSeq: -1,
   };
   window.despin = state;
 
@@ -23,6 +23,7 @@
     const w = m.omega_BN_B_rad_s;
     const seq = Number(m.seq);
     state.received.state.set(seq, t_ms);
+    timing(seq);
     put(plots.omega, seq, [w[0] * DEG, w[1] * DEG, w[2] * DEG]);
     const norm = Math.hypot(w[0], w[1], w[2]) * DEG;
     put(plots.norm, seq, [norm, state.captureRate_deg_s]);
@@ -44,14 +45,22 @@
     c.missed += m.energy_missed_J;
     put(plots.dl, seq, [m.delta_L_B_kgm2_s[2], c.dLz]);
     put(plots.energy, seq, [c.fired, c.onTarget, c.restricted, c.missed]);
-    state.pulseTimes.push(t_ms);
-    if (state.pulseTimes.length > 11) state.pulseTimes.shift();
-    const n = state.pulseTimes.length - 1;
-    const rate = n > 0 ? (1000 * n) / (state.pulseTimes[n] - state.pulseTimes[0] || Infinity) : null;
-    const ts = state.received.state.get(seq), ta = state.received.aim.get(seq);
-    put(plots.timing, seq, [ts !== undefined && ta !== undefined ? ta - ts : null, ta !== undefined ? t_ms - ta : null, rate]);
+    timing(seq);
   };
-  const onAim = (m, t_ms) => state.received.aim.set(Number(m.seq), t_ms);
+  // Stage latencies and the pulse rate of pulse seq, once its state, aim and result have all
+  // arrived, whatever their order (live, or from the console's history on a late join).
+  const timing = (seq) => {
+    const ts = state.received.state.get(seq), ta = state.received.aim.get(seq), tp = state.received.pulse.get(seq);
+    if (ts === undefined || ta === undefined || tp === undefined) return;
+    let n = 0;  // pulses over the last 10 pulse periods
+    while (n < 10 && state.received.pulse.has(seq - n - 1)) n++;
+    const rate = n > 0 ? (1000 * n) / (tp - state.received.pulse.get(seq - n)) : null;
+    put(plots.timing, seq, [ta - ts, tp - ta, rate]);
+  };
+  const onAim = (m, t_ms) => {
+    state.received.aim.set(Number(m.seq), t_ms);
+    timing(Number(m.seq));
+  };
   const onStatus = (m) => {
     state.services.set(m.service_name, m);
     const rows = [...state.services.values()].sort((a, b) => a.service_name.localeCompare(b.service_name));

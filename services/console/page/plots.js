@@ -1,6 +1,11 @@
 // The page's uPlot charts: one per panel, x = pulse seq. window.despinPlots holds each
 // chart and its data arrays (what is drawn), which the page test compares with pulses.csv.
 "use strict";
+if (!window.uPlot || !window.despinDeps) {
+  document.getElementById("note").textContent =
+    "The page's libraries are missing (npm/uplot, vendor/despin-deps.js): run deploy/install-deps.sh.";
+  throw new Error("despin console: page libraries missing");
+}
 (() => {
   const width = () => Math.max(560, Math.min(900, (window.innerWidth - 60) / 2));
   const colours = ["#d1495b", "#2e86ab", "#66a182", "#edae49", "#8f5aa8"];

@@ -1,4 +1,4 @@
 # despin-console's network side without DDS: the Foxglove protocol messages, the page's file
 # resolution, and the HTTP/WebSocket server over loopback with Boost.Beast clients.
-despin_add_test(NAME test_console SOURCES test_foxglove_protocol.cpp test_http_files.cpp test_ws_server.cpp
+despin_add_test(NAME test_console SOURCES test_foxglove_protocol.cpp test_history.cpp test_http_files.cpp test_ws_server.cpp
                 LIBS despin_console_net)

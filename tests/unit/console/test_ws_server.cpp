@@ -111,6 +111,28 @@ TEST_F(Server, GreetsSubscribesAndForwardsPayloadsUnchanged) {
   EXPECT_EQ(u["op"], "unadvertise");
 }
 
+TEST_F(Server, ALateSubscriberFirstGetsTheHistoryThenLiveSamples) {
+  for (std::uint8_t i = 0; i < 3; ++i)
+    server_->publish(1, 100 + i, std::make_shared<const std::vector<std::uint8_t>>(4, i));
+  for (int i = 0; i < 100 && server_->history().count(1) < 3; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  auto ws = connect();
+  read_json(*ws);
+  read_json(*ws);
+  ws->text(true);
+  ws->write(net::buffer(std::string(R"({"op":"subscribe","subscriptions":[{"id":9,"channelId":1}]})")));
+  for (std::uint8_t i = 0; i < 3; ++i) {
+    beast::flat_buffer b;
+    ws->read(b);
+    const std::string f = beast::buffers_to_string(b.data());
+    EXPECT_EQ(std::vector<std::uint8_t>(f.begin(), f.end()), message_data_frame(9, 100 + i, std::vector<std::uint8_t>(4, i)));
+  }
+  server_->publish(1, 200, std::make_shared<const std::vector<std::uint8_t>>(4, 7));
+  beast::flat_buffer b;
+  ws->read(b);
+  const std::string f = beast::buffers_to_string(b.data());
+  EXPECT_EQ(std::vector<std::uint8_t>(f.begin(), f.end()), message_data_frame(9, 200, std::vector<std::uint8_t>(4, 7)));
+}
+
 TEST_F(Server, UnknownSubscriptionIdGetsAnErrorStatus) {
   auto ws = connect();
   read_json(*ws);

@@ -1,0 +1,47 @@
+// The console's ring buffer: the last `max_age` of every channel's samples (receive time),
+// bounded by `max_bytes` over all channels (the oldest sample of all goes first), so a
+// client that subscribes late first gets what it missed (docs/console.md, "history").
+// Thread-safe (one mutex): the server appends and reads on its I/O thread, the console's
+// poll loop prunes and asks for sizes.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+namespace despin::console {
+
+struct HistorySample {
+  std::uint64_t log_time_ns;
+  std::shared_ptr<const std::vector<std::uint8_t>> payload;
+};
+
+class History {
+ public:
+  History(std::chrono::nanoseconds max_age, std::size_t max_bytes) : max_age_(max_age), max_bytes_(max_bytes) {}
+
+  // Appends one sample (log times per channel non-decreasing) and drops what exceeds the bounds.
+  void add(std::uint32_t channel, HistorySample s);
+  // The channel's samples, oldest first.
+  std::vector<HistorySample> samples(std::uint32_t channel) const;
+  // Drops every sample older than now_ns - max_age.
+  void prune(std::uint64_t now_ns);
+  std::size_t count(std::uint32_t channel) const;
+  std::size_t bytes() const;
+  std::uint64_t evicted() const;  // samples dropped for the byte bound
+
+ private:
+  void drop_oldest_locked();
+  const std::chrono::nanoseconds max_age_;
+  const std::size_t max_bytes_;
+  mutable std::mutex mu_;
+  std::map<std::uint32_t, std::deque<HistorySample>> by_channel_;
+  std::size_t bytes_ = 0;
+  std::uint64_t evicted_ = 0;
+};
+
+}  // namespace despin::console
