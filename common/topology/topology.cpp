@@ -107,6 +107,7 @@ bool in_run(const Process& p, const RunSet& run) {
     case ALWAYS: case SUPERVISOR: return true;
     case CLOSED_LOOP: return run.closed_loop;
     case RECORDING: return run.recording;
+    case CONSOLE: return run.console;
     default: return false;
   }
 }

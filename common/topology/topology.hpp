@@ -31,6 +31,7 @@ bool subscribes(const Process& p, std::string_view type);
 struct RunSet {
   bool closed_loop = false;  // scenario resync policy is not none: despin-plant runs
   bool recording = false;    // despin-recorder runs
+  bool console = false;      // despin-console takes part (despin run --console / --console-attached)
 };
 bool in_run(const Process& p, const RunSet& run);  // the supervisor itself included
 // The processes the supervisor starts for a run, in file order (services first, then the

@@ -33,6 +33,7 @@ const char* launch_name(Launch l) {
     case RECORDING: return "recording";
     case SUPERVISOR: return "supervisor";
     case BY_HAND: return "by hand";
+    case CONSOLE: return "console";
     default: return "?";
   }
 }

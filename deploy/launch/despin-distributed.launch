@@ -27,7 +27,7 @@
 #   despin-replay [ground, by hand]
 #       writes RotationMeasurement
 #       reads  RotationMeasurement
-#   despin-console [ground, by hand]
+#   despin-console [ground, console]
 #       reads  every topic
 #
 # Order does not matter: every service waits for its peers (--discovery-timeout) and for

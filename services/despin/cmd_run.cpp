@@ -107,6 +107,7 @@ int run_mission(const RunArgs& args, CLI::App* cmd) {
   if (distributed) {
     services::DistributedOptions options = a->distributed;
     if (!a->no_record) options.record_path = out_dir + "/run.mcap";
+    if (options.console) options.console_counters_path = out_dir + "/console.json";
     if (options.security_dir.empty()) {
       std::cerr << "despin run: INSECURE: DDS Security is off (any participant on the domain may command the "
                    "laser); pass --security-dir DIR (docs/security.md)" << std::endl;
@@ -169,6 +170,12 @@ void add_run_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_flag("--no-plots", a->no_plots, "skip the PNG plots");
   cmd->add_flag("--no-record", a->no_record,
                 "distributed: do not record the run (default: despin-recorder writes OUT/run.mcap)");
+  cmd->add_flag("--console", a->distributed.console,
+                "distributed: start despin-console for the run and print its URL (docs/console.md)");
+  cmd->add_option("--console-port", a->distributed.console_port, "distributed: the console's port (default 8765)")
+      ->check(CLI::Range(1, 65535));
+  cmd->add_flag("--console-attached", a->distributed.console_attached,
+                "distributed: a despin-console started by hand takes part: the services wait for its readers");
   cmd->add_option("--map-pictures-at", a->map_pictures_at_s,
                   "in-process: write merit and ΔL map pictures (paper Figs. 2, 6, 8) at these simulated times [s] "
                   "into OUT/maps/, e.g. --map-pictures-at 2")

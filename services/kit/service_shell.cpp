@@ -42,15 +42,15 @@ void add_service_flags(CLI::App& app, ServiceOptions& o) {
                  "target instance key (default: the announced one, else the scenario's target name)");
   app.add_option("--observers", o.observers,
                  "processes besides the services whose readers to wait for before READY: despin (the "
-                 "supervisor), despin-recorder; 'none' standalone")
+                 "supervisor), despin-recorder, despin-console; 'none' standalone")
       ->delimiter(',')
       ->capture_default_str()
       ->check([](const std::string& v) -> std::string {
         if (v == "none") return {};
         try {
           const auto& p = topology::process(v);
-          if (p.launch() != topology::SUPERVISOR && p.launch() != topology::RECORDING)
-            return v + " is a service, not an observer (allowed: despin, despin-recorder, none)";
+          if (p.launch() != topology::SUPERVISOR && p.launch() != topology::RECORDING && p.launch() != topology::CONSOLE)
+            return v + " is a service, not an observer (allowed: despin, despin-recorder, despin-console, none)";
           return {};
         } catch (const std::exception& e) {
           return e.what();
@@ -142,6 +142,7 @@ bool ServiceShell::peer_in_run(const topology::Process& p) const {
     case topology::CLOSED_LOOP: return closed_loop_;
     case topology::SUPERVISOR:
     case topology::RECORDING:
+    case topology::CONSOLE:
       return std::find(options_.observers.begin(), options_.observers.end(), p.name()) != options_.observers.end();
     default: return false;
   }

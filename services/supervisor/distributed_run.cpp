@@ -10,6 +10,7 @@
 #include "kit/stop_signals.hpp"
 #include "mission/estimation/estimator_config.hpp"
 #include "process_group.hpp"
+#include "console_process.hpp"
 #include "recorder_process.hpp"
 #include "run_monitor.hpp"
 
@@ -29,7 +30,8 @@ double seconds_since(Clock::time_point t) { return std::chrono::duration<double>
 
 topology::RunSet run_set(const scenario::LoadedScenario& scn, const DistributedOptions& o) {
   return {.closed_loop = mission::resync_policy(scn) != mission::ResyncPolicy::kNone,
-          .recording = !o.record_path.empty()};
+          .recording = !o.record_path.empty(),
+          .console = o.console || o.console_attached};
 }
 
 const char* pacing_name(scenario::Pacing p) {
@@ -45,6 +47,7 @@ class DistributedRun {
         run_(run_set(scn, options)), dir_(service_dir(options.service_dir)),
         services_(dir_, services_for(scn)), monitor_(p, wakeup, scn, stop.max_pulses, run_) {
     if (run_.recording) recorder_.emplace(dir_, options.record_path);
+    if (options.console) console_.emplace(dir_, options.console_port, options.console_counters_path);
   }
 
   DistributedResult run(const mission::ProgressFn& progress) {
@@ -54,8 +57,10 @@ class DistributedRun {
         services_.start(service_args());
         wait_for_heartbeats();
         start_recorder();
+        start_console();
       } else {
         start_recorder();
+        start_console();
         monitor_.announce();
         services_.start(service_args());
       }
@@ -82,7 +87,8 @@ class DistributedRun {
 
  private:
   std::vector<std::string> service_args() const {
-    const std::string observers = run_.recording ? "despin,despin-recorder" : "despin";  // topology names
+    const std::string observers = std::string("despin") + (run_.recording ? ",despin-recorder" : "") +
+                                  (run_.console ? ",despin-console" : "");  // topology names
     std::vector<std::string> args{"--domain", std::to_string(participant_.domain_id()),
             "--dds-profile", participant_.profile_file().path,
             "--target-id", monitor_.target_id(),
@@ -149,6 +155,14 @@ class DistributedRun {
     start_recorder();
   }
 
+  // The operator console listens before the services start; they wait for its readers.
+  void start_console() {
+    if (!console_) return;
+    console_->start(participant_.domain_id(), options_.security_dir);
+    std::cerr << "despin run: operator console " << console_->url() << " (Foxglove WebSocket ws://127.0.0.1:"
+              << options_.console_port << "/)" << std::endl;
+  }
+
   void start_recorder() {
     if (!recorder_) return;
     recorder_->start(participant_.domain_id(), options_.security_dir);
@@ -168,6 +182,10 @@ class DistributedRun {
       throw Interrupted("interrupted at seq " + std::to_string(monitor_.last_seq()) + "; services stopped");
     if (recorder_ && recorder_started_ && !recorder_->running())
       throw std::runtime_error(recorder_->description() + "; the services were stopped");
+    // Before the start the services wait for the console's readers; after it, a console
+    // that dies costs the operator the view, not the run.
+    if (console_ && !started_ && !console_->running())
+      throw std::runtime_error(console_->description() + " before the run started; the services were stopped");
     for (const std::string& what : services_.take_ended()) {
       if (t_.replace_grace_s <= 0.0 || !started_) {
         throw std::runtime_error(what + (started_ ? " during the run at seq " + std::to_string(monitor_.last_seq())
@@ -231,6 +249,7 @@ class DistributedRun {
       monitor_.take_status();  // the services' last heartbeats (final counters)
     }
     if (recorder_) recorder_->stop(t_.recorder_stop_s);
+    if (console_) console_->stop(t_.stop_s);
   }
 
   DistributedResult result(double wall_s) {
@@ -256,6 +275,7 @@ class DistributedRun {
       f.services[name] = {s.samples_in(), s.samples_out(), s.deadline_misses(), s.liveliness_lost()};
     out.report = to_json(f);
     if (recorder_) out.report["recording"] = recorder_->report();
+    if (console_) out.report["console"] = console_->report();
     return out;
   }
 
@@ -270,6 +290,7 @@ class DistributedRun {
   ProcessGroup services_;
   RunMonitor monitor_;
   std::optional<RecorderProcess> recorder_;
+  std::optional<ConsoleProcess> console_;
   std::vector<std::string> dead_;
   bool started_ = false;
   bool recorder_started_ = false;

@@ -24,6 +24,10 @@ struct DistributedOptions {
   std::string pid_file;             // if set: "name pid" per service, one a line
   std::string record_path;          // if set: despin-recorder records every topic into this MCAP
   std::string security_dir;         // if set: DDS Security for every participant of the run (make-pki.sh)
+  bool console = false;             // start despin-console for the run (--console) on console_port
+  bool console_attached = false;    // a despin-console started by hand takes part (--console-attached)
+  int console_port = 8765;
+  std::string console_counters_path;  // the started console's exit line (OUT/console.json)
   SupervisorTimeouts timeouts;
 };
 

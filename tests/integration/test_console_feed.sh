@@ -2,7 +2,10 @@
 # despin-console's Foxglove WebSocket feed during a distributed lockstep run that is also
 # recorded: a Foxglove client (tests/console/check-feed.mjs, @foxglove/ws-protocol) connected
 # before the run sees every topic advertised with its omgidl schema, and every payload it
-# receives is byte-identical to the recorder's MCAP message of the same run, in order.
+# receives is byte-identical to the recorder's MCAP message of the same run, in order
+# (--console-attached: the services wait for the console's readers as for the recorder's).
+# Then `despin run --console` starts a console of its own, prints its URL and reports what it
+# forwarded in summary.json.
 source "$(dirname "$0")/lib.sh"
 : "${DESPIN_CONSOLE_NODE:?ctest sets DESPIN_CONSOLE_NODE (node and tests/console/node_modules)}"
 N=40
@@ -21,7 +24,7 @@ for _ in $(seq 200); do grep -q "waiting for the run" "$WORK/feed.err" && break;
 grep -q "waiting for the run" "$WORK/feed.err" || { cat "$WORK/feed.json" "$WORK/feed.err" >&2; fail "the client did not subscribe"; }
 
 "$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses $N --no-plots --out "$WORK/run" --mode distributed \
-  --pacing lockstep >/dev/null
+  --pacing lockstep --console-attached >/dev/null
 touch "$WORK/done"
 wait $FEED || { cat "$WORK/feed.json" "$WORK/feed.err" >&2; fail "live feed differs from the recording"; }
 kill -TERM "$CONSOLE"
@@ -34,4 +37,19 @@ f = feed["forwarded"]
 assert f["despin_PulseResult"] == n and f["despin_AimCommand"] == n, f
 assert f["despin_TwinState"] == n + 1, f
 print(f"console feed: {feed['channels']} channels, {sum(f.values())} messages identical to the recording")
+PY
+
+# The front door: despin run --console starts the console, which sees the whole run.
+free_port="$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')"
+M=10
+"$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses $M --no-plots --out "$WORK/run2" --mode distributed \
+  --pacing lockstep --no-record --console --console-port "$free_port" >/dev/null 2>"$WORK/run2.err"
+grep -q "operator console http://127.0.0.1:$free_port/" "$WORK/run2.err" || { cat "$WORK/run2.err" >&2; fail "no console URL printed"; }
+python3 - "$WORK/run2/summary.json" $M <<'PY'
+import json, sys
+c, m = json.load(open(sys.argv[1]))["distributed"]["console"], int(sys.argv[2])
+assert c["console_exited_cleanly"], c
+t = c["counters"]["topics"]
+assert t["despin_TwinState"]["received"] == m + 1 and t["despin_PulseResult"]["received"] == m, t
+print(f"despin run --console: {c['url']}, {t['despin_PulseResult']['received']} PulseResults seen")
 PY

@@ -24,7 +24,7 @@ for _ in $(seq 300); do grep -q "page live" "$WORK/page.err" && break; kill -0 $
 grep -q "page live" "$WORK/page.err" || { cat "$WORK/page.json" "$WORK/page.err" >&2; fail "the page did not go live"; }
 
 "$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses $N --no-plots --out "$WORK/run" --mode distributed \
-  --pacing lockstep >/dev/null
+  --pacing lockstep --console-attached >/dev/null
 touch "$WORK/done"
 wait $PAGE || { cat "$WORK/page.json" "$WORK/page.err" >&2; fail "the page's plots differ from pulses.csv"; }
 kill -TERM "$CONSOLE"

@@ -1,0 +1,63 @@
+#include "console_process.hpp"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <vector>
+
+namespace despin::services {
+
+ConsoleProcess::ConsoleProcess(const std::string& dir, int port, std::string counters_path)
+    : path_((std::filesystem::path(dir) / "despin-console").string()), counters_path_(std::move(counters_path)), port_(port) {
+  if (access(path_.c_str(), X_OK) != 0)
+    throw std::runtime_error("despin-console not found or not executable: " + path_ + " (build it, or run without --console)");
+}
+
+void ConsoleProcess::start(int domain_id, const std::string& security_dir) {
+  ::setenv("DESPIN_DOMAIN_ID", std::to_string(domain_id).c_str(), 1);
+  std::vector<std::string> args{"--port", std::to_string(port_)};
+  if (!security_dir.empty()) args.insert(args.end(), {"--security-dir", security_dir});
+  child_ = std::make_unique<ChildProcess>("despin-console", path_, args, counters_path_);
+}
+
+bool ConsoleProcess::running() { return child_ && child_->running(); }
+
+std::string ConsoleProcess::url() const { return "http://127.0.0.1:" + std::to_string(port_) + "/"; }
+
+std::string ConsoleProcess::description() const {
+  return child_ ? "despin-console (pid " + std::to_string(child_->pid()) + ") " + child_->exit_description()
+                : "despin-console (not started)";
+}
+
+void ConsoleProcess::stop(double timeout_s) {
+  if (!child_) return;
+  child_->signal(SIGINT);
+  if (!child_->wait_exit(std::chrono::milliseconds(static_cast<int64_t>(timeout_s * 1000)))) {
+    std::cerr << "despin run: despin-console did not stop within " << timeout_s << " s; killing it" << std::endl;
+    child_->signal(SIGKILL);
+    child_->wait_exit(std::chrono::milliseconds(2000));
+  }
+  exited_cleanly_ = child_->exited_cleanly();
+  if (!exited_cleanly_) std::cerr << "despin run: " << description() << std::endl;
+  child_.reset();
+}
+
+nlohmann::json ConsoleProcess::report() const {
+  nlohmann::json r{{"url", url()}, {"console_exited_cleanly", exited_cleanly_}};
+  std::ifstream f(counters_path_);
+  std::string line;
+  if (std::getline(f, line)) {
+    try {
+      r["counters"] = nlohmann::json::parse(line);
+    } catch (const std::exception&) {
+      r["counters"] = line;
+    }
+  }
+  return r;
+}
+
+}  // namespace despin::services

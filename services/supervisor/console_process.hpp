@@ -1,0 +1,35 @@
+// despin-console as a child of the distributed run (`despin run --console`): it joins before
+// the services, as one more observer of every topic (the services wait for its readers, so
+// the operator sees the whole run), and stops after the recorder.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "child_process.hpp"
+
+namespace despin::services {
+
+class ConsoleProcess {
+ public:
+  // Throws naming the binary when it is missing; does not start it.
+  ConsoleProcess(const std::string& dir, int port, std::string counters_path);
+  void start(int domain_id, const std::string& security_dir = {});
+  bool running();
+  std::string url() const;          // http://127.0.0.1:PORT/
+  std::string description() const;  // "despin-console (pid N) exited with status 1"
+  // SIGINT (the console drains its clients and prints its counters), SIGKILL after timeout_s.
+  void stop(double timeout_s);
+  // summary.json "console": url, clean exit, the console's counters.
+  nlohmann::json report() const;
+
+ private:
+  std::string path_, counters_path_;
+  int port_;
+  std::unique_ptr<ChildProcess> child_;
+  bool exited_cleanly_ = false;
+};
+
+}  // namespace despin::services
