@@ -1,0 +1,2 @@
+add_executable(bench_console bench_console.cpp)
+target_link_libraries(bench_console PRIVATE despin_console_net benchmark::benchmark despin_warnings)
