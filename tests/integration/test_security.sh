@@ -26,11 +26,12 @@ before="$(cat "$PKI"/ca.pem "$PKI"/*/cert.pem | sha256sum)"
 "$SRC/deploy/security/make-pki.sh" --out "$PKI" --domains "$PKI_DOMAINS" --despin "$BIN/despin" >"$WORK/pki2.log" ||
   fail "make-pki.sh failed the second time"
 [[ "$(cat "$PKI"/ca.pem "$PKI"/*/cert.pem | sha256sum)" == "$before" ]] || fail "make-pki.sh is not idempotent"
-python3 - "$WORK/pki.log" <<'PY' || fail "handshake order broken: $(cat "$WORK/pki.log")"
-import sys
+python3 - "$WORK/pki.log" "$SRC/deploy/topology/despin.topology" <<'PY' || fail "handshake order broken: $(cat "$WORK/pki.log")"
+import re, sys
 rows = [l.split() for l in open(sys.argv[1]) if "guid-prefix" in l]
+processes = len(re.findall(r"^process\s*\{", open(sys.argv[2]).read(), re.M))  # one identity each
 pre = {v: [r[-1].split("=")[1] for r in rows if r[1] == v] for v in ("FAST_DDS", "CYCLONE_DDS")}
-assert len(rows) == 8 and pre["CYCLONE_DDS"] and pre["FAST_DDS"], rows
+assert len(rows) == processes and pre["CYCLONE_DDS"] and pre["FAST_DDS"], rows
 assert max(pre["CYCLONE_DDS"]) < min(pre["FAST_DDS"]), pre
 PY
 
