@@ -16,6 +16,29 @@ for _ in $(seq 100); do grep -q "operator page" "$WORK/console.err" && break; sl
 port="$(sed -n 's|.*ws://127.0.0.1:\([0-9]*\)/.*|\1|p' "$WORK/console.err")"
 [[ -n "$port" ]] || { cat "$WORK/console.err" >&2; fail "despin-console did not start"; }
 
+# Bad input to the running console is refused with a status and costs it nothing (its run
+# below must still be forwarded completely).
+python3 - "$port" <<'PY' || fail "despin-console did not refuse bad HTTP/WebSocket input as expected"
+import socket, sys
+port = int(sys.argv[1])
+def status(raw):
+    s = socket.create_connection(("127.0.0.1", port), timeout=5)
+    s.sendall(raw)
+    line = s.recv(4096).split(b"\r\n")[0]
+    s.close()
+    return int(line.split()[1]) if line.startswith(b"HTTP/1.1") else line
+assert status(b"GET /../../../etc/passwd HTTP/1.1\r\nHost: x\r\n\r\n") == 404
+assert status(b"GET / HTTP/1.1\r\nHost: x\r\nX: " + b"a" * 20000 + b"\r\n\r\n") == 431
+assert status(b"GET / HTTP/1.1\r\nHost: x\r\nConnection: Upgrade\r\nUpgrade: websocket\r\nSec-WebSocket-Version: 13\r\n"
+              b"Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\n\r\n") == 400
+s = socket.create_connection(("127.0.0.1", port), timeout=5)  # a valid upgrade, then garbage frames
+s.sendall(b"GET / HTTP/1.1\r\nHost: x\r\nConnection: Upgrade\r\nUpgrade: websocket\r\nSec-WebSocket-Version: 13\r\n"
+          b"Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Protocol: foxglove.websocket.v1\r\n\r\n")
+assert s.recv(4096).startswith(b"HTTP/1.1 101")
+s.sendall(b"\x83\x05hello" + bytes(range(256)) * 4)
+s.close()
+PY
+
 $DESPIN_CONSOLE_NODE "$SRC/tests/console/check-feed.mjs" "ws://127.0.0.1:$port/" "$WORK/run/run.mcap" "$WORK/done" \
   >"$WORK/feed.json" 2>"$WORK/feed.err" &
 FEED=$!
