@@ -18,6 +18,15 @@ Console::Console(ConsoleOptions options) : opt_(std::move(options)) {
   session_id_ = std::to_string(std::chrono::system_clock::now().time_since_epoch().count());
   server_ = std::make_unique<WsServer>(opt_.server, ServerHooks{[this] { return greeting(); },
                                                                 [this](std::uint32_t id) { return advertised(id); }});
+  if (!opt_.mcap_path.empty()) {
+    playback_ = std::make_unique<McapPlayback>(
+        opt_.mcap_path, opt_.mcap_rate, [this](const std::string& topic, std::uint64_t log_ns, const std::vector<std::uint8_t>& b) {
+          for (auto& c : channels_)
+            if (c->info.topic == topic) return forward(*c, log_ns, b);
+        });
+    playback_->start();
+    return;
+  }
   participant_ = ground::create_participant(opt_.security_dir, "despin-console");
   try {
     readers_ = std::make_unique<ground::RawSampleReaders>(
@@ -34,8 +43,11 @@ Console::~Console() { stop(); }
 void Console::stop() {
   if (stopped_) return;
   stopped_ = true;
-  readers_->stop();
-  dds_delete(participant_);
+  if (playback_) playback_->stop();
+  if (readers_) {
+    readers_->stop();
+    dds_delete(participant_);
+  }
   server_->stop();
 }
 
@@ -51,14 +63,17 @@ bool Console::advertised(std::uint32_t id) const {
 }
 
 void Console::on_samples(std::size_t i, std::vector<ground::RawSample>&& batch) {
-  Channel& c = *channels_[i];
-  c.received += batch.size();
+  for (auto& s : batch) forward(*channels_[i], s.log_time_ns, std::move(s.data));
+}
+
+void Console::forward(Channel& c, std::uint64_t log_time_ns, std::vector<std::uint8_t> bytes) {
+  ++c.received;
   if (!c.advertised) return;  // a late sample of a topic already gone: nobody can be subscribed
-  for (auto& s : batch)
-    server_->publish(c.info.id, s.log_time_ns, std::make_shared<const std::vector<std::uint8_t>>(std::move(s.data)));
+  server_->publish(c.info.id, log_time_ns, std::make_shared<const std::vector<std::uint8_t>>(std::move(bytes)));
 }
 
 void Console::poll() {
+  if (playback_) return;  // a recording: every channel stays advertised, its history is the file's
   server_->history().prune(static_cast<std::uint64_t>(
       std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count()));
   for (std::size_t i = 0; i < channels_.size(); ++i) {
@@ -76,7 +91,7 @@ void Console::poll() {
 std::vector<ChannelCounters> Console::counters() const {
   std::vector<ChannelCounters> out;
   for (std::size_t i = 0; i < channels_.size(); ++i)
-    out.push_back({channels_[i]->info.topic, channels_[i]->received.load(), readers_->matched_writers(i),
+    out.push_back({channels_[i]->info.topic, channels_[i]->received.load(), readers_ ? readers_->matched_writers(i) : 0,
                    channels_[i]->advertised.load()});
   return out;
 }

@@ -20,6 +20,7 @@
 
 #include "cyclone/raw_sample_readers.hpp"
 #include "foxglove_protocol.hpp"
+#include "mcap_playback.hpp"
 #include "ws_server.hpp"
 
 namespace despin::console {
@@ -28,6 +29,8 @@ struct ConsoleOptions {
   ServerOptions server;
   std::string topics;        // comma-separated, "" = every topic
   std::string security_dir;  // DDS Security as despin-console; "" = none
+  std::string mcap_path;     // --mcap: serve this recording instead of the domain (mcap_playback.hpp)
+  double mcap_rate = 1.0;    // --rate: playback speed over the recorded pacing (0: as fast as possible)
 };
 
 struct ChannelCounters {
@@ -63,12 +66,14 @@ class Console {
   std::vector<std::string> greeting() const;
   bool advertised(std::uint32_t id) const;
   void on_samples(std::size_t i, std::vector<ground::RawSample>&& batch);
+  void forward(Channel& c, std::uint64_t log_time_ns, std::vector<std::uint8_t> bytes);
 
   ConsoleOptions opt_;
   std::vector<std::unique_ptr<Channel>> channels_;   // index = channel id - 1
   std::unique_ptr<WsServer> server_;                 // before the readers, stopped after them
   dds_entity_t participant_ = 0;                     // deleted by stop(), after the readers
-  std::unique_ptr<ground::RawSampleReaders> readers_;
+  std::unique_ptr<ground::RawSampleReaders> readers_;   // live: the domain
+  std::unique_ptr<McapPlayback> playback_;              // or --mcap: a recording
   std::string session_id_;
   bool stopped_ = false;
 };

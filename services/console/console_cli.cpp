@@ -1,6 +1,6 @@
 // despin-console: the ground station's live feed (docs/console.md).
 //   despin-console [--address 127.0.0.1] [--port 8765] [--topics A,B] [--page-dir DIR]
-//                  [--history S] [--history-mb MB] [--security-dir DIR] [--duration S] [--allow-remote]
+//                  [--mcap FILE [--rate R]] [--history S] [--history-mb MB] [--security-dir DIR] [--duration S] [--allow-remote]
 // Stops on SIGINT/SIGTERM (or after --duration) and prints one JSON line of counters.
 #include "console_cli.hpp"
 
@@ -59,6 +59,9 @@ int console_main(int argc, char** argv) {
   app.add_option("--history", history_s, "ring buffer: a late subscriber first gets this many seconds [s] (0: off)")
       ->check(CLI::Range(0.0, 86400.0));
   app.add_option("--history-mb", history_mb, "ring buffer bound over all topics [MB]")->check(CLI::Range(0.0, 1e5));
+  app.add_option("--mcap", o.mcap_path, "serve this recording (despin-recorder MCAP) instead of the live domain");
+  app.add_option("--rate", o.mcap_rate, "--mcap: playback speed over the recorded pacing (0: as fast as possible)")
+      ->check(CLI::Range(0.0, 1e6));
   app.add_flag("--allow-remote", allow_remote, "allow an --address outside 127.0.0.0/8 (operators on another host)");
   CLI11_PARSE(app, argc, argv);
 

@@ -62,6 +62,20 @@ assert f["despin_TwinState"] == n + 1, f
 print(f"console feed: {feed['channels']} channels, {sum(f.values())} messages identical to the recording")
 PY
 
+# --mcap: the same recording served through the same protocol (as fast as possible, so the
+# client gets it from the history): what it receives is again the recording.
+"$BIN/despin-console" --mcap "$WORK/run/run.mcap" --rate 0 --port 0 >"$WORK/playback.json" 2>"$WORK/playback.err" &
+PLAYBACK=$!
+PIDS+=("$PLAYBACK")
+for _ in $(seq 100); do grep -q "operator page" "$WORK/playback.err" && break; sleep 0.1; done
+pport="$(sed -n 's|.*ws://127.0.0.1:\([0-9]*\)/.*|\1|p' "$WORK/playback.err")"
+[[ -n "$pport" ]] || { cat "$WORK/playback.err" >&2; fail "despin-console --mcap did not start"; }
+$DESPIN_CONSOLE_NODE "$SRC/tests/console/check-feed.mjs" "ws://127.0.0.1:$pport/" "$WORK/run/run.mcap" "$WORK/done" \
+  >"$WORK/playback-feed.json" 2>"$WORK/playback-feed.err" || { cat "$WORK/playback-feed.json" >&2; fail "--mcap feed differs from the file"; }
+kill -TERM "$PLAYBACK"
+wait_pid "$PLAYBACK" 10
+echo "despin-console --mcap: $(cat "$WORK/playback-feed.json")"
+
 # The front door: despin run --console starts the console, which sees the whole run.
 free_port="$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')"
 M=10
