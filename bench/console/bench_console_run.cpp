@@ -20,7 +20,7 @@
 
 namespace {
 using namespace despin;
-double g_pps[2] = {0, 0};
+double g_pps_sum[2] = {0, 0}, g_runs[2] = {0, 0};  // over every repetition of each case
 
 // A loopback port free now (the kernel's pick for port 0).
 int free_port() {
@@ -46,13 +46,15 @@ void BM_DistributedRun(benchmark::State& st) {
   opt.service_dir = DESPIN_BIN_DIR;
   opt.console = console;
   opt.console_port = free_port();
+  opt.console_counters_path = "/tmp/despin_bench_console_" + std::to_string(::getpid()) + ".json";
   double pps = 0;
   for (auto _ : st) {
     auto r = services::run_distributed(scn, stop, opt);
     pps += r.report["pulses_per_s"].get<double>();  // START to end_of_run
+    g_runs[console] += 1;
   }
-  g_pps[console] = pps / static_cast<double>(st.iterations());
-  st.counters["pulses_per_s"] = g_pps[console];
+  g_pps_sum[console] += pps;
+  st.counters["pulses_per_s"] = pps / static_cast<double>(st.iterations());
 }
 
 }  // namespace
@@ -64,8 +66,10 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  if (g_pps[0] > 0 && g_pps[1] > 0)
-    std::cout << "with console / without: pulses/s = " << g_pps[1] << " / " << g_pps[0] << " = " << g_pps[1] / g_pps[0]
+  if (g_runs[0] > 0 && g_runs[1] > 0) {
+    const double with = g_pps_sum[1] / g_runs[1], without = g_pps_sum[0] / g_runs[0];
+    std::cout << "with console / without: mean pulses/s = " << with << " / " << without << " = " << with / without
               << " (goal >= 0.95)" << std::endl;
+  }
   return 0;
 }
