@@ -1,6 +1,10 @@
 // The operator page in headless Debian Chromium (puppeteer-core, no browser download) during
-// a distributed lockstep run: node check-page.mjs PAGE_URL RUN_DIR DONE_FILE SCREENSHOT_PREFIX
+// a distributed lockstep run: node check-page.mjs PAGE_URL RUN_DIR DONE_FILE SCREENSHOT_PREFIX [FREEZE_DIR]
 // 1. loads the page from despin-console before the run and waits until it is live;
+// 1b. with FREEZE_DIR: once 20 pulses are drawn it writes FREEZE_DIR/freeze-now (the test
+//    script then freezes despin-tracer with SIGSTOP), waits until the services table flags
+//    despin-tracer silent, saves SCREENSHOT_PREFIX-alarm.png and writes FREEZE_DIR/alarm-seen
+//    (the script resumes the tracer with SIGCONT and the run goes on);
 // 2. when DONE_FILE exists (the run has ended) and the page has been quiet for 1 s, reads
 //    what the page's uPlot charts hold and compares it with RUN_DIR/pulses.csv: for every
 //    pulse k, ω_B (°/s) of state k, ΔL_B,z of pulse k and its cumulative sum, and the
@@ -10,7 +14,7 @@
 // 4. opens a second page after the run (a late joiner): from the console's history it must
 //    draw exactly what the first page drew, every chart and series.
 // Prints one JSON line and exits 0, or prints "FAIL: ..." and exits 1.
-import { existsSync, readFileSync } from "node:fs";
+import { existsSync, readFileSync, writeFileSync } from "node:fs";
 import { setTimeout as sleep } from "node:timers/promises";
 import puppeteer from "puppeteer-core";
 
@@ -19,7 +23,7 @@ const fail = async (why) => {
   if (browser) await browser.close();
   process.exit(1);
 };
-const [url, runDir, doneFile, shotPrefix] = process.argv.slice(2);
+const [url, runDir, doneFile, shotPrefix, freezeDir] = process.argv.slice(2);
 let browser;
 if (!shotPrefix) await fail("usage: check-page.mjs PAGE_URL RUN_DIR DONE_FILE SCREENSHOT_PREFIX");
 browser = await puppeteer.launch({
@@ -53,6 +57,16 @@ const quiet = async (p) => {
     await sleep(1000);
   }
 };
+if (freezeDir) {
+  await page.waitForFunction(() => window.despin.lastPulseSeq >= 20, { timeout: 60000 })
+    .catch(() => fail("no 20 pulses drawn within 60 s"));
+  writeFileSync(`${freezeDir}/freeze-now`, "");
+  await page.waitForFunction(() => window.despin.silent.includes("despin-tracer"), { timeout: 30000, polling: 100 })
+    .catch(() => fail("the page did not flag the frozen despin-tracer within 30 s"));
+  await page.screenshot({ path: `${shotPrefix}-alarm.png`, fullPage: true });
+  writeFileSync(`${freezeDir}/alarm-seen`, "");
+  console.error("check-page: frozen tracer flagged");
+}
 const t0 = Date.now();
 while (!existsSync(doneFile)) {
   if (Date.now() - t0 > 600000) await fail("DONE_FILE did not appear within 600 s");
@@ -111,4 +125,4 @@ for (const k of ["omega", "norm", "dl", "energy", "timing"])
   if (JSON.stringify(lateDrawn[k]) !== JSON.stringify(drawn[k])) await fail(`late page: chart ${k} differs from the live page's`);
 await browser.close();
 console.log(JSON.stringify({ pulses: csv.length, plotted_states: drawn.omega[0].length, capture_rate_deg_s: capture,
-  services: drawn.services, late_page_identical: true }));
+  services: drawn.services, late_page_identical: true, frozen_tracer_flagged: Boolean(freezeDir) }));

@@ -14,6 +14,7 @@
   const $ = (id) => document.getElementById(id);
   const state = {
     connected: false, captureRate_deg_s: NaN, run: "—", services: new Map(), messages: 0,
+    lastHeard: new Map(), silent: [],  // service -> page time of its last heartbeat [ms]; services silent now
     received: { state: new Map(), aim: new Map(), pulse: new Map() },  // seq -> receive time [ms]
     cum: { dLz: 0, fired: 0, onTarget: 0, restricted: 0, missed: 0 }, lastPulseSeq: -1,
   };
@@ -61,15 +62,28 @@
     state.received.aim.set(Number(m.seq), t_ms);
     timing(Number(m.seq));
   };
+  // A service is flagged silent after more than two heartbeat periods (4 Hz) without one,
+  // unless it said it is stopping; the flag is the page's own watch, from arrival times.
+  const HEARTBEAT_MS = 250;
+  const silentFor = (name) => performance.now() - (state.lastHeard.get(name) ?? performance.now());
   const onStatus = (m) => {
     state.services.set(m.service_name, m);
+    state.lastHeard.set(m.service_name, performance.now());
+    renderServices();
+  };
+  const renderServices = () => {
+    state.silent = [];
     const rows = [...state.services.values()].sort((a, b) => a.service_name.localeCompare(b.service_name));
     $("service-rows").innerHTML = "";
     for (const s of rows) {
       const tr = document.createElement("tr");
       const st = SERVICE_STATES[s.state] ?? String(s.state);
-      for (const [v, cls] of [[s.service_name], [st, st], [s.last_seq], [s.samples_in], [s.samples_out],
-        [s.deadline_misses], [s.liveliness_lost], [s.detail]]) {
+      const quiet = silentFor(s.service_name);
+      const silent = quiet > 2 * HEARTBEAT_MS && st !== "STOPPING";
+      if (silent) state.silent.push(s.service_name);
+      tr.className = silent || st === "FAILED" ? "alarm" : "";
+      for (const [v, cls] of [[s.service_name], [st, st], [silent ? `SILENT ${(quiet / 1000).toFixed(1)} s` : "ok"],
+        [s.last_seq], [s.samples_in], [s.samples_out], [s.deadline_misses], [s.liveliness_lost], [s.detail]]) {
         const td = document.createElement("td");
         td.textContent = String(v);
         if (cls) td.className = cls;
@@ -125,5 +139,6 @@
       HANDLERS[s.topic](s.reader.readMessage(data), Number(timestamp) / 1e6);  // receive time [ms]
     });
   };
+  setInterval(renderServices, HEARTBEAT_MS);
   connect();
 })();
