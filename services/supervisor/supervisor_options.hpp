@@ -27,6 +27,10 @@ struct DistributedOptions {
   std::string security_dir;         // if set: DDS Security for every participant of the run (make-pki.sh)
   std::string hosts_file;           // if set: the rig file of deploy/hosts/netns-hosts.sh (docs/hil.md)
   std::vector<std::string> place;   // PROCESS=HOST: moves a process to another host of the rig
+  bool console = false;             // start despin-console for the run (--console) on console_port
+  bool console_attached = false;    // a despin-console started by hand takes part (--console-attached)
+  int console_port = 8765;
+  std::string console_counters_path;  // the started console's exit line (OUT/console.json)
   SupervisorTimeouts timeouts;
 };
 

@@ -1,0 +1,92 @@
+#!/usr/bin/env bash
+# despin-console's Foxglove WebSocket feed during a distributed lockstep run that is also
+# recorded: a Foxglove client (tests/console/check-feed.mjs, @foxglove/ws-protocol) connected
+# before the run sees every topic advertised with its omgidl schema, and every payload it
+# receives is byte-identical to the recorder's MCAP message of the same run, in order
+# (--console-attached: the services wait for the console's readers as for the recorder's).
+# Then `despin run --console` starts a console of its own, prints its URL and reports what it
+# forwarded in summary.json.
+source "$(dirname "$0")/lib.sh"
+: "${DESPIN_CONSOLE_NODE:?ctest sets DESPIN_CONSOLE_NODE (node and tests/console/node_modules)}"
+N=40
+"$BIN/despin-console" --port 0 >"$WORK/console.json" 2>"$WORK/console.err" &
+CONSOLE=$!
+PIDS+=("$CONSOLE")
+for _ in $(seq 100); do grep -q "operator page" "$WORK/console.err" && break; sleep 0.1; done
+port="$(sed -n 's|.*ws://127.0.0.1:\([0-9]*\)/.*|\1|p' "$WORK/console.err")"
+[[ -n "$port" ]] || { cat "$WORK/console.err" >&2; fail "despin-console did not start"; }
+
+# Bad input to the running console is refused with a status and costs it nothing (its run
+# below must still be forwarded completely).
+python3 - "$port" <<'PY' || fail "despin-console did not refuse bad HTTP/WebSocket input as expected"
+import socket, sys
+port = int(sys.argv[1])
+def status(raw):
+    s = socket.create_connection(("127.0.0.1", port), timeout=5)
+    s.sendall(raw)
+    line = s.recv(4096).split(b"\r\n")[0]
+    s.close()
+    return int(line.split()[1]) if line.startswith(b"HTTP/1.1") else line
+assert status(b"GET /../../../etc/passwd HTTP/1.1\r\nHost: x\r\n\r\n") == 404
+assert status(b"GET / HTTP/1.1\r\nHost: x\r\nX: " + b"a" * 20000 + b"\r\n\r\n") == 431
+assert status(b"GET / HTTP/1.1\r\nHost: x\r\nConnection: Upgrade\r\nUpgrade: websocket\r\nSec-WebSocket-Version: 13\r\n"
+              b"Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\n\r\n") == 400
+s = socket.create_connection(("127.0.0.1", port), timeout=5)  # a valid upgrade, then garbage frames
+s.sendall(b"GET / HTTP/1.1\r\nHost: x\r\nConnection: Upgrade\r\nUpgrade: websocket\r\nSec-WebSocket-Version: 13\r\n"
+          b"Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Protocol: foxglove.websocket.v1\r\n\r\n")
+assert s.recv(4096).startswith(b"HTTP/1.1 101")
+s.sendall(b"\x83\x05hello" + bytes(range(256)) * 4)
+s.close()
+PY
+
+$DESPIN_CONSOLE_NODE "$SRC/tests/console/check-feed.mjs" "ws://127.0.0.1:$port/" "$WORK/run/run.mcap" "$WORK/done" \
+  >"$WORK/feed.json" 2>"$WORK/feed.err" &
+FEED=$!
+PIDS+=("$FEED")
+for _ in $(seq 200); do grep -q "waiting for the run" "$WORK/feed.err" && break; kill -0 $FEED 2>/dev/null || break; sleep 0.1; done
+grep -q "waiting for the run" "$WORK/feed.err" || { cat "$WORK/feed.json" "$WORK/feed.err" >&2; fail "the client did not subscribe"; }
+
+"$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses $N --no-plots --out "$WORK/run" --mode distributed \
+  --pacing lockstep --console-attached >/dev/null
+touch "$WORK/done"
+wait $FEED || { cat "$WORK/feed.json" "$WORK/feed.err" >&2; fail "live feed differs from the recording"; }
+kill -TERM "$CONSOLE"
+wait_pid "$CONSOLE" 10
+python3 - "$WORK/console.json" "$WORK/feed.json" $N <<'PY'
+import json, sys
+console, feed, n = json.load(open(sys.argv[1])), json.load(open(sys.argv[2])), int(sys.argv[3])
+assert console["dropped"] == 0, f"console dropped {console['dropped']} frames"
+f = feed["forwarded"]
+assert f["despin_PulseResult"] == n and f["despin_AimCommand"] == n, f
+assert f["despin_TwinState"] == n + 1, f
+print(f"console feed: {feed['channels']} channels, {sum(f.values())} messages identical to the recording")
+PY
+
+# --mcap: the same recording served through the same protocol (as fast as possible, so the
+# client gets it from the history): what it receives is again the recording.
+"$BIN/despin-console" --mcap "$WORK/run/run.mcap" --rate 0 --port 0 >"$WORK/playback.json" 2>"$WORK/playback.err" &
+PLAYBACK=$!
+PIDS+=("$PLAYBACK")
+for _ in $(seq 100); do grep -q "operator page" "$WORK/playback.err" && break; sleep 0.1; done
+pport="$(sed -n 's|.*ws://127.0.0.1:\([0-9]*\)/.*|\1|p' "$WORK/playback.err")"
+[[ -n "$pport" ]] || { cat "$WORK/playback.err" >&2; fail "despin-console --mcap did not start"; }
+$DESPIN_CONSOLE_NODE "$SRC/tests/console/check-feed.mjs" "ws://127.0.0.1:$pport/" "$WORK/run/run.mcap" "$WORK/done" \
+  >"$WORK/playback-feed.json" 2>"$WORK/playback-feed.err" || { cat "$WORK/playback-feed.json" >&2; fail "--mcap feed differs from the file"; }
+kill -TERM "$PLAYBACK"
+wait_pid "$PLAYBACK" 10
+echo "despin-console --mcap: $(cat "$WORK/playback-feed.json")"
+
+# The front door: despin run --console starts the console, which sees the whole run.
+free_port="$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')"
+M=10
+"$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses $M --no-plots --out "$WORK/run2" --mode distributed \
+  --pacing lockstep --no-record --console --console-port "$free_port" >/dev/null 2>"$WORK/run2.err"
+grep -q "operator console http://127.0.0.1:$free_port/" "$WORK/run2.err" || { cat "$WORK/run2.err" >&2; fail "no console URL printed"; }
+python3 - "$WORK/run2/summary.json" $M <<'PY'
+import json, sys
+c, m = json.load(open(sys.argv[1]))["distributed"]["console"], int(sys.argv[2])
+assert c["console_exited_cleanly"], c
+t = c["counters"]["topics"]
+assert t["despin_TwinState"]["received"] == m + 1 and t["despin_PulseResult"]["received"] == m, t
+print(f"despin run --console: {c['url']}, {t['despin_PulseResult']['received']} PulseResults seen")
+PY
