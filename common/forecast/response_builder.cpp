@@ -1,5 +1,6 @@
 #include "forecast/response_builder.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace despin::forecast {
@@ -14,6 +15,19 @@ Quat pose_for_view(const Vec3& view_B, const Vec3& laser_position_N_m) {
   return Quat::FromTwoVectors(view_B.normalized(), laser_position_N_m / d).normalized();
 }
 
+Quat pose_for_view(const Vec3& view_B, const Vec3& laser_position_N_m, double roll_rad) {
+  const Quat base = pose_for_view(view_B, laser_position_N_m);
+  if (roll_rad == 0.0) return base;
+  return (Quat(Eigen::AngleAxisd(roll_rad, laser_position_N_m.normalized())) * base).normalized();
+}
+
+double roll_about_line_of_sight(const Quat& q_BN, const Vec3& laser_position_N_m) {
+  const Vec3 los_N = laser_position_N_m.normalized();
+  // q_BN · base⁻¹ maps los to itself: a rotation about los by the roll.
+  const Quat d = q_BN * pose_for_view(q_BN.conjugate() * los_N, laser_position_N_m).conjugate();
+  return std::remainder(2.0 * std::atan2(d.vec().dot(los_N), d.w()), 2.0 * units::kPi);
+}
+
 ResponseGrid build_response_grid(optimise::AimOptimiser& optimiser, const BuildContext& ctx,
                                  const ResponseGridSpec& spec, const BuildProgress& progress) {
   if (ctx.tracer == nullptr) throw std::invalid_argument("forecast: build_response_grid needs a tracer");
@@ -23,7 +37,7 @@ ResponseGrid build_response_grid(optimise::AimOptimiser& optimiser, const BuildC
   optimiser.reset();
   for (int j = 0; j < spec.elevation_nodes; ++j) {
     for (int i = 0; i < spec.azimuth_nodes; ++i) {
-      const Quat q_BN = pose_for_view(grid.view_B(i, j), ctx.laser_position_N_m);
+      const Quat q_BN = pose_for_view(grid.view_B(i, j), ctx.laser_position_N_m, ctx.roll_rad);
       const optimise::AimDecision aim =
           optimiser.step({done, q_BN, ctx.omega_BN_B_rad_s, ctx.laser_position_N_m});
       PulseResponse& r = grid.node(i, j);

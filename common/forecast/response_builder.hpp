@@ -23,6 +23,7 @@ struct BuildContext {
   const trace::AblationTracer* tracer = nullptr;      // fires the chosen pulse
   Vec3 laser_position_N_m{-80.0, 0.0, 0.0};
   Vec3 omega_BN_B_rad_s = Vec3::Zero();  // body rates the merit sees (FOM terms wx, wy, wz)
+  double roll_rad = 0.0;  // every node's pose turned by this about the line of sight (roll_model.hpp)
 };
 
 // progress(done, total) after every node; may be empty.
@@ -35,5 +36,9 @@ ResponseGrid build_response_grid(optimise::AimOptimiser& optimiser, const BuildC
 
 // The pose the builder uses for a view direction (exposed for tests and the run loop).
 Quat pose_for_view(const Vec3& view_B, const Vec3& laser_position_N_m);
+// The same turned by roll_rad about the line of sight (target → laser, right-handed).
+Quat pose_for_view(const Vec3& view_B, const Vec3& laser_position_N_m, double roll_rad);
+// The roll of an attitude: q_BN = R(los, roll) · pose_for_view(q_BN⁻¹ los), in (−π, π].
+double roll_about_line_of_sight(const Quat& q_BN, const Vec3& laser_position_N_m);
 
 }  // namespace despin::forecast

@@ -22,11 +22,14 @@ target_link_libraries(despin_estimation PUBLIC despin_mission_cores PRIVATE desp
 
 add_library(despin_runs STATIC
   runs/pulse_join.cpp runs/resync_record.cpp runs/map_pictures_at.cpp runs/inproc_run.cpp
-  runs/closed_loop_run.cpp)
-target_link_libraries(despin_runs PUBLIC despin_estimation despin_mission_cores PRIVATE despin_warnings)
+  runs/closed_loop_run.cpp runs/pulse_sources.cpp runs/capture_run.cpp runs/exact_window.cpp
+  runs/response_model.cpp)
+target_link_libraries(despin_runs PUBLIC despin_estimation despin_mission_cores despin_forecast
+                      PRIVATE despin_warnings)
 
 add_library(despin_outputs STATIC
-  outputs/mission_summary.cpp outputs/mission_outputs.cpp outputs/resync_outputs.cpp)
+  outputs/mission_summary.cpp outputs/mission_outputs.cpp outputs/resync_outputs.cpp
+  outputs/capture_outputs.cpp)
 target_link_libraries(despin_outputs PUBLIC despin_runs nlohmann_json::nlohmann_json
                       PRIVATE despin_plot despin_warnings)
 

@@ -10,7 +10,7 @@ target_link_libraries(despin_recorded_mission PUBLIC despin_mcap despin_wire des
 
 despin_add_program(NAME despin
   SOURCES main.cpp despin_cli.cpp cli_common.cpp cmd_check.cpp cmd_laser_budget.cpp cmd_pulse.cpp
-          cmd_inspect_mesh.cpp cmd_run.cpp cmd_campaign.cpp cmd_compare.cpp cmd_report.cpp
+          cmd_inspect_mesh.cpp cmd_run.cpp cmd_run_capture.cpp cmd_campaign.cpp cmd_compare.cpp cmd_report.cpp
           cmd_topology.cpp
   LIBS despin_supervisor despin_recorded_mission despin_studies despin_outputs despin_runs
        despin_topology despin_paths despin_geometry despin_scenario despin_physics CLI11::CLI11)

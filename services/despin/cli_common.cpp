@@ -14,8 +14,9 @@ void ScenarioArgs::add_to(CLI::App& cmd) {
   cmd.add_option("--set", sets, "override a scenario field, e.g. --set laser.rep_rate_hz=100 (repeatable)");
 }
 
-scenario::LoadedScenario ScenarioArgs::load(const std::vector<scenario::Override>& extra) const {
-  std::vector<scenario::Override> overrides;
+scenario::LoadedScenario ScenarioArgs::load(const std::vector<scenario::Override>& extra,
+                                            const std::vector<scenario::Override>& first) const {
+  std::vector<scenario::Override> overrides = first;
   for (const auto& s : sets) overrides.push_back(scenario::parse_override(s));
   overrides.insert(overrides.end(), extra.begin(), extra.end());
   return scenario::load_scenario(path, overrides);

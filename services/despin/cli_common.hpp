@@ -21,8 +21,10 @@ struct ScenarioArgs {
   std::string path;
   std::vector<std::string> sets;
   void add_to(CLI::App& cmd);
-  // Loads the scenario with the --set overrides plus `extra` (e.g. from --pulses).
-  scenario::LoadedScenario load(const std::vector<scenario::Override>& extra = {}) const;
+  // Loads the scenario with `first` (defaults a command chooses, which --set may change), the
+  // --set overrides, then `extra` (e.g. from --pulses).
+  scenario::LoadedScenario load(const std::vector<scenario::Override>& extra = {},
+                                const std::vector<scenario::Override>& first = {}) const;
 };
 
 // Throws std::invalid_argument when the laser sits inside the target's bounding sphere or so

@@ -10,6 +10,9 @@
 #include <memory>
 
 #include "cli_common.hpp"
+#include "cmd_run_capture.hpp"
+#include "scenario/scenario_defaults.hpp"
+#include "mission/estimation/estimator_config.hpp"
 #include "mission/runs/inproc_run.hpp"
 #include "mission/outputs/mission_outputs.hpp"
 #include "mission/outputs/mission_summary.hpp"
@@ -35,6 +38,7 @@ struct RunArgs {
   std::string pacing;  // lockstep | realtime | scaled (default: the scenario's)
   double time_scale = 0.0;
   services::DistributedOptions distributed;
+  CaptureArgs capture;  // in-process --until-capture: the whole de-spin from the response model
 };
 
 // A progress bar on a terminal; nothing otherwise.
@@ -97,6 +101,24 @@ int run_mission(const RunArgs& args, CLI::App* cmd) {
   require_writable_outputs(out_dir);
 
   const mission::StopRule stop = mission::stop_rule(scn);
+  const bool whole_despin = !distributed && stop.until_capture && mission::resync_policy(scn) == mission::ResyncPolicy::kNone;
+  for (const char* flag : {"--exact", "--rows", "--model-cache", "--no-model-cache", "--exact-windows", "--window-samples"}) {
+    if (!whole_despin && cmd->count(flag)) {
+      throw std::invalid_argument(std::string(flag) + ": only for an in-process, open-loop --until-capture run");
+    }
+  }
+  if (whole_despin) {
+    if (!a->map_pictures_at_s.empty()) throw std::invalid_argument("--map-pictures-at: not with --until-capture");
+    CaptureArgs c = a->capture;
+    c.no_plots = a->no_plots;
+    std::vector<scenario::Override> first = mission_cycle_overrides();
+    // The 30-day safety bound of a scenario is shorter than DMSP's de-spin: a whole de-spin
+    // raises a bound left at its default to one year (docs/forecast.md).
+    if (scn.proto.run().max_duration_s() == scenario::defaults::kMaxDuration_s) {
+      first.push_back({"run.max_duration_s", "31536000"});
+    }
+    return run_capture(a->scenario.load(extra, first), c);
+  }
   ProgressBar bar;
   const mission::ProgressFn progress = [&](uint64_t d, uint64_t t) { bar(d, t); };
   if (distributed && !a->map_pictures_at_s.empty()) {
@@ -164,6 +186,19 @@ void add_run_command(CLI::App& app, std::function<int()>& run) {
   g->add_option("--duration", a->duration_s, "simulated seconds");
   g->add_flag("--until-capture", a->until_capture, "until the rate is below the capture rate");
   g->require_option(0, 1);
+  cmd->add_flag("--exact", a->capture.exact,
+                "--until-capture: every pulse through the exact cycle instead of the response model (slow; for comparisons)");
+  cmd->add_option("--rows", a->capture.rows, "--until-capture: pulses.csv rows, per-pulse or per-revolution (default; the first pulse of each)")
+      ->check(CLI::IsMember({"per-pulse", "per-revolution"}));
+  cmd->add_option("--model-cache", a->capture.model_cache,
+                  "--until-capture: folder of cached response models (default: $XDG_CACHE_HOME/despin, else ~/.cache/despin)");
+  cmd->add_flag("--no-model-cache", a->capture.no_model_cache, "--until-capture: build the response model, do not cache it");
+  cmd->add_option("--exact-windows", a->capture.exact_windows,
+                  "--until-capture: exact windows checking the model, from the start to near capture (default 5; 0 = none)")
+      ->check(CLI::Range(0, 100));
+  cmd->add_option("--window-samples", a->capture.window_samples,
+                  "--until-capture: pulses per exact window at least (whole revolutions at shifted phases; default 1520)")
+      ->check(CLI::Range(1, 10000000));
   cmd->add_option("--seed", a->seed, "random seed, an integer in [0, 2^64) (default: the scenario's)");
   cmd->add_option("--out", a->out, "output folder (default: the scenario's run.output_dir)");
   cmd->add_flag("--no-plots", a->no_plots, "skip the PNG plots");

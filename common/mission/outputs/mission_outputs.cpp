@@ -51,30 +51,33 @@ void write_file_atomically(const std::string& path, const std::string& text) {
   if (ec) fail(": " + ec.message());
 }
 
-void write_pulses_csv(const std::vector<PulseRecord>& records, const std::string& path) {
+std::string pulses_csv_row(const PulseRecord& r) {
   std::ostringstream os;
-  os << kPulsesCsvHeader << '\n';
-  for (const auto& r : records) {
-    os << r.seq;
-    put(os, r.t_s);
-    os << ',' << (r.held ? 1 : 0);
-    put3(os, r.omega_BN_B_rad_s);
-    put3(os, r.L_N_kgm2_s);
-    put3(os, r.delta_L_N_kgm2_s);
-    put3(os, r.delta_L_B_kgm2_s);
-    put(os, r.energy_fired_J);
-    put(os, r.energy_on_target_J);
-    put(os, r.energy_restricted_J);
-    put(os, r.energy_missed_J);
-    put(os, r.energy_clipped_J);
-    os << ',' << r.hits;
-    put(os, r.peak_fluence_J_cm2);
-    put(os, r.mean_cm_Ns_J);
-    put3(os, r.aim_dir_N);
-    put3(os, r.aim_point_B_m);
-    os << '\n';
-  }
-  write_file_atomically(path, os.str());
+  os << r.seq;
+  put(os, r.t_s);
+  os << ',' << (r.held ? 1 : 0);
+  put3(os, r.omega_BN_B_rad_s);
+  put3(os, r.L_N_kgm2_s);
+  put3(os, r.delta_L_N_kgm2_s);
+  put3(os, r.delta_L_B_kgm2_s);
+  put(os, r.energy_fired_J);
+  put(os, r.energy_on_target_J);
+  put(os, r.energy_restricted_J);
+  put(os, r.energy_missed_J);
+  put(os, r.energy_clipped_J);
+  os << ',' << r.hits;
+  put(os, r.peak_fluence_J_cm2);
+  put(os, r.mean_cm_Ns_J);
+  put3(os, r.aim_dir_N);
+  put3(os, r.aim_point_B_m);
+  os << '\n';
+  return os.str();
+}
+
+void write_pulses_csv(const std::vector<PulseRecord>& records, const std::string& path) {
+  std::string text = std::string(kPulsesCsvHeader) + '\n';
+  for (const auto& r : records) text += pulses_csv_row(r);
+  write_file_atomically(path, text);
 }
 
 std::vector<PulseRecord> read_pulses_csv(const std::string& path) {

@@ -14,6 +14,8 @@ namespace despin::mission {
 // pulses.csv: one row per pulse, every double with 17 significant digits (round-trip exact,
 // so two runs can be compared bit for bit). Columns: see kPulsesCsvHeader.
 extern const char* const kPulsesCsvHeader;
+// One row of pulses.csv, with its newline.
+std::string pulses_csv_row(const PulseRecord& r);
 void write_pulses_csv(const std::vector<PulseRecord>& records, const std::string& path);
 std::vector<PulseRecord> read_pulses_csv(const std::string& path);  // throws with file:line
 

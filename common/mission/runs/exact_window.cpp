@@ -1,0 +1,98 @@
+#include "mission/runs/exact_window.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "mission/runs/pulse_sources.hpp"
+
+namespace despin::mission {
+namespace {
+
+struct PhaseSums {
+  Vec3 dL_N = Vec3::Zero();
+  double energy_on_target_J = 0.0;
+};
+
+// n pulses of `source` from `start`, with the twin's integrator between them.
+PhaseSums fire(PulseSource& source, const TwinConfig& cfg, const TwinState& start, uint64_t n) {
+  TwinConfig c = cfg;
+  c.initial.q_BN = start.q_BN;
+  c.initial.omega_BN_B = start.omega_BN_B_rad_s;
+  TwinCore twin(c);
+  PhaseSums sums;
+  for (uint64_t i = 0; i < n; ++i) {
+    TwinState s = twin.state();
+    s.seq += start.seq;
+    s.t_s += start.t_s;
+    const PulseRecord r = source.pulse(s);
+    sums.dL_N += r.delta_L_N_kgm2_s;
+    sums.energy_on_target_J += r.energy_on_target_J;
+    twin.step(r.delta_L_N_kgm2_s);
+  }
+  return sums;
+}
+
+}  // namespace
+
+ExactWindow run_exact_window(const scenario::LoadedScenario& scn, const TargetModel& model,
+                             forecast::RollModel& response, const TwinState& start,
+                             const ExactWindowOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ExactWindow w;
+  w.start_seq = start.seq;
+  w.start_t_s = start.t_s;
+  const double rate = start.omega_BN_B_rad_s.norm();
+  w.rate_deg_s = rate * 180.0 / M_PI;
+  if (!(rate > 0.0)) return w;
+  const double dt_s = 1.0 / scn.rep_rate_hz;
+  const double period_s = 2.0 * M_PI / rate;
+  w.pulses_per_phase = std::max<uint64_t>(1, static_cast<uint64_t>(std::llround(period_s / dt_s)));
+  w.phases = std::max(1, static_cast<int>(std::ceil(static_cast<double>(o.min_samples) / w.pulses_per_phase)));
+  w.axis_N = start.L_N_kgm2_s.normalized();
+  const TwinConfig cfg = twin_config(scn, model);
+
+  ModelPulseSource model_source(response, scn);
+  ExactPulseSource exact_source(scn, model, o.seed);
+  PhaseSums exact, modelled;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (int p = 0; p < w.phases; ++p) {
+    // The start moved on by p/P of a pulse interval, torque-free.
+    physics::RigidBody rb({cfg.inertia_B_kgm2, cfg.max_step_angle_rad});
+    rb.reset({start.q_BN, start.omega_BN_B_rad_s});
+    rb.propagate(dt_s * p / w.phases);
+    TwinState s = start;
+    s.q_BN = rb.state().q_BN;
+    s.omega_BN_B_rad_s = rb.state().omega_BN_B;
+    exact_source.reset();
+    const PhaseSums e = fire(exact_source, cfg, s, w.pulses_per_phase);
+    const PhaseSums m = fire(model_source, cfg, s, w.pulses_per_phase);
+    exact.dL_N += e.dL_N;
+    exact.energy_on_target_J += e.energy_on_target_J;
+    modelled.dL_N += m.dL_N;
+    modelled.energy_on_target_J += m.energy_on_target_J;
+    const double axial = e.dL_N.dot(w.axis_N);
+    lo = std::min(lo, axial);
+    hi = std::max(hi, axial);
+  }
+  w.revolutions = w.phases * w.pulses_per_phase * dt_s / period_s;
+  w.exact_dL_per_rev_N_kgm2_s = exact.dL_N / w.revolutions;
+  w.model_dL_per_rev_N_kgm2_s = modelled.dL_N / w.revolutions;
+  w.exact_axial_per_rev_kgm2_s = w.exact_dL_per_rev_N_kgm2_s.dot(w.axis_N);
+  w.model_axial_per_rev_kgm2_s = w.model_dL_per_rev_N_kgm2_s.dot(w.axis_N);
+  const double scale = std::abs(w.exact_axial_per_rev_kgm2_s);
+  const Vec3 diff = w.model_dL_per_rev_N_kgm2_s - w.exact_dL_per_rev_N_kgm2_s;
+  if (scale > 0.0) {
+    w.axial_error = w.model_axial_per_rev_kgm2_s / w.exact_axial_per_rev_kgm2_s - 1.0;
+    w.transverse_error = (diff - diff.dot(w.axis_N) * w.axis_N).norm() / scale;
+    w.component_error_N = diff / scale;
+    w.phase_spread = (hi - lo) / (scale * w.revolutions / w.phases);
+  }
+  w.exact_energy_on_target_per_rev_J = exact.energy_on_target_J / w.revolutions;
+  w.model_energy_on_target_per_rev_J = modelled.energy_on_target_J / w.revolutions;
+  w.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return w;
+}
+
+}  // namespace despin::mission

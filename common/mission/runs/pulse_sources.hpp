@@ -1,0 +1,52 @@
+// Where a long run's pulses come from (docs/forecast.md): the response model (a grid lookup
+// at the view direction of the state) or the exact pulse cycle (jitter, optimiser, firing
+// chain: the cores of the in-process run, in the same order). Both turn the twin's state
+// before pulse k into pulse k's record; the caller applies its ΔL and propagates exactly.
+#pragma once
+
+#include <memory>
+
+#include "forecast/roll_model.hpp"
+#include "mission/cores/core_configs.hpp"
+#include "mission/cores/firing_chain.hpp"
+#include "mission/runs/pulse_record.hpp"
+
+namespace despin::mission {
+
+class PulseSource {
+ public:
+  virtual ~PulseSource() = default;
+  // Pulse state.seq on `state` (call in seq order): its record, held or fired.
+  virtual PulseRecord pulse(const TwinState& state) = 0;
+};
+
+// The model's interpolated response at the state's attitude, rotated into N. Energy fired is
+// the pulse energy × the interpolated firing fraction; what is neither on target nor on
+// restricted faces is booked as missed (the grid does not split clipping from misses).
+class ModelPulseSource : public PulseSource {
+ public:
+  // Keeps a reference to the model: it must outlive the source.
+  ModelPulseSource(forecast::RollModel& model, const scenario::LoadedScenario& scn);
+  PulseRecord pulse(const TwinState& state) override;
+
+ private:
+  forecast::RollModel& model_;
+  double pulse_energy_J_;
+};
+
+// The exact cycle of the in-process run (runs/inproc_run.cpp): jitter k, aim k, fire k.
+class ExactPulseSource : public PulseSource {
+ public:
+  // Keeps references to scn and model: both must outlive the source.
+  ExactPulseSource(const scenario::LoadedScenario& scn, const TargetModel& model, uint64_t seed);
+  PulseRecord pulse(const TwinState& state) override;
+  void reset();
+
+ private:
+  JitterCore jitter_;
+  optimise::AimOptimiser optimiser_;
+  FiringChain firing_;
+  Vec3 laser_position_N_m_;
+};
+
+}  // namespace despin::mission

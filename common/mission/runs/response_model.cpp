@@ -1,0 +1,120 @@
+#include "mission/runs/response_model.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "forecast/code_version.hpp"
+#include "forecast/response_builder.hpp"
+#include "mission/cores/core_configs.hpp"
+#include "scenario/fnv_hash.hpp"
+
+namespace despin::mission {
+namespace {
+
+std::string file_bytes(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+std::string shape_text(const ResponseModelOptions& o) {
+  const auto& s = o.spec;
+  char b[200];
+  std::snprintf(b, sizeof b, "grid %d %d %.17g %.17g roll_step %.17g", s.azimuth_nodes, s.elevation_nodes,
+                s.elevation_min_rad, s.elevation_max_rad, o.roll_step_rad);
+  return b;
+}
+
+bool same_spec(const forecast::ResponseGridSpec& a, const forecast::ResponseGridSpec& b) {
+  return a.azimuth_nodes == b.azimuth_nodes && a.elevation_nodes == b.elevation_nodes &&
+         a.elevation_min_rad == b.elevation_min_rad && a.elevation_max_rad == b.elevation_max_rad;
+}
+
+}  // namespace
+
+std::string default_response_cache_dir() {
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x != nullptr && *x != '\0') return std::string(x) + "/despin";
+  if (const char* h = std::getenv("HOME"); h != nullptr && *h != '\0') return std::string(h) + "/.cache/despin";
+  return "";
+}
+
+forecast::CacheKey response_cache_key(const scenario::LoadedScenario& scn, const ResponseModelOptions& o) {
+  scenario::LoadedScenario copy = scn;
+  copy.proto.clear_run();
+  // The grid depends on the body rates only through merits that read them (wx, wy, wz).
+  static const std::regex rates(R"((^|[^A-Za-z0-9_])w[xyz]?($|[^A-Za-z0-9_]))");
+  if (!std::regex_search(scn.proto.optimiser().merit_expression(), rates)) {
+    copy.proto.mutable_target()->clear_spin();
+    copy.proto.mutable_target()->clear_initial_attitude();
+  }
+  std::string text = scenario::resolved_text(copy);
+  text += "\n" + shape_text(o) + "\nmesh " + file_bytes(scn.proto.target().mesh_path());
+  text += "\nmaterials " + file_bytes(scn.proto.material_library_path());
+  return {scenario::fnv1a_64_hex(text), forecast::response_code_version()};
+}
+
+std::string response_slice_path(const scenario::LoadedScenario& scn, const ResponseModelOptions& o, int k) {
+  std::string name = scn.proto.name().empty() ? "scenario" : scn.proto.name();
+  for (char& c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
+  }
+  return o.cache_dir + "/" + name + "-" + response_cache_key(scn, o).scenario_hash + "-roll" + std::to_string(k) + ".grid";
+}
+
+ResponseModel open_response_model(const scenario::LoadedScenario& scn, const TargetModel& model,
+                                  const ResponseModelOptions& o) {
+  ResponseModel m;
+  m.key = response_cache_key(scn, o);
+  m.cache_dir = o.cache_dir;
+  auto optimiser = std::make_shared<optimise::AimOptimiser>(model.scene(), scn.materials, model.tracer(),
+                                                           optimiser_config(scn));
+  auto stats = m.stats;
+  const forecast::CacheKey key = m.key;
+  auto make = [&scn, &model, o, optimiser, stats, key](int k, double roll_rad) {
+    auto note = [&](const std::string& s) {
+      if (o.note) o.note(s);
+    };
+    const std::string path = o.cache_dir.empty() ? "" : response_slice_path(scn, o, k);
+    const forecast::CacheKey slice_key{key.scenario_hash + "-roll" + std::to_string(k), key.code_version};
+    int* count = &stats->built;
+    if (!path.empty()) {
+      forecast::CacheRead read = forecast::read_response_cache(path, slice_key);
+      if (read.status == forecast::CacheStatus::kLoaded && same_spec(read.grid->spec(), o.spec)) {
+        ++stats->loaded;
+        return std::move(*read.grid);
+      }
+      if (read.status == forecast::CacheStatus::kStale) count = &stats->rebuilt_stale;
+      if (read.status == forecast::CacheStatus::kCorrupt) count = &stats->rebuilt_corrupt;
+      if (read.status != forecast::CacheStatus::kMissing) note(read.message + "; rebuilding");
+    }
+    char what[160];
+    std::snprintf(what, sizeof what, "response model: building the slice at roll %+.1f deg (%d nodes)",
+                  roll_rad * 180.0 / M_PI, o.spec.azimuth_nodes * o.spec.elevation_nodes);
+    note(what);
+    const auto t0 = std::chrono::steady_clock::now();
+    forecast::BuildContext ctx{&model.tracer(), scn.laser_position_N_m, scn.initial_state.omega_BN_B, roll_rad};
+    forecast::ResponseGrid grid = forecast::build_response_grid(*optimiser, ctx, o.spec, o.progress);
+    stats->build_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ++*count;
+    if (!path.empty()) {
+      std::error_code ec;
+      std::filesystem::create_directories(o.cache_dir, ec);
+      try {
+        forecast::write_response_cache(path, slice_key, grid);
+      } catch (const std::exception& e) {
+        note(std::string(e.what()) + " (the run goes on without caching this slice)");
+      }
+    }
+    return grid;
+  };
+  m.model = std::make_unique<forecast::RollModel>(o.roll_step_rad, scn.laser_position_N_m, make);
+  return m;
+}
+
+}  // namespace despin::mission

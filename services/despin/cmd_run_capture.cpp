@@ -1,0 +1,180 @@
+#include "cmd_run_capture.hpp"
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <optional>
+
+#include "cli_common.hpp"
+#include "forecast/code_version.hpp"
+#include "kit/stop_signals.hpp"
+#include "mission/outputs/capture_outputs.hpp"
+#include "mission/outputs/mission_outputs.hpp"
+#include "mission/runs/response_model.hpp"
+
+namespace despin::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string hms(double s) {
+  char b[32];
+  const long t = static_cast<long>(s + 0.5);
+  if (t >= 3600) {
+    std::snprintf(b, sizeof b, "%ldh%02ldm", t / 3600, t / 60 % 60);
+  } else {
+    std::snprintf(b, sizeof b, "%ldm%02lds", t / 60, t % 60);
+  }
+  return b;
+}
+
+// A progress bar with ETA on a terminal (stderr); nothing otherwise.
+class EtaBar {
+ public:
+  explicit EtaBar(std::string what) : what_(std::move(what)), tty_(isatty(STDERR_FILENO) != 0) {}
+  void show(double fraction, const std::string& detail) {
+    if (!tty_) return;
+    const auto now = Clock::now();
+    if (now - last_ < std::chrono::milliseconds(200) && fraction < 1.0) return;
+    last_ = now;
+    const double el = std::chrono::duration<double>(now - start_).count();
+    const std::string eta = fraction > 1e-4 ? hms(el * (1.0 - fraction) / fraction) : "?";
+    const int w = 30, fill = static_cast<int>(fraction * w);
+    std::fprintf(stderr, "\r%s [%.*s%*s] %5.1f%% %s  ETA %s   ", what_.c_str(), fill,
+                 "##############################", w - fill, "", 100.0 * fraction, detail.c_str(), eta.c_str());
+  }
+  void done() {
+    if (tty_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  std::string what_;
+  bool tty_;
+  Clock::time_point start_ = Clock::now(), last_{};
+};
+
+double peak_rss_MB() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.0;  // Linux: kB
+}
+
+}  // namespace
+
+std::vector<scenario::Override> mission_cycle_overrides() {
+  return {{"optimiser.map_packets", "true"},
+          {"optimiser.candidate_rays", "1000"},
+          {"laser.ray_sampling", "RAY_SAMPLING_EQUAL_ENERGY"},
+          {"laser.rays_per_pulse", "8000"}};
+}
+
+int run_capture(const scenario::LoadedScenario& scn, const CaptureArgs& a) {
+  std::atomic<bool> stop{false};
+  // Before any other thread (Embree, TBB) exists, so only the waiting thread gets SIGINT.
+  services::StopSignals signals([&](int) { stop = true; });
+  const auto t0 = Clock::now();
+  const std::string out_dir = scn.proto.run().output_dir();
+  const mission::TargetModel model(scn);
+  require_laser_outside_target(scn, model);
+
+  std::optional<mission::ResponseModel> rm;
+  mission::ResponseModelOptions mo;
+  std::unique_ptr<mission::PulseSource> source;
+  if (a.exact) {
+    source = std::make_unique<mission::ExactPulseSource>(scn, model, scn.proto.run().seed());
+  } else {
+    mo.cache_dir = a.no_model_cache ? "" : (a.model_cache.empty() ? mission::default_response_cache_dir() : a.model_cache);
+    auto bar = std::make_shared<std::optional<EtaBar>>();
+    mo.progress = [bar](uint64_t d, uint64_t t) {
+      if (d == 1) bar->emplace("response model slice");
+      if (*bar) (*bar)->show(static_cast<double>(d) / t, std::to_string(d) + "/" + std::to_string(t) + " nodes");
+      if (d == t && *bar) (*bar)->done();
+    };
+    mo.note = [](const std::string& s) { std::cerr << "\rdespin run: " << s << std::endl; };
+    rm.emplace(mission::open_response_model(scn, model, mo));
+    source = std::make_unique<mission::ModelPulseSource>(*rm->model, scn);
+  }
+
+  mission::TwinCore twin(mission::twin_config(scn, model));
+  mission::CaptureOptions o;
+  o.stop = mission::stop_rule(scn);
+  o.stop_requested = &stop;
+  mission::StreamingPulsesCsv csv(out_dir + "/pulses.csv");
+  if (a.rows == "per-pulse") {
+    o.on_pulse = [&](const mission::PulseRecord& r) { csv.add(r); };
+  } else {
+    o.on_revolution = [&](const mission::PulseRecord& r) { csv.add(r); };
+  }
+  std::vector<mission::ExactWindow> windows;
+  if (rm && a.exact_windows > 0) {
+    for (int i = 0; i < a.exact_windows; ++i) {
+      o.window_fractions.push_back(a.exact_windows == 1 ? 0.0 : 0.97 * i / (a.exact_windows - 1));
+    }
+    o.on_window = [&](const mission::TwinState& s) {
+      if (stop) return;
+      windows.push_back(mission::run_exact_window(scn, model, *rm->model, s,
+                                                  {a.window_samples, scn.proto.run().seed()}));
+      const auto& w = windows.back();
+      std::fprintf(stderr, "\rdespin run: exact window at day %.2f (%.2f deg/s, %d x %llu pulses): "
+                   "model axial error %+.3f %%, exact phase spread %.2f %%\n", w.start_t_s / 86400.0,
+                   w.rate_deg_s, w.phases, static_cast<unsigned long long>(w.pulses_per_phase),
+                   100.0 * w.axial_error, 100.0 * w.phase_spread);
+    };
+  }
+  EtaBar bar("de-spin");
+  o.progress = [&](const mission::CaptureProgress& p) {
+    char d[96];
+    std::snprintf(d, sizeof d, "day %.2f  %.2f deg/s", p.sim_time_s / 86400.0, p.rate_deg_s);
+    bar.show(p.fraction, d);
+  };
+  const mission::CaptureResult r = mission::run_until_capture(twin, *source, scn, o);
+  bar.done();
+  csv.finish();
+
+  nlohmann::json j = mission::capture_summary_json(r);
+  j["scenario"] = scn.source_path;
+  j["scenario_hash"] = scn.hash;
+  j["mode"] = "inproc";
+  j["seed"] = scn.proto.run().seed();
+  j["pulse_source"] = a.exact ? "exact" : "model";
+  j["rows"] = a.rows;
+  j["cycle"] = {{"map_packets", scn.proto.optimiser().map_packets()},
+                {"candidate_rays", scn.proto.optimiser().candidate_rays()},
+                {"ray_sampling", scenario::RaySampling_Name(scn.proto.laser().ray_sampling())},
+                {"rays_per_pulse", scn.proto.laser().rays_per_pulse()}};
+  if (rm) {
+    const auto& s = mo.spec;
+    const auto& st = *rm->stats;
+    const auto& m = *rm->model;
+    constexpr double kDeg = 180.0 / M_PI;
+    j["model"] = {{"cache_dir", rm->cache_dir}, {"key", rm->key.scenario_hash},
+                  {"code_version", rm->key.code_version}, {"azimuth_nodes", s.azimuth_nodes},
+                  {"elevation_nodes", s.elevation_nodes},
+                  {"elevation_band_deg", {s.elevation_min_rad * kDeg, s.elevation_max_rad * kDeg}},
+                  {"roll_step_deg", m.roll_step_rad() * kDeg}, {"slices", m.slices()},
+                  {"slices_loaded", st.loaded}, {"slices_built", st.built},
+                  {"slices_rebuilt_stale", st.rebuilt_stale}, {"slices_rebuilt_corrupt", st.rebuilt_corrupt},
+                  {"build_wall_s", st.build_wall_s},
+                  {"roll_range_deg", {m.roll_min_rad() * kDeg, m.roll_max_rad() * kDeg}},
+                  {"view_elevation_max_deg", m.view_elevation_max_rad() * kDeg}};
+    j["forecast_error"] = mission::forecast_error_json(windows);
+  } else {
+    j["forecast_error"] = nullptr;  // --exact: every pulse is exact
+  }
+  j["wall_s"] = std::chrono::duration<double>(Clock::now() - t0).count();
+  j["peak_rss_MB"] = peak_rss_MB();
+  if (!a.no_plots) mission::write_despin_curve_plot(r, windows, out_dir + "/despin_curve.png");
+  mission::write_summary_json(j, out_dir + "/summary.json");
+  std::cout << j.dump(2) << std::endl;
+  if (!r.complete) {
+    std::cerr << "despin run: interrupted; " << out_dir << "/summary.json holds what ran (\"complete\": false)" << std::endl;
+    return 130;
+  }
+  return 0;
+}
+
+}  // namespace despin::cli

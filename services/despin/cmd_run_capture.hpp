@@ -1,0 +1,28 @@
+// despin run --until-capture, in process: the whole de-spin from the response model (or the
+// exact cycle with --exact), streamed outputs, exact windows, Ctrl-C writes what ran.
+#pragma once
+
+#include <string>
+
+#include "scenario/scenario_loader.hpp"
+
+namespace despin::cli {
+
+struct CaptureArgs {
+  bool exact = false;                 // every pulse through the exact cycle (no model)
+  std::string rows = "per-revolution";  // per-pulse | per-revolution
+  std::string model_cache;            // cache folder (default: $XDG_CACHE_HOME/despin)
+  bool no_model_cache = false;
+  int exact_windows = 5;              // from the start to near capture; 0 = none
+  int window_samples = 1520;          // pulses per exact window at least
+  bool no_plots = false;
+};
+
+// The fast-cycle options a mission-scale run uses unless --set says otherwise
+// (docs/performance.md); prepended to the overrides so the user's --set wins.
+std::vector<scenario::Override> mission_cycle_overrides();
+
+// Returns the exit code: 0, or 130 after Ctrl-C (the summary of what ran, "complete": false).
+int run_capture(const scenario::LoadedScenario& scn, const CaptureArgs& args);
+
+}  // namespace despin::cli

@@ -1,0 +1,122 @@
+// A scenario's response model (runs/response_model.hpp): each roll slice built once and cached,
+// reused, rebuilt when the cache is stale (another code version) or damaged, and keyed only by
+// what the grid depends on (not the run block, not the initial spin for a merit without body
+// rates).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "forecast/code_version.hpp"
+#include "mission/runs/response_model.hpp"
+
+using namespace despin;
+
+namespace {
+
+const std::string kDmsp = std::string(DESPIN_SOURCE_DIR) + "/deploy/scenarios/dmsp-5d2-f11.pbtxt";
+
+mission::ResponseModelOptions small(const std::string& dir, std::vector<std::string>* notes) {
+  mission::ResponseModelOptions o;
+  o.cache_dir = dir;
+  o.spec = {16, 1, 0.0, 0.0};
+  o.note = [notes](const std::string& s) { notes->push_back(s); };
+  return o;
+}
+
+}  // namespace
+
+TEST(ResponseModel, BuiltOnceThenLoadedStaleAndCorruptCachesAreRebuilt) {
+  const std::string dir = testing::TempDir() + "despin_response_model";
+  std::filesystem::remove_all(dir);
+  const auto scn = scenario::load_scenario(kDmsp);
+  const mission::TargetModel model(scn);
+  std::vector<std::string> notes;
+  const auto o = small(dir, &notes);
+
+  // Slice 2 (roll +2°): built, then written.
+  struct Got {
+    forecast::ResponseGrid grid;
+    mission::ResponseModelStats stats;
+  };
+  auto get = [&] {
+    mission::ResponseModel m = mission::open_response_model(scn, model, o);
+    forecast::ResponseGrid g = m.model->slice(2);
+    return Got{g, *m.stats};
+  };
+  const std::string path = mission::response_slice_path(scn, o, 2);
+  const Got built = get();
+  EXPECT_EQ(built.stats.built, 1);
+  ASSERT_TRUE(std::filesystem::exists(path));
+  EXPECT_EQ(mission::response_cache_key(scn, o).code_version, forecast::response_code_version());
+
+  const Got loaded = get();
+  EXPECT_EQ(loaded.stats.loaded, 1);
+  EXPECT_EQ(loaded.stats.built, 0);
+  for (int i = 0; i < 16; ++i) {
+    EXPECT_EQ(loaded.grid.node(i, 0).delta_L_B_kgm2_s, built.grid.node(i, 0).delta_L_B_kgm2_s);
+  }
+  // The roll is part of the pose: slice 2 is not slice 0.
+  mission::ResponseModel m0 = mission::open_response_model(scn, model, o);
+  double differ = 0.0;
+  for (int i = 0; i < 16; ++i) {
+    differ = std::max(differ, (m0.model->slice(0).node(i, 0).delta_L_B_kgm2_s - built.grid.node(i, 0).delta_L_B_kgm2_s).norm());
+  }
+  EXPECT_GT(differ, 0.0);
+
+  // Another code version wrote the file: stale, rebuilt, never used.
+  forecast::ResponseGrid other(o.spec);
+  forecast::write_response_cache(path, {mission::response_cache_key(scn, o).scenario_hash + "-roll2", "model1-another"},
+                                 other);
+  notes.clear();
+  const Got stale = get();
+  EXPECT_EQ(stale.stats.rebuilt_stale, 1);
+  ASSERT_FALSE(notes.empty());
+  EXPECT_NE(notes.front().find("model1-another"), std::string::npos) << notes.front();
+  EXPECT_EQ(stale.grid.node(3, 0).delta_L_B_kgm2_s, built.grid.node(3, 0).delta_L_B_kgm2_s);
+
+  // A damaged file: a clear message naming it, then rebuilt.
+  {
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(200);
+    f.put('\x5a');
+  }
+  notes.clear();
+  const Got corrupt = get();
+  EXPECT_EQ(corrupt.stats.rebuilt_corrupt, 1);
+  ASSERT_FALSE(notes.empty());
+  EXPECT_NE(notes.front().find(path), std::string::npos) << notes.front();
+  EXPECT_NE(notes.front().find("checksum mismatch"), std::string::npos) << notes.front();
+  EXPECT_EQ(corrupt.grid.node(5, 0).delta_L_B_kgm2_s, built.grid.node(5, 0).delta_L_B_kgm2_s);
+  EXPECT_EQ(get().stats.loaded, 1);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ResponseModel, KeyedByWhatTheGridDependsOn) {
+  mission::ResponseModelOptions spec;
+  spec.spec = {16, 1, 0.0, 0.0};
+  const auto base = scenario::load_scenario(kDmsp);
+  const auto key = mission::response_cache_key(base, spec).scenario_hash;
+  // The run block and (for FOM_2, which reads no body rates) the initial spin: same grid.
+  EXPECT_EQ(mission::response_cache_key(scenario::load_scenario(kDmsp, {{"run.seed", "7"}, {"run.output_dir", "x"}}), spec)
+                .scenario_hash, key);
+  EXPECT_EQ(mission::response_cache_key(scenario::load_scenario(kDmsp, {{"target.spin.period_s", "15.2"}}), spec)
+                .scenario_hash, key);
+  // The laser, the optimiser and the grid's shape: another grid.
+  EXPECT_NE(mission::response_cache_key(scenario::load_scenario(kDmsp, {{"laser.pulse_energy_J", "0.5"}}), spec)
+                .scenario_hash, key);
+  EXPECT_NE(mission::response_cache_key(scenario::load_scenario(kDmsp, {{"optimiser.candidates", "4"}}), spec)
+                .scenario_hash, key);
+  mission::ResponseModelOptions other = spec;
+  other.spec.azimuth_nodes = 17;
+  EXPECT_NE(mission::response_cache_key(base, other).scenario_hash, key);
+  other = spec;
+  other.roll_step_rad *= 2.0;
+  EXPECT_NE(mission::response_cache_key(base, other).scenario_hash, key);
+  // A merit that reads the body rates depends on the spin.
+  const auto w = {scenario::Override{"optimiser.merit_expression", "1e-3*Lz*wz"}};
+  auto w2 = std::vector<scenario::Override>(w);
+  w2.push_back({"target.spin.period_s", "15.2"});
+  EXPECT_NE(mission::response_cache_key(scenario::load_scenario(kDmsp, w), spec).scenario_hash,
+            mission::response_cache_key(scenario::load_scenario(kDmsp, w2), spec).scenario_hash);
+}
