@@ -5,14 +5,37 @@
 
 namespace despin::forecast {
 
+namespace {
+
+// Columns: a, the part of `up` across a (z, or x when a is along z), and a × that.
+Mat3 view_triad(const Vec3& a, const Vec3& up) {
+  Vec3 e = up - up.dot(a) * a;
+  if (e.norm() < 1e-6) {
+    const Vec3 alt = std::abs(a.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+    e = alt - alt.dot(a) * a;
+  }
+  e.normalize();
+  Mat3 m;
+  m.col(0) = a;
+  m.col(1) = e;
+  m.col(2) = a.cross(e);
+  return m;
+}
+
+}  // namespace
+
 Quat pose_for_view(const Vec3& view_B, const Vec3& laser_position_N_m) {
   const double d = laser_position_N_m.norm();
   if (!(d > 0.0) || !std::isfinite(d)) {
     throw std::invalid_argument("forecast: laser position must be finite and away from the target's "
                                 "centre of mass");
   }
-  // q_BN · v_B = laser direction in N, so the laser is seen along v_B from the body.
-  return Quat::FromTwoVectors(view_B.normalized(), laser_position_N_m / d).normalized();
+  // q_BN · v_B = laser direction in N, and z_B's part across the line of sight goes to z_N's
+  // (roll 0): a flat spin about z_B with L along z_N has roll 0 at every attitude. Singular
+  // only for a view along ±z (then x takes z's place), not on a flat spin's equator.
+  const Mat3 B = view_triad(view_B.normalized(), Vec3::UnitZ());
+  const Mat3 N = view_triad(laser_position_N_m / d, Vec3::UnitZ());
+  return Quat(Mat3(N * B.transpose())).normalized();
 }
 
 Quat pose_for_view(const Vec3& view_B, const Vec3& laser_position_N_m, double roll_rad) {

@@ -4,10 +4,11 @@
 // (undisturbed: the nominal pointing the optimiser plans for). Deterministic: the nodes are
 // visited in index order with one optimiser, so the grid does not depend on threads.
 //
-// Pose of a node: q_BN is the smallest rotation taking v_B onto the unit laser direction in N
-// (Eigen FromTwoVectors). For a flat spin about z_B with the laser in the x–y plane of N this is
-// the attitude the spin itself produces; elsewhere it fixes the roll about the line of sight,
-// which only turns the map's pixel grid on the target.
+// Pose of a node: q_BN takes v_B onto the unit laser direction in N and the part of z_B across
+// v_B onto the part of z_N across the line of sight (roll 0). For a flat spin about z_B with L
+// along z_N this is the attitude the spin itself produces. The roll about the line of sight
+// turns the merit map's pixel grid (fixed in N) on the target, and the optimiser's choice with
+// it: roll_model.hpp tabulates it.
 #pragma once
 
 #include <cstdint>

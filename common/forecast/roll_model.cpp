@@ -61,10 +61,11 @@ PulseResponse RollModel::at(const Quat& q_BN) {
   roll_min_ = std::min(roll_min_, roll);
   roll_max_ = std::max(roll_max_, roll);
   const double x = roll / step_;
+  const double nearest = std::round(x);
+  if (std::abs(x - nearest) < 1e-6) return slice(static_cast<int>(nearest)).at(view_B);  // on a slice
   const int k0 = static_cast<int>(std::floor(x));
   const double f = x - k0;
   const PulseResponse a = slice(k0).at(view_B);
-  if (f == 0.0) return a;
   return mix(a, slice(k0 + 1).at(view_B), f);
 }
 

@@ -23,9 +23,9 @@ namespace despin::mission {
 struct ResponseModelOptions {
   std::string cache_dir;  // empty: no cache (build every slice)
   // 1021 azimuth nodes (0.35°, incommensurate with common pulse counts per revolution) on
-  // the flat spin's equator; slices every 1° of roll.
+  // the flat spin's equator; slices every 0.5° of roll (1° left 2.5 % between slices on DMSP).
   forecast::ResponseGridSpec spec{1021, 1, 0.0, 0.0};
-  double roll_step_rad = 1.0 * M_PI / 180.0;
+  double roll_step_rad = 0.5 * M_PI / 180.0;
   std::function<void(uint64_t done, uint64_t total)> progress;  // while a slice builds
   std::function<void(const std::string&)> note;                 // cache messages for the user
 };

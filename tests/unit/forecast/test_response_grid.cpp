@@ -72,3 +72,24 @@ TEST(ResponseGrid, PoseShowsTheLaserAlongTheViewDirection) {
   const Vec3 v = spin.conjugate() * laser_N.normalized();
   EXPECT_NEAR(forecast::pose_for_view(v, laser_N).angularDistance(spin), 0.0, 1e-12);
 }
+
+TEST(ResponseGrid, RollAboutTheLineOfSightIsZeroOnAFlatSpinAndRecoveredWhenTurned) {
+  const Vec3 laser_N(-80.0, 0.0, 0.0);
+  // A flat spin about z_B with L along z_N: roll 0 at every spin angle, also where the body's
+  // +x faces the laser (the minimal rotation would be singular there).
+  for (double a : {0.0, 1e-9, -1e-9, 0.3, 1.7, 3.14159, -2.0}) {
+    const Quat q(Eigen::AngleAxisd(a, Vec3::UnitZ()));
+    EXPECT_NEAR(forecast::roll_about_line_of_sight(q, laser_N), 0.0, 1e-9) << a;
+    const Quat p = forecast::pose_for_view(q.conjugate() * laser_N.normalized(), laser_N);
+    EXPECT_LT((p * Vec3::UnitZ() - Vec3::UnitZ()).norm(), 1e-9) << a;
+  }
+  // The same spin rolled about the line of sight: the roll comes back, with its sign.
+  for (double roll : {0.02, -0.3, 1.0}) {
+    for (double a : {0.0, 0.9, -2.5}) {
+      const Quat q = Quat(Eigen::AngleAxisd(roll, laser_N.normalized())) * Quat(Eigen::AngleAxisd(a, Vec3::UnitZ()));
+      EXPECT_NEAR(forecast::roll_about_line_of_sight(q, laser_N), roll, 1e-9) << roll << " " << a;
+      const Quat p = forecast::pose_for_view(q.conjugate() * laser_N.normalized(), laser_N, roll);
+      EXPECT_LT(p.angularDistance(q), 1e-9);
+    }
+  }
+}
