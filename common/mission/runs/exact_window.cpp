@@ -54,7 +54,7 @@ ExactWindow run_exact_window(const scenario::LoadedScenario& scn, const TargetMo
   const TwinConfig cfg = twin_config(scn, model);
 
   ModelPulseSource model_source(response, scn);
-  ExactPulseSource exact_source(scn, model, o.seed);
+  ExactPulseSource exact_source(scn, model, o.seed, start.seq);
   PhaseSums exact, modelled;
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (int p = 0; p < w.phases; ++p) {

@@ -16,7 +16,7 @@ namespace despin::mission {
 
 struct ExactWindowOptions {
   int min_samples = 1520;  // pulses per window, at least one revolution per phase
-  uint64_t seed = 0;       // the jitter of the exact pulses (seq = the mission's seq)
+  uint64_t seed = 0;       // the jitter of the exact pulses, drawn from the window's first pulse on
 };
 
 struct ExactWindow {

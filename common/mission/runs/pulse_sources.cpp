@@ -28,8 +28,10 @@ PulseRecord ModelPulseSource::pulse(const TwinState& state) {
   return r;
 }
 
-ExactPulseSource::ExactPulseSource(const scenario::LoadedScenario& scn, const TargetModel& model, uint64_t seed)
+ExactPulseSource::ExactPulseSource(const scenario::LoadedScenario& scn, const TargetModel& model, uint64_t seed,
+                                   uint64_t jitter_seq_offset)
     : jitter_(jitter_config(scn, seed)),
+      jitter_seq_offset_(jitter_seq_offset),
       optimiser_(model.scene(), scn.materials, model.tracer(), optimiser_config(scn)),
       firing_(scn, model),
       laser_position_N_m_(scn.laser_position_N_m) {}
@@ -40,7 +42,7 @@ void ExactPulseSource::reset() {
 }
 
 PulseRecord ExactPulseSource::pulse(const TwinState& state) {
-  const trace::Disturbance dist = jitter_.at(state.seq);
+  const trace::Disturbance dist = jitter_.at(state.seq - std::min(state.seq, jitter_seq_offset_));
   const optimise::AimDecision aim =
       optimiser_.step({state.seq, state.q_BN, state.omega_BN_B_rad_s, laser_position_N_m_});
   const auto result = firing_.fire(state, aim, dist);

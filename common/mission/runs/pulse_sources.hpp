@@ -35,15 +35,20 @@ class ModelPulseSource : public PulseSource {
 };
 
 // The exact cycle of the in-process run (runs/inproc_run.cpp): jitter k, aim k, fire k.
+// The jitter is drawn at step seq − jitter_seq_offset: the OU processes step forward from a
+// stationary start, so a window deep in a mission (seq ~ 10⁸) starts its own realisation at
+// its first pulse instead of stepping 10⁸ times to reach it.
 class ExactPulseSource : public PulseSource {
  public:
   // Keeps references to scn and model: both must outlive the source.
-  ExactPulseSource(const scenario::LoadedScenario& scn, const TargetModel& model, uint64_t seed);
+  ExactPulseSource(const scenario::LoadedScenario& scn, const TargetModel& model, uint64_t seed,
+                   uint64_t jitter_seq_offset = 0);
   PulseRecord pulse(const TwinState& state) override;
   void reset();
 
  private:
   JitterCore jitter_;
+  uint64_t jitter_seq_offset_;
   optimise::AimOptimiser optimiser_;
   FiringChain firing_;
   Vec3 laser_position_N_m_;
