@@ -4,10 +4,11 @@
 // (undisturbed: the nominal pointing the optimiser plans for). Deterministic: the nodes are
 // visited in index order with one optimiser, so the grid does not depend on threads.
 //
-// Pose of a node: q_BN is the smallest rotation taking v_B onto the unit laser direction in N
-// (Eigen FromTwoVectors). For a flat spin about z_B with the laser in the x–y plane of N this is
-// the attitude the spin itself produces; elsewhere it fixes the roll about the line of sight,
-// which only turns the map's pixel grid on the target.
+// Pose of a node: q_BN takes v_B onto the unit laser direction in N and the part of z_B across
+// v_B onto the part of z_N across the line of sight (roll 0). For a flat spin about z_B with L
+// along z_N this is the attitude the spin itself produces. The roll about the line of sight
+// turns the merit map's pixel grid (fixed in N) on the target, and the optimiser's choice with
+// it: roll_model.hpp tabulates it.
 #pragma once
 
 #include <cstdint>
@@ -23,6 +24,7 @@ struct BuildContext {
   const trace::AblationTracer* tracer = nullptr;      // fires the chosen pulse
   Vec3 laser_position_N_m{-80.0, 0.0, 0.0};
   Vec3 omega_BN_B_rad_s = Vec3::Zero();  // body rates the merit sees (FOM terms wx, wy, wz)
+  double roll_rad = 0.0;  // every node's pose turned by this about the line of sight (roll_model.hpp)
 };
 
 // progress(done, total) after every node; may be empty.
@@ -35,5 +37,9 @@ ResponseGrid build_response_grid(optimise::AimOptimiser& optimiser, const BuildC
 
 // The pose the builder uses for a view direction (exposed for tests and the run loop).
 Quat pose_for_view(const Vec3& view_B, const Vec3& laser_position_N_m);
+// The same turned by roll_rad about the line of sight (target → laser, right-handed).
+Quat pose_for_view(const Vec3& view_B, const Vec3& laser_position_N_m, double roll_rad);
+// The roll of an attitude: q_BN = R(los, roll) · pose_for_view(q_BN⁻¹ los), in (−π, π].
+double roll_about_line_of_sight(const Quat& q_BN, const Vec3& laser_position_N_m);
 
 }  // namespace despin::forecast
