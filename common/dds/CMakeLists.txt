@@ -13,6 +13,7 @@ add_library(despin_dds STATIC
   endpoint.cpp
   loopback_guard.cpp
   participant.cpp
+  peer_names.cpp
 )
 target_include_directories(despin_dds PUBLIC ${DESPIN_SOURCE_DIR}/common)
 target_link_libraries(despin_dds PUBLIC despin_dds_types despin_idl_fastdds despin_topology fastrtps fastcdr

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <condition_variable>
+#include <cstring>
 #include <mutex>
 
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -116,6 +117,7 @@ struct ReaderBase::Listener : fdds::DataReaderListener {
   mutable std::condition_variable matched_cv;
   ReaderStatus status;
   std::function<void()> on_data;
+  std::vector<eprosima::fastrtps::rtps::GUID_t> matched;  // live matched writers, in match order
 
   void on_data_available(fdds::DataReader*) override {
     std::function<void()> cb;
@@ -130,6 +132,12 @@ struct ReaderBase::Listener : fdds::DataReaderListener {
     {
       std::lock_guard<std::mutex> lock(mutex);
       status.matched_writers = s.current_count;
+      const auto guid = eprosima::fastrtps::rtps::iHandle2GUID(s.last_publication_handle);
+      if (s.current_count_change > 0) {
+        matched.push_back(guid);
+      } else if (s.current_count_change < 0) {
+        matched.erase(std::remove(matched.begin(), matched.end(), guid), matched.end());
+      }
     }
     matched_cv.notify_all();
   }
@@ -188,6 +196,7 @@ bool ReaderBase::take_raw(void* sample, std::chrono::nanoseconds timeout) {
     const ReturnCode_t rc = reader_->take_next_sample(sample, &info);
     if (rc == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;  // dispose / unregister notification: no sample
+      if (!accepted_names_.empty()) last_accepted_ = accepted_writer(&info);
       std::lock_guard<std::mutex> lock(listener_->mutex);
       ++listener_->status.samples_taken;
       return true;
@@ -216,6 +225,48 @@ ReaderStatus ReaderBase::status() const {
 void ReaderBase::on_data(std::function<void()> callback) {
   std::lock_guard<std::mutex> lock(listener_->mutex);
   listener_->on_data = std::move(callback);
+}
+
+}  // namespace despin::dds::detail
+
+namespace despin::dds::detail {
+
+void ReaderBase::accept_writers_from(std::vector<std::string> names) { accepted_names_ = std::move(names); }
+
+bool ReaderBase::accepted_writer(const void* sample_info) {
+  const auto& info = *static_cast<const fdds::SampleInfo*>(sample_info);
+  const auto writer = eprosima::fastrtps::rtps::iHandle2GUID(info.publication_handle);
+  const auto name_of = [&](const eprosima::fastrtps::rtps::GUID_t& g) {
+    GuidPrefix p{};
+    std::memcpy(p.data(), g.guidPrefix.value, p.size());
+    return core_->peers.name(p);
+  };
+  std::string name = name_of(writer);
+  std::array<std::uint8_t, 16> writer_key{};
+  std::memcpy(writer_key.data(), writer.guidPrefix.value, 12);
+  std::memcpy(writer_key.data() + 12, writer.entityId.value, 4);
+  if (name.empty() && !unnamed_writers_.count(writer_key)) {
+    // Its participant's discovery may not have been reported yet: wait for it, once per writer
+    // (a participant that sends no name, e.g. Cyclone's, stays unnamed).
+    GuidPrefix p{};
+    std::memcpy(p.data(), writer.guidPrefix.value, p.size());
+    name = core_->peers.wait_name(p, std::chrono::milliseconds(500));
+    if (name.empty()) unnamed_writers_.insert(writer_key);
+  }
+  last_writer_name_ = name;
+  bool ok = std::find(accepted_names_.begin(), accepted_names_.end(), name) != accepted_names_.end();
+  if (ok) {
+    // The first live matched writer with this name is the one (a sample of a writer already
+    // gone, or not yet reported matched, passes on its name alone).
+    std::lock_guard<std::mutex> lock(listener_->mutex);
+    for (const auto& g : listener_->matched) {
+      if (name_of(g) != name) continue;
+      ok = g == writer || std::find(listener_->matched.begin(), listener_->matched.end(), writer) ==
+                              listener_->matched.end();
+      break;
+    }
+  }
+  return ok;
 }
 
 }  // namespace despin::dds::detail

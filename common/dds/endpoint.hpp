@@ -6,8 +6,12 @@
 #include <chrono>
 #include <functional>
 #include <memory>
+#include <array>
+#include <cstdint>
+#include <set>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "dds/endpoint_status.hpp"
 #include "dds/participant.hpp"
@@ -63,11 +67,23 @@ class ReaderBase {
   // Called from a Fast DDS thread whenever data arrives (e.g. to wake a loop waiting on
   // several readers). Keep it short; it must not call back into this reader's take.
   void on_data(std::function<void()> callback);
+  // The writers whose samples are accepted: those of participants named in `names`, and of
+  // several live writers with one name only the first matched (a restarted peer's new writer
+  // takes over when the old one is gone). take_raw still returns every sample; after each,
+  // last_from_accepted_writer() says whether its writer is one of these.
+  void accept_writers_from(std::vector<std::string> names);
+  bool last_from_accepted_writer() const { return last_accepted_; }
+  const std::string& last_writer_name() const { return last_writer_name_; }  // "" when unknown
   const std::string& topic_name() const { return topic_name_; }
   eprosima::fastdds::dds::DataReader& native() const { return *reader_; }
 
  private:
   struct Listener;
+  bool accepted_writer(const void* sample_info);
+  std::vector<std::string> accepted_names_;  // empty: every writer
+  bool last_accepted_ = true;
+  std::set<std::array<std::uint8_t, 16>> unnamed_writers_;  // writer GUIDs waited for once, still unnamed
+  std::string last_writer_name_;
   std::shared_ptr<ParticipantCore> core_;
   std::unique_ptr<Listener> listener_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;  // owned: deleted in ~ReaderBase

@@ -1,6 +1,7 @@
 #include "dds/participant.hpp"
 
 #include <cstdlib>
+#include <cstring>
 #include <map>
 #include <mutex>
 
@@ -106,13 +107,21 @@ ParticipantCore::ParticipantCore(const ParticipantOptions& options)
   if (!options.security_dir.empty()) add_security(qos, options);
 
   auto* factory = fdds::DomainParticipantFactory::get_instance();
-  participant = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id), qos);
+  // The listener only hears discovery (names of peers); every status goes to the entities'
+  // own listeners (StatusMask::none()).
+  participant = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id), qos, peers.listener(),
+                                            fdds::StatusMask::none());
   if (participant == nullptr) {
     throw DdsError("create_participant failed on domain " + std::to_string(domain_id) +
                    " with profile '" + options.participant_profile + "' of " + profile.path +
                    (options.security_dir.empty() ? std::string()
                                                  : " and DDS Security from " + options.security_dir +
                                                        " (see the Fast DDS log above)"));
+  }
+  {
+    GuidPrefix own{};
+    std::memcpy(own.data(), participant->guid().guidPrefix.value, own.size());
+    peers.set(own, qos.name().to_string());
   }
   publisher = participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber = participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);

@@ -14,6 +14,7 @@
 #include <string_view>
 
 #include "dds/loopback_guard.hpp"
+#include "dds/peer_names.hpp"
 #include "dds/safe_type.hpp"
 #include "dds/topics.hpp"
 
@@ -91,6 +92,9 @@ class ParticipantCore {
   eprosima::fastdds::dds::DomainParticipant* participant = nullptr;
   eprosima::fastdds::dds::Publisher* publisher = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber = nullptr;
+  // Every discovered participant's name (and this one's), for the readers' writer filter.
+  // Declared before the participant is created with its listener, released after it.
+  PeerNames peers;
 
  private:
   struct Topics;

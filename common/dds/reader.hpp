@@ -40,6 +40,12 @@ class Reader {
   }
   ReaderStatus status() const { return base_.status(); }
   void on_data(std::function<void()> callback) { base_.on_data(std::move(callback)); }
+  // Accept only the first live writer of each participant named in `names` (the topology's
+  // publishers of the topic): after each take, last_from_accepted_writer() says whether the
+  // sample came from one (kit/take_valid.hpp judges with it).
+  void accept_writers_from(std::vector<std::string> names) { base_.accept_writers_from(std::move(names)); }
+  bool last_from_accepted_writer() const { return base_.last_from_accepted_writer(); }
+  const std::string& last_writer_name() const { return base_.last_writer_name(); }
   const std::string& topic_name() const { return base_.topic_name(); }
   eprosima::fastdds::dds::DataReader& native() const { return base_.native(); }
 

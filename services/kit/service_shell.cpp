@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "dds/scenario_hash.hpp"
@@ -185,6 +186,16 @@ ServiceShell::ServiceShell(dds::Participant& participant, std::string name,
       name_(std::move(name)), options_(std::move(options)), wakeup_(wakeup) {
   scenario_in_.on_data([this] { wakeup_.notify(); });
   control_in_.on_data([this] { wakeup_.notify(); });
+  rejected_.set_who(name_);
+  accept_topology_writers(scenario_in_);
+  accept_topology_writers(control_in_);
+}
+
+std::vector<std::string> topology_publishers(std::string_view type) {
+  std::vector<std::string> out;
+  for (const auto& p : topology::despin_topology().process())
+    if (topology::publishes(p, type)) out.push_back(p.name());
+  return out;
 }
 
 scenario::LoadedScenario ServiceShell::obtain_scenario() {
@@ -202,9 +213,11 @@ scenario::LoadedScenario ServiceShell::obtain_scenario() {
     const uint64_t gen = wakeup_.generation();
     beat(despin::SERVICE_STARTING, {}, "waiting for a ScenarioAnnouncement");
     std::optional<despin::ScenarioAnnouncement> latest;
-    while (auto a = scenario_in_.take()) {
-      if (options_.target_id.empty() || a->target_id() == options_.target_id) latest = std::move(a);
-    }
+    const auto check = [&](const despin::ScenarioAnnouncement& a) -> Rejection {
+      if (!options_.target_id.empty() && a.target_id() != options_.target_id) return "";  // another target's
+      return check_announcement(a);
+    };
+    while (auto a = take_valid(scenario_in_, rejected_, check)) latest = std::move(a);
     if (latest) {
       target_id_ = latest->target_id();
       auto scn = load_scenario_text(latest->scenario_text(), latest->scenario_hash(), name_);
@@ -253,8 +266,8 @@ bool ServiceShell::wait_for_start(const ServiceCounters& counters) {
 }
 
 void ServiceShell::poll_control() {
-  while (auto c = control_in_.take()) {
-    if (!target_id_.empty() && c->target_id() != target_id_) continue;
+  const auto check = [&](const despin::RunControl& c) { return check_run_control(c, target_id_, {started_, paused_}); };
+  while (auto c = take_valid(control_in_, rejected_, check)) {
     switch (c->command()) {
       case despin::RUN_START: started_ = true; paused_ = false; break;
       case despin::RUN_PAUSE: started_ = true; paused_ = true; break;
@@ -281,6 +294,12 @@ void ServiceShell::beat(despin::ServiceState state, const ServiceCounters& c,
   s.deadline_misses(c.deadline_misses);
   s.liveliness_lost(c.liveliness_lost);
   s.detail("pid " + std::to_string(getpid()) + (detail.empty() ? "" : "; " + detail));
+  std::map<std::string, uint64_t> rejected = rejected_.counts();
+  for (const auto& [reason, n] : c.rejected.counts()) rejected[reason] += n;
+  for (const auto& [reason, n] : rejected) {
+    s.rejected_reasons().push_back(reason);
+    s.rejected_counts().push_back(n);
+  }
   status_out_.write(s);
 }
 

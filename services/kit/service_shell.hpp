@@ -16,6 +16,7 @@
 #include "dds/writer.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "kit/stop_signals.hpp"
+#include "kit/take_valid.hpp"
 
 namespace despin::services {
 
@@ -33,6 +34,9 @@ struct ServiceOptions {
   bool allow_lan = false;             // --dds-allow-lan
   std::string security_dir;           // --security-dir: DDS Security identities (make-pki.sh); empty: none
   int rt_priority = 0;                // --rt-priority: SCHED_FIFO priority 1..99 (0: normal scheduling)
+  // Not a flag: participant names accepted as writers of every topic besides the topology's
+  // publishers (a test harness that plays every peer from one participant).
+  std::vector<std::string> extra_writers;
 };
 
 // Adds the flags above to a service's command line (their help text is the service's docs).
@@ -59,6 +63,7 @@ struct ServiceCounters {
   uint64_t samples_out = 0;
   uint64_t deadline_misses = 0;
   uint64_t liveliness_lost = 0;
+  Rejections rejected;  // samples refused, per reason (wire/sample_checks.hpp)
 };
 
 class ServiceShell {
@@ -99,6 +104,12 @@ class ServiceShell {
     return missing_endpoints(dds::TopicTraits<T>::type, false, r.status().matched_writers);
   }
 
+  // kit/take_valid.hpp accept_topology_writers with this shell's extra_writers.
+  template <class T>
+  void accept_topology_writers(dds::Reader<T>& r) const {
+    services::accept_topology_writers(r, options_.extra_writers);
+  }
+
   // Waits until `missing()` returns "" (every endpoint matched), beating STARTING meanwhile;
   // throws "<what is missing> after N s" at --discovery-timeout. False if stopped first.
   bool wait_until_ready(const std::function<std::string()>& missing);
@@ -123,6 +134,7 @@ class ServiceShell {
   Wakeup& wakeup_;
   bool closed_loop_ = false;  // the scenario's resync policy is not none
   std::string target_id_;
+  Rejections rejected_;  // RunControl and ScenarioAnnouncement samples refused
   bool started_ = false, paused_ = false;
   uint64_t beat_seq_ = 0;
   std::chrono::steady_clock::time_point last_beat_{};

@@ -18,6 +18,8 @@ template <class Out, class OnState>
 int run_state_driven(ServiceShell& shell, dds::Reader<despin::TwinState>& state_in,
                      dds::Writer<Out>& out, const std::optional<Out>& last,
                      ServiceCounters& counters, OnState on_state) {
+  shell.accept_topology_writers(state_in);  // the twin's states only
+  counters.rejected.set_who(shell.name());
   if (!shell.wait_until_ready([&] {
         return first_missing({shell.missing_writers(state_in), shell.missing_readers(out)});
       })) {
@@ -32,9 +34,10 @@ int run_state_driven(ServiceShell& shell, dds::Reader<despin::TwinState>& state_
     if (readers > last_readers && last) out.write(*last);  // a late reader
     last_readers = readers;
     bool any = false;
-    while (auto s = state_in.take()) {
-      on_state(*s);
+    const auto check = [&](const despin::TwinState& s) { return check_twin_state(s, shell.target_id()); };
+    while (auto s = take_valid(state_in, counters.rejected, check)) {
       any = true;
+      on_state(*s);
     }
     shell.beat(shell.paused() ? despin::SERVICE_PAUSED : despin::SERVICE_RUNNING, counters);
     if (!any) shell.wakeup().wait(gen, std::chrono::steady_clock::now() + std::chrono::milliseconds(50));

@@ -1,5 +1,7 @@
 #include "plant_service.hpp"
 
+#include "wire/sample_checks.hpp"
+
 #include "closed_loop_command.hpp"
 
 #include <cmath>
@@ -58,6 +60,10 @@ PlantService::PlantService(dds::Participant& participant, ServiceShell& shell,
         return c;
       }()),
       firing_(scn, model_) {
+  counters_.rejected.set_who(kName);
+  shell_.accept_topology_writers(aim_in_);
+  shell_.accept_topology_writers(disturbance_in_);
+  shell_.accept_topology_writers(twin_in_);
   aim_in_.on_data([this] { shell_.wakeup().notify(); });
   disturbance_in_.on_data([this] { shell_.wakeup().notify(); });
   twin_in_.on_data([this] { shell_.wakeup().notify(); });
@@ -67,18 +73,23 @@ PlantService::PlantService(dds::Participant& participant, ServiceShell& shell,
 void PlantService::take_inputs() {
   const std::string& id = shell_.target_id();
   const uint64_t now = plant_.state().seq;
-  for (auto& a : aim_in_.take_all()) {
-    if (a.target_id() != id || a.seq() < now) continue;
+  const auto aim_check = [&](const despin::AimCommand& a) -> Rejection {
+    return a.seq() < now && a.target_id() == id ? Rejection("") : check_aim(a, id);  // "": a repeat
+  };
+  while (auto a = take_valid(aim_in_, counters_.rejected, aim_check)) {
     ++counters_.samples_in;
-    aims_[a.seq()] = std::move(a);
+    aims_[a->seq()] = std::move(*a);
   }
-  for (auto& d : disturbance_in_.take_all()) {
-    if (d.target_id() != id || d.seq() < now) continue;
+  const auto disturbance_check = [&](const despin::PointingDisturbance& d) -> Rejection {
+    return d.seq() < now && d.target_id() == id ? Rejection("") : check_disturbance(d, id);
+  };
+  while (auto d = take_valid(disturbance_in_, counters_.rejected, disturbance_check)) {
     ++counters_.samples_in;
-    disturbances_[d.seq()] = std::move(d);
+    disturbances_[d->seq()] = std::move(*d);
   }
-  for (auto& s : twin_in_.take_all()) {
-    if (s.target_id() != id) continue;
+  const auto state_check = [&](const despin::TwinState& s) { return check_twin_state(s, id); };
+  while (auto got = take_valid(twin_in_, counters_.rejected, state_check)) {
+    despin::TwinState& s = *got;
     if (!have_twin_ || s.seq() >= last_twin_.seq()) last_twin_ = std::move(s);
     have_twin_ = true;
   }

@@ -252,8 +252,12 @@ class DistributedRun {
     f.deadline_misses = j.deadline_misses;
     f.services_replaced = dead_.size();
     f.latency = stage_latencies(monitor_.arrivals(), f.pulses);
-    for (const auto& [name, s] : monitor_.status())
+    for (const auto& [name, s] : monitor_.status()) {
       f.services[name] = {s.samples_in(), s.samples_out(), s.deadline_misses(), s.liveliness_lost()};
+      for (size_t i = 0; i < s.rejected_reasons().size() && i < s.rejected_counts().size(); ++i)
+        f.rejected[name][s.rejected_reasons()[i]] = s.rejected_counts()[i];
+    }
+    if (monitor_.rejected().total() > 0) f.rejected["despin"] = monitor_.rejected().counts();
     out.report = to_json(f);
     if (recorder_) out.report["recording"] = recorder_->report();
     return out;
@@ -295,9 +299,8 @@ DistributedResult run_distributed(const scenario::LoadedScenario& scn, const mis
   dds::ParticipantOptions po;
   po.profile_file = options.dds_profile;
   po.domain_id = options.domain_id;
-  po.name = "despin-supervisor";
+  po.name = "despin";  // its process in the topology: services take RunControl only from it
   po.security_dir = options.security_dir;
-  po.security_identity = "despin";  // the supervisor's process in the topology
   dds::Participant participant(po);
   DistributedRun run(participant, wakeup, scn, stop, options);
   return run.run(progress);

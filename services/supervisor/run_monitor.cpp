@@ -2,6 +2,7 @@
 
 #include "dds/scenario_hash.hpp"
 #include "wire/plant_truth_wire.hpp"
+#include "wire/sample_checks.hpp"
 #include "wire/wire_convert.hpp"
 
 namespace despin::services {
@@ -23,6 +24,13 @@ RunMonitor::RunMonitor(dds::Participant& p, Wakeup& wakeup, const scenario::Load
       truth_join_({.lockstep = true, .max_seq = max_pulses + 1}) {
   target_id_ = scn.proto.target().name().empty() ? scn.proto.name() : scn.proto.target().name();
   if (run_.closed_loop) truth_in_.emplace(p);
+  // Every sample of the run only from its publisher in the topology.
+  accept_topology_writers(state_in_);
+  accept_topology_writers(disturbance_in_);
+  accept_topology_writers(aim_in_);
+  accept_topology_writers(pulse_in_);
+  accept_topology_writers(status_in_);
+  if (truth_in_) accept_topology_writers(*truth_in_);
   const auto notify = [this] { wakeup_.notify(); };
   state_in_.on_data(notify);
   disturbance_in_.on_data(notify);
@@ -56,10 +64,10 @@ bool RunMonitor::wait_for_recorder(std::chrono::milliseconds timeout) {
 }
 
 void RunMonitor::take_status() {
-  for (const auto& s : status_in_.take_all()) {
-    if (!s.target_id().empty() && s.target_id() != target_id_) continue;
-    status_[s.service_name()] = s;
-  }
+  const auto check = [&](const despin::ServiceStatus& s) -> Rejection {
+    return !s.target_id().empty() && s.target_id() != target_id_ ? Rejection("") : std::nullopt;  // another run's
+  };
+  while (auto s = take_valid(status_in_, rejected_, check)) status_[s->service_name()] = *s;
 }
 
 std::string RunMonitor::not_ready(const std::vector<std::string>& names) const {
@@ -95,9 +103,9 @@ int64_t RunMonitor::now_ns() const {
 
 bool RunMonitor::take_samples() {
   bool any = false;
-  while (auto s = state_in_.take()) {
+  const std::string& id = target_id_;
+  while (auto s = take_valid(state_in_, rejected_, [&](const auto& x) { return check_twin_state(x, id); })) {
     any = true;
-    if (s->target_id() != target_id_) continue;
     const mission::TwinState st = from_wire(*s);
     if (join_.add_state(st, s->pulses_applied(), s->end_of_run())) arrivals_.state(s->seq(), now_ns());
     if (run_.closed_loop) {
@@ -111,26 +119,23 @@ bool RunMonitor::take_samples() {
       last_progress_ = Clock::now();
     }
   }
-  while (auto d = disturbance_in_.take()) {
+  while (auto d = take_valid(disturbance_in_, rejected_, [&](const auto& x) { return check_disturbance(x, id); })) {
     any = true;
-    if (d->target_id() == target_id_) arrivals_.disturbance(d->seq(), now_ns());
+    arrivals_.disturbance(d->seq(), now_ns());
   }
-  while (auto a = aim_in_.take()) {
+  while (auto a = take_valid(aim_in_, rejected_, [&](const auto& x) { return check_aim(x, id); })) {
     any = true;
-    if (a->target_id() != target_id_) continue;
     const optimise::AimDecision aim = from_wire(*a);
     if (join_.add_aim(a->seq(), aim)) arrivals_.aim(a->seq(), now_ns());
     if (run_.closed_loop) truth_join_.add_aim(a->seq(), aim);
   }
-  while (auto r = pulse_in_.take()) {
+  while (auto r = take_valid(pulse_in_, rejected_, [&](const auto& x) { return check_pulse(x, id); })) {
     any = true;
-    if (r->target_id() != target_id_) continue;
     if (join_.add_result(r->seq(), from_wire(*r), r->held())) arrivals_.result(r->seq(), now_ns());
   }
   if (truth_in_) {
-    while (auto t = truth_in_->take()) {
+    while (auto t = take_valid(*truth_in_, rejected_, [&](const auto& x) { return check_plant_truth(x, id); })) {
       any = true;
-      if (t->target_id() != target_id_) continue;
       const TruthSample s = from_wire(*t);
       true_coupling_scale_ = s.coupling_scale;
       truth_join_.add_state(s.state, s.state.seq, s.end_of_run);

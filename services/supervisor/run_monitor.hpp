@@ -12,6 +12,7 @@
 #include "dds/participant.hpp"
 #include "dds/reader.hpp"
 #include "dds/writer.hpp"
+#include "kit/service_shell.hpp"
 #include "kit/stop_signals.hpp"
 #include "mission/runs/pulse_join.hpp"
 #include "mission/runs/resync_record.hpp"
@@ -65,6 +66,8 @@ class RunMonitor {
   Joined join() const;
   const std::vector<PulseArrival>& arrivals() const { return arrivals_.all(); }
   const std::map<std::string, despin::ServiceStatus>& status() const { return status_; }
+  // The samples the supervisor refused (wire/sample_checks.hpp), per reason.
+  const Rejections& rejected() const { return rejected_; }
 
  private:
   int64_t now_ns() const;
@@ -87,6 +90,7 @@ class RunMonitor {
   double true_coupling_scale_ = 1.0;
   PulseArrivals arrivals_;
   std::map<std::string, despin::ServiceStatus> status_;
+  Rejections rejected_{"despin"};
   uint64_t last_seq_ = 0;
   std::chrono::steady_clock::time_point t_start_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point last_progress_ = std::chrono::steady_clock::now();

@@ -28,6 +28,10 @@ nlohmann::json to_json(const RunFigures& f) {
     services[name] = {{"samples_in", s.samples_in}, {"samples_out", s.samples_out},
                       {"deadline_misses", s.deadline_misses}, {"liveliness_lost", s.liveliness_lost}};
   }
+  nlohmann::json rejected = nlohmann::json::object();
+  for (const auto& [name, reasons] : f.rejected) {
+    if (!reasons.empty()) rejected[name] = reasons;
+  }
   return {{"pacing", f.pacing},
           {"domain_id", f.domain_id},
           {"pulses", f.pulses},
@@ -40,7 +44,8 @@ nlohmann::json to_json(const RunFigures& f) {
                           {"inputs_to_result", to_json(f.latency.inputs_to_result)},
                           {"result_to_next_state", to_json(f.latency.result_to_next_state)},
                           {"state_to_result", to_json(f.latency.state_to_result)}}},
-          {"services", services}};
+          {"services", services},
+          {"rejected_samples", rejected}};
 }
 
 }  // namespace despin::services

@@ -59,6 +59,9 @@ struct RunFigures {
   uint64_t services_replaced = 0;
   StageLatencies latency;
   std::map<std::string, ServiceCountersSeen> services;
+  // Samples refused by the validators, per process (the services' last heartbeat, the
+  // supervisor "despin") and reason; summary.json rejected_samples.
+  std::map<std::string, std::map<std::string, uint64_t>> rejected;
 };
 nlohmann::json to_json(const RunFigures& f);
 

@@ -1,6 +1,7 @@
 #include "tracer_service.hpp"
 
 #include "mission/runs/inproc_run.hpp"
+#include "wire/sample_checks.hpp"
 #include "wire/wire_convert.hpp"
 
 namespace despin::services {
@@ -21,6 +22,7 @@ void TracerService::add_flags(CLI::App& app, Options& options) {
 
 namespace {
 constexpr size_t kMaxPending = 256;  // inputs kept per topic while waiting for their partners
+constexpr uint64_t kAheadSlack = 4;   // aims / disturbances accepted this far past the newest state
 
 template <class Map>
 void trim(Map& m) {
@@ -33,6 +35,11 @@ TracerService::TracerService(dds::Participant& participant, ServiceShell& shell,
     : state_in_(participant), aim_in_(participant), disturbance_in_(participant),
       pulse_out_(participant), shell_(shell),
       model_(scn), firing_(scn, model_) {
+  // Each input only from its publisher in the topology (the first live writer of it).
+  shell_.accept_topology_writers(state_in_);
+  shell_.accept_topology_writers(aim_in_);
+  shell_.accept_topology_writers(disturbance_in_);
+  counters_.rejected.set_who(kName);
   state_in_.on_data([this] { shell_.wakeup().notify(); });
   aim_in_.on_data([this] { shell_.wakeup().notify(); });
   disturbance_in_.on_data([this] { shell_.wakeup().notify(); });
@@ -46,27 +53,60 @@ void TracerService::repeat_if_done(uint64_t seq) {
 }
 
 bool TracerService::take_inputs() {
-  bool any = false;
   const std::string& id = shell_.target_id();
   const auto done = [&](uint64_t seq) { return last_ && seq <= last_->seq(); };
-  while (auto s = state_in_.take()) {
+  // Expected: states from the next pulse on, at most kMaxPending ahead of the newest state;
+  // aims and disturbances from the next pulse to kAheadSlack past the newest state (one may
+  // overtake its state; in real time the twin may have moved on by a few pulses). A
+  // restarted tracer knows no pulse yet: any seq until its first state.
+  const uint64_t next = last_ ? last_->seq() + 1 : 0;
+  const auto pulse_seqs = [&] {
+    if (!last_ && states_.empty()) return SeqWindow{};
+    return SeqWindow{next, (states_.empty() ? next : states_.rbegin()->first) + kAheadSlack};
+  };
+  const auto state_check = [&](const despin::TwinState& s) -> Rejection {
+    if (s.seq() < next && s.target_id() == id) return "";  // a repeat: the state of a pulse fired
+    const uint64_t newest = states_.empty() ? UINT64_MAX - kMaxPending : states_.rbegin()->first;
+    return check_twin_state(s, id, {next, newest + kMaxPending});
+  };
+  bool any = false;
+  std::vector<uint64_t> repeats;
+  while (auto s = state_in_.take()) {  // repeats first: answered with the last PulseResult
     any = true;
-    if (s->target_id() != id || s->end_of_run()) continue;
+    if (const Rejection why = state_check(*s)) {
+      if (why->empty()) {
+        if (done(s->seq()) && !s->end_of_run()) repeats.push_back(s->seq());
+      } else {
+        counters_.rejected.add(*why, "TwinState", s->seq());
+      }
+      continue;
+    }
+    if (!state_in_.last_from_accepted_writer()) {
+      counters_.rejected.add("unexpected_writer", "TwinState", s->seq(), "from '" + state_in_.last_writer_name() + "'");
+      continue;
+    }
+    if (s->end_of_run()) continue;
     ++counters_.samples_in;
-    if (done(s->seq())) repeat_if_done(s->seq());
-    else states_[s->seq()] = std::move(*s);
+    states_[s->seq()] = std::move(*s);
   }
-  while (auto a = aim_in_.take()) {
+  for (uint64_t k : repeats) repeat_if_done(k);
+  const auto aim_check = [&](const despin::AimCommand& a) -> Rejection {
+    if (done(a.seq()) && a.target_id() == id) return "";  // a repeat
+    return check_aim(a, id, pulse_seqs());
+  };
+  while (auto a = take_valid(aim_in_, counters_.rejected, aim_check)) {
     any = true;
-    if (a->target_id() != id) continue;
     ++counters_.samples_in;
-    if (!done(a->seq())) aims_[a->seq()] = std::move(*a);
+    aims_[a->seq()] = std::move(*a);
   }
-  while (auto d = disturbance_in_.take()) {
+  const auto disturbance_check = [&](const despin::PointingDisturbance& d) -> Rejection {
+    if (done(d.seq()) && d.target_id() == id) return "";
+    return check_disturbance(d, id, pulse_seqs());
+  };
+  while (auto d = take_valid(disturbance_in_, counters_.rejected, disturbance_check)) {
     any = true;
-    if (d->target_id() != id) continue;
     ++counters_.samples_in;
-    if (!done(d->seq())) disturbances_[d->seq()] = std::move(*d);
+    disturbances_[d->seq()] = std::move(*d);
   }
   trim(states_);
   trim(aims_);

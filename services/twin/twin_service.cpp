@@ -7,6 +7,7 @@
 #include "mission/estimation/estimate_figures.hpp"
 #include "mission/estimation/estimator_config.hpp"
 #include "wire/measurement_wire.hpp"
+#include "wire/sample_checks.hpp"
 #include "wire/wire_convert.hpp"
 
 namespace despin::services {
@@ -41,6 +42,8 @@ TwinService::TwinService(dds::Participant& participant, ServiceShell& shell,
     : state_out_(participant), pulse_in_(participant), peers_in_(participant),
       shell_(shell), options_(options), model_(scn), core_(mission::twin_config(scn, model_)),
       stop_(mission::stop_rule(scn)), peer_names_(shell.heartbeat_peers()) {
+  counters_.rejected.set_who(kName);
+  shell_.accept_topology_writers(pulse_in_);  // the tracer's PulseResults only
   pulse_in_.on_data([this] { shell_.wakeup().notify(); });
   peers_in_.on_data([this] { shell_.wakeup().notify(); });
   if (mission::resync_policy(scn) != mission::ResyncPolicy::kNone) {
@@ -70,7 +73,10 @@ void TwinService::take_measurements() {
   if (!measurements_in_) return;
   std::vector<mission::RotationMeasurement> batch;
   for (const auto& m : measurements_in_->take_all()) {
-    if (m.target_id() != shell_.target_id()) continue;
+    if (const Rejection why = check_measurement(m, shell_.target_id())) {
+      counters_.rejected.add(*why, "RotationMeasurement", m.seq(), "from " + m.source());
+      continue;
+    }
     ++counters_.samples_in;
     batch.push_back(from_wire(m));
   }
@@ -196,10 +202,13 @@ int TwinService::run() {
     }
     take_measurements();
     const uint64_t k = current().seq;
-    while (auto r = pulse_in_.take()) {
-      if (r->target_id() != shell_.target_id()) continue;
+    const auto pulse_check = [&](const despin::PulseResult& r) -> Rejection {
+      if (r.seq() < k && r.target_id() == shell_.target_id()) return "";  // a repeat, or late (real time)
+      return check_pulse(r, shell_.target_id(), {k, k});
+    };
+    while (auto r = take_valid(pulse_in_, counters_.rejected, pulse_check)) {
       ++counters_.samples_in;
-      if (r->seq() == k && !result) result = std::move(r);
+      if (!result) result = std::move(r);
     }
     const auto now = Clock::now();
     if (shell_.paused()) {

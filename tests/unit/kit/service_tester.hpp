@@ -44,6 +44,7 @@ class ServiceTester {
     options_.domain_id = domain;
     options_.dds_profile = DESPIN_SOURCE_DIR "/deploy/dds/fastdds-loopback.xml";
     options_.observers = {"none"};
+    options_.extra_writers = {"tester"};  // the tester's participant plays every peer
     options_.discovery_timeout_s = 20;
   }
   ~ServiceTester() {

@@ -1,0 +1,1 @@
+despin_add_test(NAME test_sample_checks SOURCES test_sample_checks.cpp LIBS despin_wire)
