@@ -26,7 +26,7 @@
 #       reads  every topic
 #   despin-replay [ground, by hand]
 #       writes RotationMeasurement
-#       reads  RotationMeasurement
+#       reads  RotationMeasurement, ServiceStatus
 #
 # Order does not matter: every service waits for its peers (--discovery-timeout) and for
 # RunControl START. `despin run SCENARIO --mode distributed` starts the 'always' services

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cyclone/cyclone_topics.hpp"
+#include "despin.h"  // idlc output: despin_ServiceStatus of the live-run probe
 
 namespace despin::ground {
 namespace {
@@ -68,6 +69,40 @@ const struct ddsi_sertype* probe_sertype(dds_entity_t participant, dds_entity_t 
   return type;
 }
 
+// A live run is on the domain when a service beats a heartbeat that is not STOPPING or
+// FAILED (ServiceStatus is latched and beaten at 4 Hz): "despin-twin RUNNING for <target>".
+std::string live_run_on_domain(dds_entity_t participant, double listen_s) {
+  const CycloneTopic* status = nullptr;
+  for (const auto* t : select_topics(""))
+    if (std::string(t->topic) == "despin_ServiceStatus") status = t;
+  if (!status) return {};
+  const dds_entity_t topic = check(dds_create_topic(participant, status->descriptor, std::string(status->topic).c_str(), nullptr, nullptr),
+                                   "dds_create_topic despin_ServiceStatus");
+  dds_qos_t* q = reader_qos(*status);
+  const dds_entity_t rd = check(dds_create_reader(participant, topic, q, nullptr), "live-run probe reader");
+  dds_delete_qos(q);
+  static const char* const kState[] = {"STARTING", "READY", "RUNNING", "PAUSED", "STOPPING", "FAILED"};
+  std::string found;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(listen_s);
+  while (found.empty() && std::chrono::steady_clock::now() < end) {
+    void* samples[8] = {nullptr};
+    dds_sample_info_t infos[8];
+    const int n = dds_take(rd, samples, infos, 8, 8);
+    for (int i = 0; i < n; ++i) {
+      if (!infos[i].valid_data) continue;
+      const auto* st = static_cast<const despin_ServiceStatus*>(samples[i]);
+      if (st->state == despin_SERVICE_STOPPING || st->state == despin_SERVICE_FAILED) continue;
+      found = std::string(st->service_name ? st->service_name : "?") + " " +
+              (st->state >= 0 && st->state < 6 ? kState[st->state] : "?") + " for target '" +
+              (st->target_id ? st->target_id : "") + "'";
+    }
+    if (n > 0) dds_return_loan(rd, samples, n);
+    if (found.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  dds_delete(rd);
+  return found;
+}
+
 }  // namespace
 
 ReplayReport replay(const mcap::Reader& rec, const ReplayOptions& opt) {
@@ -116,13 +151,24 @@ ReplayReport replay(const mcap::Reader& rec, const ReplayOptions& opt) {
 
   const dds_entity_t participant = create_participant(opt.security_dir, "despin-replay");
   try {
+    if (opt.partition.empty()) {
+      const std::string live = live_run_on_domain(participant, opt.live_probe_s);
+      if (!live.empty())
+        throw std::runtime_error("a live run is on this domain (" + live +
+                                 "): --live replay refused, a replay must never drive a live run (without --live it "
+                                 "publishes on partition 'despin-replay', which no service reads)");
+    }
+    dds_qos_t* pq = dds_create_qos();
+    if (!opt.partition.empty()) dds_qset_partition1(pq, opt.partition.c_str());
+    const dds_entity_t publisher = check(dds_create_publisher(participant, pq, nullptr), "replay publisher");
+    dds_delete_qos(pq);
     for (auto& o : outputs) {
       const std::string name(o.topic->topic);
       const dds_entity_t topic = check(dds_create_topic(participant, o.topic->descriptor, name.c_str(), nullptr, nullptr),
                                        "dds_create_topic " + name);
       o.sertype = probe_sertype(participant, topic, *o.topic);
       dds_qos_t* q = writer_qos(*o.topic);
-      o.writer = dds_create_writer(participant, topic, q, nullptr);
+      o.writer = dds_create_writer(publisher, topic, q, nullptr);
       dds_delete_qos(q);
       check(o.writer, "dds_create_writer " + name);
     }

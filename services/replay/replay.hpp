@@ -24,6 +24,11 @@ struct ReplayOptions {
   int wait_for_readers = 0;            // before publishing, wait for this many matched
   double wait_timeout_s = 10.0;        //   readers on every replayed topic (0: do not wait)
   std::string security_dir;            // --security-dir: DDS Security as despin-replay ("" = none)
+  // --partition: the replay publishes on this partition, which no live service reads, so it
+  // can never drive a live run. --live: "" (the services' default partition), refused while a
+  // live run is on the domain (a service heartbeat other than STOPPING / FAILED).
+  std::string partition = "despin-replay";
+  double live_probe_s = 1.5;           // how long --live listens for heartbeats first (4 Hz)
   const std::atomic<bool>* stop = nullptr;
 };
 

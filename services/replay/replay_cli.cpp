@@ -1,6 +1,7 @@
 // despin-replay FILE: republishes a despin MCAP recording on Cyclone DDS.
 //   despin-replay FILE [--rate R | --as-fast-as-possible] [--topics A,B] [--start S]
 //                 [--end S] [--loop] [--wait-readers N [--wait-timeout S]] [--ignore-crc]
+//                 [--partition NAME | --live]
 // Prints one JSON line (published per topic) at the end; stops on SIGINT/SIGTERM.
 #include "replay_cli.hpp"
 
@@ -38,7 +39,14 @@ int despin::ground::replay_main(int argc, char** argv) {
                  "only RotationMeasurement; docs/security.md)");
   app.add_option("--wait-readers", o.wait_for_readers, "wait for this many matched readers per topic first")->check(CLI::Range(0, 1000));
   app.add_option("--wait-timeout", o.wait_timeout_s, "give up waiting for readers after this [s]")->check(CLI::Range(0.0, 3600.0));
+  bool live = false;
+  app.add_option("--partition", o.partition,
+                 "publish on this DDS partition (default despin-replay: no live service reads it)");
+  app.add_flag("--live", live,
+               "publish on the services' partition, as the recorded processes did; refused while a live run is on "
+               "the domain");
   CLI11_PARSE(app, argc, argv);
+  if (live) o.partition.clear();
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   o.stop = &g_stop;

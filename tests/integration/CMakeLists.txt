@@ -41,3 +41,11 @@ add_executable(security_injector security_injector.cpp)
 target_link_libraries(security_injector PRIVATE despin_dds despin_warnings)
 set_target_properties(security_injector PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 despin_integration_test(security 190 600)
+
+# Validation at every subscriber on a plain domain (docs/security.md): a peer with a real
+# process's name publishing NaN, far-ahead and wrong-target samples is refused, counted, and
+# pulses.csv is identical to the clean run.
+add_executable(validation_injector validation_injector.cpp)
+target_link_libraries(validation_injector PRIVATE despin_dds despin_warnings)
+set_target_properties(validation_injector PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+despin_integration_test(validation 198 300)

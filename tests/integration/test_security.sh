@@ -8,8 +8,8 @@
 #     stop a service (Fast DDS and Cyclone DDS) at start with a clear message;
 #  4. injectors without credentials, or with a valid identity that has no permission,
 #     publishing AimCommand, PulseResult and RunControl STOP during a secure run: 0 matched
-#     readers / writers refused, pulses.csv identical. The same injector does change a plain
-#     run (so it is a real attacker);
+#     readers / writers refused, pulses.csv identical. On a plain run the same injector's
+#     samples arrive and are refused by the validators (so it is a real attacker);
 #  5. Cyclone -> Fast DDS secure data (replay -> Fast DDS reader), and the replay refused
 #     every pulse-cycle topic.
 source "$(dirname "$0")/lib.sh"
@@ -95,14 +95,14 @@ M="$(count "$WORK/closed" despin_RotationMeasurement)"
 [[ $M -gt 0 ]] || fail "the secure closed-loop recording has no RotationMeasurement"
 "$BIN/security_injector" --listen "$M" 60 --security-dir "$PKI" --identity despin-twin >"$WORK/listen.json" 2>&1 &
 PIDS+=($!); listener=$!
-"$BIN/despin-replay" "$WORK/closed/run.mcap" --security-dir "$PKI" --topics despin_RotationMeasurement \
+"$BIN/despin-replay" "$WORK/closed/run.mcap" --live --security-dir "$PKI" --topics despin_RotationMeasurement \
   --as-fast-as-possible --wait-readers 1 --wait-timeout 30 >"$WORK/replay.json" 2>"$WORK/replay.err" ||
   { cat "$WORK/replay.err" >&2; fail "secure replay of RotationMeasurement failed"; }
 wait_pid $listener 70
 [[ "$(tail -1 "$WORK/listen.json")" == "{\"received\":$M}" ]] ||
   fail "Fast DDS reader got $(tail -1 "$WORK/listen.json") of $M replayed RotationMeasurements"
 rc=0
-timeout 60 "$BIN/despin-replay" "$WORK/secure/run.mcap" --security-dir "$PKI" --as-fast-as-possible \
+timeout 60 "$BIN/despin-replay" "$WORK/secure/run.mcap" --live --security-dir "$PKI" --as-fast-as-possible \
   >"$WORK/replay-all.out" 2>&1 || rc=$?
 [[ $rc -ne 0 && $rc -ne 124 ]] || fail "the secure replay of a whole recording was not refused (exit $rc)"
 grep -q "Not Allowed By Security" "$WORK/replay-all.out" || fail "replay refusal unclear: $(cat "$WORK/replay-all.out")"
@@ -129,11 +129,15 @@ grep -q "despin_AimCommand topic not found in allow rule" "$WORK/inj-jitter.json
   fail "the jitter identity's AimCommand writer was not refused by access control"
 echo "injectors: 0 readers matched without credentials; writers refused without permission; pulses.csv identical"
 
-# Control: the same injector without credentials does change a plain run.
+# Control: on a plain domain the same injector's samples do arrive, and the validators refuse
+# them (docs/security.md): counted as unexpected_writer, pulses.csv still identical.
 "$BIN/security_injector" "$TARGET" 40 >"$WORK/inj-plain.json" 2>&1 & PIDS+=($!); inj3=$!
 sleep 2
-if run "$WORK/plain-attacked" && cmp -s "$WORK/plain/pulses.csv" "$WORK/plain-attacked/pulses.csv"; then
-  fail "the injector had no effect on a plain run: the test above proves nothing"
-fi
+run "$WORK/plain-attacked" || { cat "$WORK/plain-attacked.err" >&2; fail "plain run under attack failed"; }
 kill $inj3 2>/dev/null || true
-echo "control: the injector disturbs a plain run"
+cmp "$WORK/plain/pulses.csv" "$WORK/plain-attacked/pulses.csv" || fail "the injector changed a plain run"
+for p in despin-tracer despin-twin; do
+  n=$(json "$WORK/plain-attacked/summary.json" "j['distributed']['rejected_samples'].get('$p', {}).get('unexpected_writer', 0)")
+  [[ $n -gt 0 ]] || fail "$p refused none of the plain injector's samples: the test above proves nothing"
+done
+echo "control: on a plain domain the injector's samples arrive and are refused (unexpected_writer)"

@@ -11,7 +11,7 @@ sleep 0.5
 stop_recorder "$WORK/rec1.mcap"
 
 start_recorder "$WORK/rec2.mcap" --flush-interval 0.2
-"$BIN/despin-replay" "$WORK/rec1.mcap" --rate 8 --wait-readers 1 --wait-timeout 30 >"$WORK/replay1.json" ||
+"$BIN/despin-replay" "$WORK/rec1.mcap" --live --rate 8 --wait-readers 1 --wait-timeout 30 >"$WORK/replay1.json" ||
   fail "replay failed"
 cat "$WORK/replay1.json"
 sleep 0.5
@@ -31,7 +31,7 @@ node_check "$WORK/rec2.mcap" --expect despin_TwinState=$N --expect despin_PulseR
 "$BIN/mcap_dds_peer" subscribe $N 60 "$WORK/sub.mcap" >"$WORK/sub.json" 2>"$WORK/sub.err" &
 SUB=$!
 PIDS+=("$SUB")
-"$BIN/despin-replay" "$WORK/rec1.mcap" --as-fast-as-possible --topics despin_TwinState,despin_PulseResult \
+"$BIN/despin-replay" "$WORK/rec1.mcap" --live --as-fast-as-possible --topics despin_TwinState,despin_PulseResult \
   --wait-readers 1 --wait-timeout 30 >"$WORK/replay2.json" || fail "replay to Fast DDS failed"
 wait "$SUB" || fail "Fast DDS subscriber did not receive everything: $(cat "$WORK/sub.json")"
 "$BIN/mcap_dds_peer" compare "$WORK/sub.mcap" "$WORK/rec1.mcap" --padded --subset || fail "Fast DDS received other bytes"

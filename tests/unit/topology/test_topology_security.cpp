@@ -76,8 +76,10 @@ TEST(TopologySecurity, TheRecorderSubscribesToAllAndPublishesNothing) {
 TEST(TopologySecurity, TheReplayMayNotDriveThePulseCycle) {
   const auto pub = read_back(permissions_of("despin-replay"), "publish");
   EXPECT_EQ(pub, (std::set<std::string>{"despin_RotationMeasurement"}));
-  // It reads its own samples back on a private partition to learn the type (docs/mcap.md).
-  EXPECT_EQ(read_back(permissions_of("despin-replay"), "subscribe"), pub);
+  // It reads its own samples back on a private partition to learn the type (docs/mcap.md),
+  // and the heartbeats that tell it a live run is on the domain (--live refused).
+  EXPECT_EQ(read_back(permissions_of("despin-replay"), "subscribe"),
+            (std::set<std::string>{"despin_RotationMeasurement", "despin_ServiceStatus"}));
 }
 
 TEST(TopologySecurity, GovernanceEncryptsEverythingOnTheDomainRange) {
