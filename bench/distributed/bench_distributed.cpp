@@ -149,6 +149,8 @@ BENCHMARK(BM_PingPong_PointingDisturbance)->Iterations(2000);
 BENCHMARK(BM_PingPong_AimCommand)->Iterations(2000);
 BENCHMARK(BM_PingPong_PulseResult)->Iterations(2000);
 
+void print_security_ratios();  // bench_security.cpp
+
 int main(int argc, char** argv) {
   if (argc == 3 && std::string(argv[1]) == "--echo-peer") {
     const std::string t = argv[2];
@@ -170,5 +172,6 @@ int main(int argc, char** argv) {
                 << std::endl;
     }
   }
+  print_security_ratios();
   return 0;
 }

@@ -11,7 +11,8 @@ namespace despin::services {
 
 class Rejections {
  public:
-  explicit Rejections(std::string who = {}) : who_(std::move(who)) {}
+  Rejections() = default;
+  explicit Rejections(std::string who) : who_(std::move(who)) {}
   void set_who(std::string who) { who_ = std::move(who); }
   // Counts one rejected sample; the first of each reason is logged: "<who>: rejected <topic>
   // seq <seq> (<reason>): <detail>; further ones counted".
