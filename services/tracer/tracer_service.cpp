@@ -65,7 +65,8 @@ bool TracerService::take_inputs() {
     return SeqWindow{next, (states_.empty() ? next : states_.rbegin()->first) + kAheadSlack};
   };
   const auto state_check = [&](const despin::TwinState& s) -> Rejection {
-    if (s.seq() < next && s.target_id() == id) return "";  // a repeat: the state of a pulse fired
+    if (Rejection bad = check_twin_state(s, id)) return bad;  // content first, even of a repeat
+    if (s.seq() < next) return "";                          // a repeat: the state of a pulse fired
     const uint64_t newest = states_.empty() ? UINT64_MAX - kMaxPending : states_.rbegin()->first;
     return check_twin_state(s, id, {next, newest + kMaxPending});
   };
@@ -91,7 +92,8 @@ bool TracerService::take_inputs() {
   }
   for (uint64_t k : repeats) repeat_if_done(k);
   const auto aim_check = [&](const despin::AimCommand& a) -> Rejection {
-    if (done(a.seq()) && a.target_id() == id) return "";  // a repeat
+    if (Rejection bad = check_aim(a, id)) return bad;  // content first, even of a repeat
+    if (done(a.seq())) return "";                       // a repeat
     return check_aim(a, id, pulse_seqs());
   };
   while (auto a = take_valid(aim_in_, counters_.rejected, aim_check)) {
@@ -100,7 +102,8 @@ bool TracerService::take_inputs() {
     aims_[a->seq()] = std::move(*a);
   }
   const auto disturbance_check = [&](const despin::PointingDisturbance& d) -> Rejection {
-    if (done(d.seq()) && d.target_id() == id) return "";
+    if (Rejection bad = check_disturbance(d, id)) return bad;
+    if (done(d.seq())) return "";
     return check_disturbance(d, id, pulse_seqs());
   };
   while (auto d = take_valid(disturbance_in_, counters_.rejected, disturbance_check)) {

@@ -203,7 +203,8 @@ int TwinService::run() {
     take_measurements();
     const uint64_t k = current().seq;
     const auto pulse_check = [&](const despin::PulseResult& r) -> Rejection {
-      if (r.seq() < k && r.target_id() == shell_.target_id()) return "";  // a repeat, or late (real time)
+      if (Rejection bad = check_pulse(r, shell_.target_id())) return bad;  // content first, even of a repeat
+      if (r.seq() < k) return "";  // a repeat, or late (real time)
       return check_pulse(r, shell_.target_id(), {k, k});
     };
     while (auto r = take_valid(pulse_in_, counters_.rejected, pulse_check)) {

@@ -5,7 +5,7 @@
 # RESUME / PAUSE: every one is refused and counted per reason in summary.json
 # rejected_samples, the run completes and pulses.csv is byte-identical to the clean run.
 source "$(dirname "$0")/lib.sh"
-N=200
+N=1500  # long enough (seconds) for the injector to join a running run
 TARGET=dmsp-5d2-f11  # the scenario's target name = target_id
 run() {  # run OUT: a light distributed lockstep run
   local out=$1; shift
@@ -41,7 +41,7 @@ echo "validation: every forged sample refused and counted, pulses.csv identical"
 # A replay never drives a live run (docs/security.md): during a live run, `--live` is refused
 # with the reason and publishes nothing; the default replay (partition despin-replay) of the
 # clean run's recording, end-of-run state included, leaves the live run identical.
-M=600
+M=3000
 "$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses $M --no-plots --mode distributed --pacing lockstep \
   --discovery-timeout 60 --no-record --out "$WORK/live" >/dev/null 2>"$WORK/live.err" & PIDS+=($!); live=$!
 "$BIN/validation_injector" "$TARGET" 60 --wait-running || fail "the live run did not start"

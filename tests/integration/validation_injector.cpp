@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
       aim.emplace(participant);  // created only now: matched after the real writers
       pulse.emplace(participant);
       control.emplace(participant);
-      std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let them match
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));  // let them match
     }
     const unsigned long long k = s->seq();
     const auto send_aim = [&](unsigned long long seq, const std::string& id, std::array<double, 3> dir) {
