@@ -26,9 +26,7 @@
 #       reads  every topic
 #   despin-replay [ground, by hand]
 #       writes RotationMeasurement
-#       reads  RotationMeasurement
-#   despin-console [ground, console]
-#       reads  every topic
+#       reads  RotationMeasurement, ServiceStatus
 #
 # Order does not matter: every service waits for its peers (--discovery-timeout) and for
 # RunControl START. `despin run SCENARIO --mode distributed` starts the 'always' services

@@ -68,3 +68,11 @@ if(DESPIN_CONSOLE_NODE_TESTS)
     message(STATUS "/usr/bin/chromium missing (deploy/install-deps.sh): integration_console_page not registered")
   endif()
 endif()
+
+# Validation at every subscriber on a plain domain (docs/security.md): a peer with a real
+# process's name publishing NaN, far-ahead and wrong-target samples is refused, counted, and
+# pulses.csv is identical to the clean run.
+add_executable(validation_injector validation_injector.cpp)
+target_link_libraries(validation_injector PRIVATE despin_dds despin_warnings)
+set_target_properties(validation_injector PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+despin_integration_test(validation 199 300)
