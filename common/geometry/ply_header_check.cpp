@@ -250,6 +250,10 @@ class PlyCheck {
   }
 
   void walk_ascii() const {
+    // assimp reads an ASCII body as a C string: a NUL ends it early, and the truncated faces
+    // then abort it (found by fuzzing: "0\0 0 0" passed as the number 0).
+    if (const size_t nul = data_.find('\0', body_); nul != std::string::npos)
+      fail("body", "NUL byte at offset " + std::to_string(nul) + " (an ASCII body is text)");
     std::istringstream in(data_.substr(body_));
     std::string token;
     auto next = [&](const Element& e, long long i) {

@@ -137,6 +137,12 @@ TEST_F(PlyFiles, BinaryBodyAssimpWouldMisreadIsRefused) {
                             "binary body must end where its elements end)");
 }
 
+// Found by fuzz/fuzz_mesh_ply: assimp stopped reading at the NUL and aborted on the cut faces.
+TEST_F(PlyFiles, AsciiBodyWithNulRefused) {
+  const std::string p = data("fuzz_ply_ascii_nul.ply");
+  EXPECT_EQ(refusal(p), "mesh '" + p + "': PLY body: NUL byte at offset 214 (an ASCII body is text)");
+}
+
 TEST(MeshGuards, GltfOutOfRangeIndexRefusedNotDropped) {
   const std::string p = data("tetra_index_out_of_range.gltf");
   try {
