@@ -33,9 +33,11 @@ const despin::physics::MaterialLibrary& library() {
   return lib;
 }
 
-// One scratch file per process (the loaders read paths, like the real program), removed at exit.
+// One scratch file per process (the loaders read paths, like the real program), removed at exit;
+// in /dev/shm (memory) where it exists, since every input is written and opened several times.
 struct Scratch {
-  std::string path = "/tmp/despin_fuzz_mesh_" + std::to_string(::getpid()) + kFuzzMeshExtension;
+  std::string path = std::string(::access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp") +
+                     "/despin_fuzz_mesh_" + std::to_string(::getpid()) + kFuzzMeshExtension;
   ~Scratch() { std::remove(path.c_str()); }
 };
 const std::string& scratch_path() {

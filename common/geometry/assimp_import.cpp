@@ -46,14 +46,14 @@ std::mutex& logger_mutex() {
 const aiScene* import_scene(Assimp::Importer& importer, const std::string& path, unsigned flags,
                             const std::string& who) {
   std::lock_guard<std::mutex> lock(logger_mutex());
-  const bool own_logger = Assimp::DefaultLogger::isNullLogger();
-  if (own_logger) Assimp::DefaultLogger::create(nullptr, Assimp::Logger::NORMAL, 0);
+  // Created once and kept for the process (assimp holds it in a static pointer).
+  if (Assimp::DefaultLogger::isNullLogger())
+    Assimp::DefaultLogger::create(nullptr, Assimp::Logger::NORMAL, 0);
   CollectingStream stream;
   const unsigned severity = Assimp::Logger::Warn | Assimp::Logger::Err;
   Assimp::DefaultLogger::get()->attachStream(&stream, severity);
   const aiScene* scene = importer.ReadFile(path, flags);
   Assimp::DefaultLogger::get()->detachStream(&stream, severity);  // ownership stays here
-  if (own_logger) Assimp::DefaultLogger::kill();
 
   if (scene == nullptr)
     throw std::runtime_error(who + ": cannot parse: " + importer.GetErrorString());
@@ -64,6 +64,11 @@ const aiScene* import_scene(Assimp::Importer& importer, const std::string& path,
       throw std::runtime_error(who + ": cannot use: assimp reports \"" + trimmed(line) +
                                "\" (a target with faces dropped is not the target in the file)");
   return scene;
+}
+
+Assimp::Importer& thread_importer() {
+  thread_local Assimp::Importer importer;  // released when the thread ends
+  return importer;
 }
 
 }  // namespace despin::geometry

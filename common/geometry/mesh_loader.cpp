@@ -68,9 +68,7 @@ TargetMesh load_target_mesh(const std::string& path, const physics::MaterialLibr
   // Triangulate splits polygons; JoinIdenticalVertices gives shared indices. Deliberately NOT
   // FindDegenerates / FindInvalidData / GenNormals: those would drop or alter exactly the faces
   // and values our own checks must see.
-  Assimp::Importer importer;
-  const aiScene* scene =
-      import_scene(importer, path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices, who);
+  const ImportedScene scene(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices, who);
 
   std::vector<std::pair<unsigned, aiMatrix4x4>> instances;
   collect_instances(scene->mRootNode, aiMatrix4x4(), instances);
