@@ -68,6 +68,19 @@ class PlyCheck {
   }
   std::string header_line() const { return "header line " + std::to_string(line_); }
 
+  // The first byte of `line` from `from` that is a control byte other than a tab, or -1.
+  static int control_byte(const std::string& line, size_t from) {
+    for (size_t i = from; i < line.size(); ++i) {
+      const unsigned char c = static_cast<unsigned char>(line[i]);
+      if ((c < 0x20 && c != '\t') || c == 0x7f) return c;
+    }
+    return -1;
+  }
+  static std::string hex(int c) {
+    static const char* digits = "0123456789abcdef";
+    return std::string("0x") + digits[(c >> 4) & 0xf] + digits[c & 0xf];
+  }
+
   static std::vector<std::string> words(const std::string& line) {
     std::istringstream s(line);
     return {std::istream_iterator<std::string>(s), std::istream_iterator<std::string>()};
@@ -96,6 +109,10 @@ class PlyCheck {
       pos = nl + 1;
       ++line_;
       if (line.find('\0') != std::string::npos) fail(header_line(), "contains a NUL byte");
+      // Our words() splits at any isspace byte, assimp only at spaces and tabs: a form feed
+      // inside "property float y" made the two read different headers (found by fuzzing).
+      if (const int c = control_byte(line, 0); c >= 0)
+        fail(header_line(), "control byte " + hex(c) + " (a PLY header is text separated by spaces or tabs)");
       const auto w = words(line);
       if (line_ == 1) {
         if (w.size() != 1 || w[0] != "ply") fail(header_line(), "the file must start with 'ply'");
@@ -254,6 +271,13 @@ class PlyCheck {
     // then abort it (found by fuzzing: "0\0 0 0" passed as the number 0).
     if (const size_t nul = data_.find('\0', body_); nul != std::string::npos)
       fail("body", "NUL byte at offset " + std::to_string(nul) + " (an ASCII body is text)");
+    // The same for the other control bytes assimp and istream split differently.
+    for (size_t at = body_; at < data_.size(); ++at) {
+      const unsigned char c = static_cast<unsigned char>(data_[at]);
+      if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f)
+        fail("body", "control byte " + hex(c) + " at offset " + std::to_string(at) +
+                         " (an ASCII body is numbers separated by spaces, tabs and line ends)");
+    }
     std::istringstream in(data_.substr(body_));
     std::string token;
     auto next = [&](const Element& e, long long i) {

@@ -143,6 +143,18 @@ TEST_F(PlyFiles, AsciiBodyWithNulRefused) {
   EXPECT_EQ(refusal(p), "mesh '" + p + "': PLY body: NUL byte at offset 214 (an ASCII body is text)");
 }
 
+// Found by fuzz/fuzz_mesh_ply: form feeds inside "property float y" split the line for our
+// check but not for assimp, which then read another layout and crashed (SEGV).
+TEST_F(PlyFiles, ControlBytesInTextRefused) {
+  const std::string p = data("fuzz_ply_form_feed_header.ply");
+  EXPECT_EQ(refusal(p), "mesh '" + p + "': PLY header line 5: control byte 0x0c (a PLY header "
+                        "is text separated by spaces or tabs)");
+  const std::string body = write("vt.ply", kHeader + "0 0 0\n1\v0 0\n0 1 0\n0 0 1\n" + kFaces);
+  EXPECT_EQ(refusal(body), "mesh '" + body + "': PLY body: control byte 0x0b at offset " +
+                               std::to_string(kHeader.size() + 7) + " (an ASCII body is numbers "
+                               "separated by spaces, tabs and line ends)");
+}
+
 TEST(MeshGuards, GltfOutOfRangeIndexRefusedNotDropped) {
   const std::string p = data("tetra_index_out_of_range.gltf");
   try {
