@@ -123,7 +123,9 @@ AimDecision AimOptimiser::step(const OptimiserInput& in) {
     const double cos_i = maps_.cos_i[static_cast<size_t>(k)];
     const double m = merit_.evaluate(full_beam_variables(out, cos_i, in.omega_BN_B_rad_s));
     ++d.candidates_evaluated;
-    if (!std::isfinite(m)) continue;
+    merit_.require_finite(m, full_beam_variables(out, cos_i, in.omega_BN_B_rad_s),
+                          "the full beam aimed at candidate pixel (" + std::to_string(u) + ", " +
+                              std::to_string(v) + ")");
     if (!have || m < d.merit) {
       have = true;
       d.merit = m;
@@ -137,7 +139,9 @@ AimDecision AimOptimiser::step(const OptimiserInput& in) {
   d.hold_fire = !have;
   if (have && cfg_.hold_without_gain) {
     const Vec3& w = in.omega_BN_B_rad_s;
-    const double idle = merit_.evaluate(MeritVariables{0, 0, 0, 0, 0, 0, 0, w.x(), w.y(), w.z()});
+    const MeritVariables none{0, 0, 0, 0, 0, 0, 0, w.x(), w.y(), w.z()};
+    const double idle = merit_.evaluate(none);
+    merit_.require_finite(idle, none, "no pulse, compared by hold_without_gain");
     d.hold_fire = !(d.merit < idle);
   }
   return d;

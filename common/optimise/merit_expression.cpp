@@ -48,18 +48,25 @@ int assignment_position(const std::string& expr) {
   return -1;
 }
 
-std::string num(double v) {
+std::string num(double v) { return format_merit_number(v); }
+std::string describe(const MeritVariables& v) { return describe_merit_variables(v); }
+
+}  // namespace
+
+std::string format_merit_number(double v) {
   if (std::isnan(v)) return "nan";  // not "-nan"
   std::ostringstream s;
   s << v;
   return s.str();
 }
 
-std::string describe(const MeritVariables& v) {
+std::string describe_merit_variables(const MeritVariables& v) {
   return "Lx=" + num(v.Lx) + ", Ly=" + num(v.Ly) + ", Lz=" + num(v.Lz) + ", L=" + num(v.L) +
          ", E=" + num(v.E) + ", cos_i=" + num(v.cos_i) + ", phi=" + num(v.phi) + ", wx=" +
          num(v.wx) + ", wy=" + num(v.wy) + ", wz=" + num(v.wz);
 }
+
+namespace {
 
 // Calls fn on every combination of each variable's low, zero and high test value
 // (merit_expression.hpp) until fn returns false; no allocation (a constructor runs it).
@@ -144,6 +151,15 @@ MeritExpression::MeritExpression(const std::string& expr)
                                 describe(bad) + " (tested at the low, zero and high end of "
                                 "each variable's range; a merit must be a finite number):\n  " + expr);
   }
+}
+
+void MeritExpression::require_finite(double m, const MeritVariables& v,
+                                     const std::string& where) const {
+  if (std::isfinite(m)) return;
+  throw std::runtime_error("merit expression: evaluates to " + num(m) + " at " + describe(v) +
+                           " (" + where + "; the load-time test covers only the low, zero and "
+                           "high end of each variable's range, and a merit must be a finite "
+                           "number wherever a pulse can land):\n  " + text_);
 }
 
 MeritExpression::~MeritExpression() = default;

@@ -39,6 +39,11 @@ struct MeritTestRange {
 };
 inline constexpr MeritTestRange kMeritTestRange{};
 
+// "nan", "inf", "-inf" or the number as printed by a default ostream (6 significant digits).
+std::string format_merit_number(double v);
+// "Lx=..., Ly=..., Lz=..., L=..., E=..., cos_i=..., phi=..., wx=..., wy=..., wz=..." for messages.
+std::string describe_merit_variables(const MeritVariables& v);
+
 class MeritExpression {
  public:
   // Parses `expr` (muParser syntax: + - * / ^, sin, cos, sqrt, abs, min, max, ...; the
@@ -59,6 +64,10 @@ class MeritExpression {
   // out[k] = evaluate(in[k]) for k < count, under one lock, in index order.
   void evaluate_many(const MeritVariables* in, double* out, std::size_t count) const;
   const std::string& text() const { return text_; }
+  // Throws std::runtime_error "merit expression: evaluates to <m> at <variables> (<where>; the
+  // load-time test covers only ...):\n  <expr>" unless m is finite: at run time a merit that
+  // is not a number is an error, never a masked pixel (docs/scenario-format.md).
+  void require_finite(double m, const MeritVariables& v, const std::string& where) const;
 
  private:
   struct State;

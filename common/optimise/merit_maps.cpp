@@ -14,7 +14,7 @@ namespace despin::optimise {
 
 namespace {
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
-}
+}  // namespace
 
 Vec3 MeritMaps::direction_N(double u, double v) const {
   const double s1 = (u + 0.5 - 0.5 * n) * pixel_pitch_rad;
@@ -163,11 +163,16 @@ void render_merit_maps(const geometry::EmbreeScene& scene,
   m.assign(idx.size(), 0.0);
   merit.evaluate_many(vars.data(), m.data(), idx.size());
   for (size_t j = 0; j < idx.size(); ++j) {
-    if (std::isfinite(m[j])) {
-      out.merit[idx[j]] = static_cast<float>(m[j]);
-    } else {
-      out.valid[idx[j]] = 0;  // a merit that is not a number cannot be compared
+    // A merit that is not a number cannot be compared: masking the pixel would aim by another
+    // rule than the user's, so it stops the run (the first such pixel, in index order).
+    if (!std::isfinite(m[j])) {
+      const size_t k = idx[j], un = static_cast<size_t>(n);
+      merit.require_finite(m[j], vars[j],
+                           "a pulse aimed at pixel (" + std::to_string(k % un) + ", " +
+                               std::to_string(k / un) + ") of the " + std::to_string(n) + "x" +
+                               std::to_string(n) + " merit map");
     }
+    out.merit[idx[j]] = static_cast<float>(m[j]);
   }
   out.merit_filtered = out.merit;
   out.valid_eroded = out.valid;

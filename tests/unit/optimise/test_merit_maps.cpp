@@ -172,5 +172,37 @@ TEST(MeritMaps, LaserInsideTheBoundingSphereIsRefused) {
   EXPECT_NEAR(view_half_angle_rad(1.0, Vec3(-2.0, 0.0, 0.0)), units::kPi / 6.0 * 1.05, 1e-15);
 }
 
+
+// An expression finite on the load-time grid (E = 0 and E = 1000 J) but NaN for every real
+// pulse energy in between: the first valid pixel, in index order, stops the render.
+TEST(MeritMaps, NanMeritAtRunTimeIsAnErrorNamingThePixel) {
+  Rig rig(test::plate(kHy, kHz));
+  const char* expr = "Lz + sqrt(E*(E-1000))";
+  const MeritExpression grid_checked(expr);  // accepted at load
+  const int n = 16;
+  const MeritMaps ok = render(rig, n);
+  int k = 0;
+  while (k < n * n && !ok.valid[static_cast<size_t>(k)]) ++k;
+  ASSERT_LT(k, n * n);
+  const int u = k % n, v = k / n;
+  const double E = rig.pulse_energy_J();
+  const SpotImpulse s = trace_spot(*rig.scene, rig.materials, rig.tracer->bundle().caustic(),
+                                   kLaser, ok.direction_N(u, v), E);
+  const Vec3& dL = s.delta_L_B_kgm2_s;
+  const MeritVariables at{dL.x(), dL.y(), dL.z(), dL.norm(), E, s.cos_i, s.phi_S_J_cm2,
+                          0.0, 0.0, 0.0};
+  try {
+    render(rig, n, expr);
+    FAIL() << "a NaN merit was masked";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "merit expression: evaluates to nan at " + describe_merit_variables(at) +
+                  " (a pulse aimed at pixel (" + std::to_string(u) + ", " + std::to_string(v) +
+                  ") of the 16x16 merit map; the load-time test covers only the low, zero and "
+                  "high end of each variable's range, and a merit must be a finite number "
+                  "wherever a pulse can land):\n  Lz + sqrt(E*(E-1000))");
+  }
+}
+
 }  // namespace
 }  // namespace despin::optimise
