@@ -66,9 +66,4 @@ const aiScene* import_scene(Assimp::Importer& importer, const std::string& path,
   return scene;
 }
 
-Assimp::Importer& thread_importer() {
-  thread_local Assimp::Importer importer;  // released when the thread ends
-  return importer;
-}
-
 }  // namespace despin::geometry

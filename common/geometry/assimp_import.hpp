@@ -18,24 +18,19 @@ namespace despin::geometry {
 const aiScene* import_scene(Assimp::Importer& importer, const std::string& path, unsigned flags,
                             const std::string& who);
 
-// The calling thread's importer, built once: an Assimp::Importer registers every format
-// reader and post-processing step on construction, which dominates the import of a small
-// mesh. Callers free its scene when done (ImportedScene below does).
-Assimp::Importer& thread_importer();
-
-// Frees the thread importer's scene at the end of a scope, also when a check throws.
+// One import with an importer of its own, released (with its scene) at the end of the scope.
+// Deliberately not one importer reused across imports: fuzzing showed a reused importer
+// corrupting the heap after some malformed PLY inputs (an ASan allocator check failed in a
+// later free), and despin imports one mesh per process anyway.
 class ImportedScene {
  public:
   ImportedScene(const std::string& path, unsigned flags, const std::string& who)
-      : importer_(thread_importer()), scene_(import_scene(importer_, path, flags, who)) {}
-  ~ImportedScene() { importer_.FreeScene(); }
-  ImportedScene(const ImportedScene&) = delete;
-  ImportedScene& operator=(const ImportedScene&) = delete;
+      : scene_(import_scene(importer_, path, flags, who)) {}
   const aiScene* operator->() const { return scene_; }
   const aiScene& operator*() const { return *scene_; }
 
  private:
-  Assimp::Importer& importer_;
+  Assimp::Importer importer_;  // owns scene_
   const aiScene* scene_;
 };
 

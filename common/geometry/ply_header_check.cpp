@@ -2,6 +2,7 @@
 #include "geometry/ply_header_check.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cctype>
 #include <cerrno>
 #include <cstdint>
@@ -299,13 +300,17 @@ class PlyCheck {
           }
           const double n = next(e, i);
           const bool faces = is_index_list(e, p);
-          if (n != static_cast<double>(static_cast<long long>(n)) || n < 0 || n > 1e9)
+          // The range first: casting 4e61 to an integer is undefined (found by fuzzing).
+          if (!(n >= 0 && n <= 1e9) || n != std::floor(n))
             fail("element " + e.name + " " + std::to_string(i), "list length '" + token + "' is not a count");
           if (faces) check_face(e, i, static_cast<long long>(n));
           for (long long k = 0; k < static_cast<long long>(n); ++k) {
             const double v = next(e, i);
             if (faces) {
-              if (v != static_cast<double>(static_cast<long long>(v)))
+              if (!(std::fabs(v) < 9e15))  // beyond every count, and castable
+                fail("element " + e.name + " " + std::to_string(i), "vertex index '" + token +
+                     "' out of range [0, " + std::to_string(vertex_count_) + ")");
+              if (v != std::floor(v))
                 fail("element " + e.name + " " + std::to_string(i), "vertex index '" + token + "' is not an integer");
               check_index(e, i, static_cast<long long>(v));
             }

@@ -155,6 +155,15 @@ TEST_F(PlyFiles, ControlBytesInTextRefused) {
                                "separated by spaces, tabs and line ends)");
 }
 
+// Found by fuzz/fuzz_mesh_ply (UBSan): a list length of 4e61 was cast to an integer before
+// its range was checked.
+TEST_F(PlyFiles, HugeAsciiCountsRefusedBeforeAnyCast) {
+  const std::string p1 = write("len.ply", kHeader + kVertices + "4e61 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+  EXPECT_EQ(refusal(p1), "mesh '" + p1 + "': PLY element face 0: list length '4e61' is not a count");
+  const std::string p2 = write("idx.ply", kHeader + kVertices + "3 0 2 1e300\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+  EXPECT_EQ(refusal(p2), "mesh '" + p2 + "': PLY element face 0: vertex index '1e300' out of range [0, 4)");
+}
+
 TEST(MeshGuards, GltfOutOfRangeIndexRefusedNotDropped) {
   const std::string p = data("tetra_index_out_of_range.gltf");
   try {
