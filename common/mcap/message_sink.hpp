@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "mcap/records.hpp"
 
@@ -24,6 +25,8 @@ class MessageSink {
   virtual std::uint16_t add_schema(const Schema& schema) = 0;
   virtual std::uint16_t add_channel(const Channel& channel) = 0;
   virtual void write(const MessageRef& message) = 0;
+  // Writes a Metadata record (outside any chunk, indexed in the summary).
+  virtual void add_metadata(const Metadata& metadata) = 0;
   // Makes everything written so far durable against a kill of this process.
   virtual void flush() = 0;
   // Finishes the output (summary, footer); nothing may be written afterwards.
@@ -40,6 +43,7 @@ class CountingSink : public MessageSink {
     ++messages_;
     bytes_ += m.data.size();
   }
+  void add_metadata(const Metadata& m) override { metadata_.push_back(m); }
   void flush() override { ++flushes_; }
   void close() override { closed_ = true; }
 
@@ -51,12 +55,14 @@ class CountingSink : public MessageSink {
   }
   std::uint64_t flushes() const { return flushes_; }
   bool closed() const { return closed_; }
+  const std::vector<Metadata>& metadata() const { return metadata_; }
 
  private:
   std::uint16_t schemas_ = 0, channels_ = 0;
   std::map<std::uint16_t, std::uint64_t> counts_;
   std::uint64_t messages_ = 0, bytes_ = 0, flushes_ = 0;
   bool closed_ = false;
+  std::vector<Metadata> metadata_;
 };
 
 }  // namespace despin::mcap

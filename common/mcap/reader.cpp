@@ -76,7 +76,8 @@ Reader::Reader(Bytes file, std::string name) : file_(std::move(file)), name_(std
       case Op::Channel: { auto c = decode_channel(rec.content); channels_[c.id] = c; break; }
       case Op::Statistics: statistics_ = decode_statistics(rec.content); break;
       case Op::ChunkIndex: chunk_indexes_.push_back(decode_chunk_index(rec.content)); break;
-      default: break;   // attachment / metadata indexes: not used by despin
+      case Op::MetadataIndex: metadata_indexes_.push_back(decode_metadata_index(rec.content)); break;
+      default: break;   // attachment indexes: not used by despin
     }
   }
   auto offsets = sub(file_, 0, footer_pos);
@@ -344,6 +345,20 @@ VerifyReport Reader::verify() const {
     }
   }
   return rep;
+}
+
+std::vector<Metadata> Reader::metadata(const std::string& name) const {
+  std::vector<Metadata> out;
+  for (const auto& mi : metadata_indexes_) {
+    if (mi.name != name) continue;
+    RecordView rec{};
+    std::size_t q = mi.offset;
+    if (mi.offset >= footer_.summary_start || !next_record(sub(file_, 0, footer_.summary_start), q, rec) ||
+        rec.op != Op::Metadata || q - mi.offset != mi.length)
+      throw FormatError(where(mi.offset) + ": MetadataIndex '" + name + "' does not point at its Metadata record");
+    out.push_back(decode_metadata(rec.content));
+  }
+  return out;
 }
 
 }  // namespace despin::mcap

@@ -42,6 +42,9 @@ class Reader {
   const std::optional<Statistics>& statistics() const { return statistics_; }
   const std::vector<ChunkIndex>& chunk_indexes() const { return chunk_indexes_; }
   const std::vector<SummaryOffset>& summary_offsets() const { return summary_offsets_; }
+  const std::vector<MetadataIndex>& metadata_indexes() const { return metadata_indexes_; }
+  // The Metadata records named `name`, read through the summary's MetadataIndex records.
+  std::vector<Metadata> metadata(const std::string& name) const;
   const Bytes& bytes() const { return file_; }
 
   VerifyReport verify() const;
@@ -64,6 +67,7 @@ class Reader {
   std::optional<Statistics> statistics_;
   std::vector<ChunkIndex> chunk_indexes_;
   std::vector<SummaryOffset> summary_offsets_;
+  std::vector<MetadataIndex> metadata_indexes_;
 };
 
 }  // namespace despin::mcap

@@ -121,6 +121,27 @@ void encode(Bytes& out, const SummaryOffset& r) {
   end(out, p);
 }
 
+void encode(Bytes& out, const Metadata& r) {
+  const auto p = begin(out, Op::Metadata);
+  put_string(out, r.name);
+  std::size_t n = 0;
+  for (const auto& [k, v] : r.metadata) n += 8 + k.size() + v.size();
+  put_u32(out, static_cast<std::uint32_t>(n));
+  for (const auto& [k, v] : r.metadata) {
+    put_string(out, k);
+    put_string(out, v);
+  }
+  end(out, p);
+}
+
+void encode(Bytes& out, const MetadataIndex& r) {
+  const auto p = begin(out, Op::MetadataIndex);
+  put_u64(out, r.offset);
+  put_u64(out, r.length);
+  put_string(out, r.name);
+  end(out, p);
+}
+
 void encode_message_index(Bytes& out, std::uint16_t channel_id,
                           const std::vector<std::pair<std::uint64_t, std::uint64_t>>& entries) {
   const auto p = begin(out, Op::MessageIndex);
@@ -170,6 +191,28 @@ Channel decode_channel(std::span<const std::uint8_t> s) {
     std::string k = m.string("metadata key");
     r.metadata[k] = m.string("metadata value");
   }
+  return r;
+}
+
+Metadata decode_metadata(std::span<const std::uint8_t> s) {
+  Cursor c(s, "Metadata");
+  Metadata r;
+  r.name = c.string("name");
+  const std::uint32_t n = c.u32();
+  Cursor m(c.take(n, "metadata"), "Metadata pairs");
+  while (!m.done()) {
+    std::string k = m.string("metadata key");
+    r.metadata[k] = m.string("metadata value");
+  }
+  return r;
+}
+
+MetadataIndex decode_metadata_index(std::span<const std::uint8_t> s) {
+  Cursor c(s, "MetadataIndex");
+  MetadataIndex r;
+  r.offset = c.u64();
+  r.length = c.u64();
+  r.name = c.string("name");
   return r;
 }
 

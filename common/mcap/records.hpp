@@ -99,6 +99,19 @@ struct SummaryOffset {
   std::uint64_t group_length = 0;
 };
 
+// A Metadata record (name and string pairs, in the data section outside chunks) and the
+// MetadataIndex the summary holds for it.
+struct Metadata {
+  std::string name;
+  std::map<std::string, std::string> metadata;
+};
+
+struct MetadataIndex {
+  std::uint64_t offset = 0;   // of the Metadata record's opcode
+  std::uint64_t length = 0;   // whole record, prefix included
+  std::string name;
+};
+
 struct Footer {
   std::uint64_t summary_start = 0;
   std::uint64_t summary_offset_start = 0;
@@ -131,6 +144,8 @@ void encode_message(Bytes& out, std::uint16_t channel_id, std::uint32_t sequence
 void encode(Bytes& out, const ChunkIndex& r);
 void encode(Bytes& out, const Statistics& r);
 void encode(Bytes& out, const SummaryOffset& r);
+void encode(Bytes& out, const Metadata& r);
+void encode(Bytes& out, const MetadataIndex& r);
 void encode_message_index(Bytes& out, std::uint16_t channel_id,
                           const std::vector<std::pair<std::uint64_t, std::uint64_t>>& entries);
 void encode_data_end(Bytes& out, std::uint32_t data_section_crc);
@@ -147,6 +162,8 @@ ChunkIndex decode_chunk_index(std::span<const std::uint8_t> c);
 Statistics decode_statistics(std::span<const std::uint8_t> c);
 SummaryOffset decode_summary_offset(std::span<const std::uint8_t> c);
 Footer decode_footer(std::span<const std::uint8_t> c);
+Metadata decode_metadata(std::span<const std::uint8_t> c);
+MetadataIndex decode_metadata_index(std::span<const std::uint8_t> c);
 std::uint32_t decode_data_end(std::span<const std::uint8_t> c);
 
 // Reads the record starting at data[pos]: returns false (and leaves pos) when the range

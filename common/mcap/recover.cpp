@@ -9,6 +9,29 @@
 
 namespace despin::mcap {
 
+namespace {
+
+// The list of unverified records stops growing here (the count stays exact).
+constexpr std::size_t kMaxUnverifiedListBytes = 1 << 20;
+}  // namespace
+
+Metadata recover_metadata(const RecoverReport& rep, const std::string& unverified) {
+  Metadata m{kRecoverMetadataName, {}};
+  auto& kv = m.metadata;
+  kv["input_bytes"] = std::to_string(rep.input_bytes);
+  kv["bytes_used"] = std::to_string(rep.bytes_used);
+  kv["chunks_kept"] = std::to_string(rep.chunks_kept);
+  kv["chunks_dropped"] = std::to_string(rep.chunks_dropped);
+  kv["messages"] = std::to_string(rep.messages);
+  kv["messages_orphaned"] = std::to_string(rep.messages_orphaned);
+  kv["stop_reason"] = rep.stop_reason;
+  kv["data_crc"] = to_string(rep.data_crc);
+  kv["unverified_records"] = std::to_string(rep.unverified_records);
+  kv["unverified"] = unverified;
+  kv["complete"] = rep.complete() ? "true" : "false";
+  return m;
+}
+
 RecoverReport recover(std::span<const std::uint8_t> in, MessageSink& out) {
   RecoverReport rep;
   rep.input_bytes = in.size();
@@ -20,18 +43,26 @@ RecoverReport recover(std::span<const std::uint8_t> in, MessageSink& out) {
   // (found by fuzzing: a message on channel 0 threw out of recover).
   std::map<std::uint16_t, std::uint16_t> channels;
   std::uint64_t kept_without_crc = 0;  // records no chunk CRC covers
+  std::string without_crc;              // ... one line each, as written into the output
   bool in_verified_chunk = false;
+  auto note = [&](const std::string& line) {
+    if (in_verified_chunk) return;
+    ++kept_without_crc;
+    if (without_crc.size() < kMaxUnverifiedListBytes) without_crc += line + "\n";
+  };
+  std::map<std::uint16_t, std::string> topics;  // input channel id → topic
   auto handle = [&](const RecordView& r) {
-    if (!in_verified_chunk && (r.op == Op::Schema || r.op == Op::Channel || r.op == Op::Message))
-      ++kept_without_crc;
     switch (r.op) {
       case Op::Schema: {
         auto s = decode_schema(r.content);
+        note("schema " + std::to_string(s.id) + " " + s.name);
         if (s.id != 0 && schemas.insert(s.id).second) out.add_schema(s);
         break;
       }
       case Op::Channel: {
         auto c = decode_channel(r.content);
+        note("channel " + c.topic);
+        topics.try_emplace(c.id, c.topic);
         if (c.schema_id != 0 && !schemas.count(c.schema_id)) c.schema_id = 0;
         if (!channels.count(c.id)) {
           const std::uint16_t input_id = c.id;
@@ -47,6 +78,8 @@ RecoverReport recover(std::span<const std::uint8_t> in, MessageSink& out) {
           ++rep.messages_orphaned;
           break;
         }
+        note("message " + topics[m.channel_id] + " sequence " + std::to_string(m.sequence) +
+             " log_time_ns " + std::to_string(m.log_time_ns));
         out.write(MessageRef{ch->second, m.sequence, m.log_time_ns, m.publish_time_ns, m.data});
         ++rep.messages;
         break;
@@ -96,6 +129,7 @@ RecoverReport recover(std::span<const std::uint8_t> in, MessageSink& out) {
     rep.bytes_used = p;
   }
   rep.unverified_records = rep.data_crc == DataCrcState::kMatch ? 0 : kept_without_crc;
+  out.add_metadata(recover_metadata(rep, rep.unverified_records ? without_crc : ""));
   return rep;
 }
 

@@ -34,6 +34,16 @@ struct RecoverReport {
   bool complete() const { return reached_data_end && data_crc != DataCrcState::kMismatch && unverified_records == 0; }
 };
 
+// The output of recover always ends with one Metadata record of this name: the report's
+// figures as strings (input_bytes, bytes_used, chunks_kept, chunks_dropped, messages,
+// messages_orphaned, stop_reason, data_crc, unverified_records, complete) and "unverified",
+// one line per record no CRC vouches for ("schema 1 despin::TwinState", "channel
+// despin_TwinState", "message despin_TwinState sequence 5 log_time_ns 123"; empty when none;
+// the list stops growing at 1 MiB, the count stays exact). A reader of the recovered file
+// alone sees what it may not trust.
+inline constexpr const char* kRecoverMetadataName = "despin.recover";
+Metadata recover_metadata(const RecoverReport& rep, const std::string& unverified);
+
 // Throws FormatError only when the input does not even start with the MCAP magic.
 RecoverReport recover(std::span<const std::uint8_t> input, MessageSink& out);
 RecoverReport recover_file(const std::string& in_path, const std::string& out_path, WriterOptions options = {});

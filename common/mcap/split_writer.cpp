@@ -66,6 +66,11 @@ void SplittingWriter::write(const MessageRef& m) {
   current_->write(m);
 }
 
+void SplittingWriter::add_metadata(const Metadata& metadata) {
+  if (!current_) throw std::logic_error("mcap::SplittingWriter: add_metadata after close");
+  current_->add_metadata(metadata);
+}
+
 void SplittingWriter::flush() {
   if (current_) current_->flush();
 }

@@ -27,6 +27,7 @@ class SplittingWriter : public MessageSink {
   std::uint16_t add_schema(const Schema& schema) override;
   std::uint16_t add_channel(const Channel& channel) override;
   void write(const MessageRef& message) override;
+  void add_metadata(const Metadata& metadata) override;  // into the current part
   void flush() override;
   void close() override;
 

@@ -45,7 +45,7 @@ std::uint64_t Writer::size_estimate() const {
            chunk_index_.size() * (kRecordPrefix + 6) + kRecordPrefix + 64 + 10 * chunk_index_.size();
   }
   const std::uint64_t stats = kRecordPrefix + 46 + 10 * (channels_.size() + 1);
-  const std::uint64_t tail = 13 + 4 * (kRecordPrefix + 17) + kRecordPrefix + kFooterContent + kMagic.size();
+  const std::uint64_t tail = 13 + 5 * (kRecordPrefix + 17) + kRecordPrefix + kFooterContent + kMagic.size();
   return offset_ + open + summary_bytes_ + stats + tail;
 }
 
@@ -172,6 +172,20 @@ void Writer::close_chunk() {
   chunk_index_.clear();
 }
 
+void Writer::add_metadata(const Metadata& metadata) {
+  if (closed_) throw std::logic_error("mcap::Writer: add_metadata after close");
+  close_chunk();  // a Metadata record never sits inside a chunk
+  Bytes b;
+  encode(b, metadata);
+  const MetadataIndex index{offset_, b.size(), metadata.name};
+  emit(b);
+  Bytes i;
+  encode(i, index);
+  summary_bytes_ += i.size();
+  metadata_indexes_.push_back(index);
+  stats_.metadata_count = static_cast<std::uint32_t>(metadata_indexes_.size());
+}
+
 void Writer::flush() {
   if (closed_) return;
   close_chunk();
@@ -200,6 +214,7 @@ void Writer::close() {
   group(Op::Channel, [&] { for (const auto& x : channels_) encode(s, x); });
   group(Op::Statistics, [&] { encode(s, stats_); });
   group(Op::ChunkIndex, [&] { for (const auto& x : chunk_indexes_) encode(s, x); });
+  group(Op::MetadataIndex, [&] { for (const auto& x : metadata_indexes_) encode(s, x); });
   const std::uint64_t summary_offset_start = summary_start + s.size();
   for (const auto& g : groups) encode(s, g);
 

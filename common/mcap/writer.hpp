@@ -49,6 +49,7 @@ class Writer : public MessageSink {
   void write(const Message& m) {
     write(MessageRef{m.channel_id, m.sequence, m.log_time_ns, m.publish_time_ns, m.data});
   }
+  void add_metadata(const Metadata& metadata) override;  // closes the open chunk first
   void flush() override;   // closes the open chunk (if any) and flushes the sink
   void close() override;
 
@@ -73,6 +74,7 @@ class Writer : public MessageSink {
   std::vector<Schema> schemas_;
   std::vector<Channel> channels_;
   std::vector<ChunkIndex> chunk_indexes_;
+  std::vector<MetadataIndex> metadata_indexes_;
   Statistics stats_;
 
   Bytes chunk_;   // uncompressed records of the open chunk

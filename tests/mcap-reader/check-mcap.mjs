@@ -5,7 +5,10 @@
 // of its channel).
 //
 // usage: node check-mcap.mjs FILE.mcap [--expect TOPIC=COUNT]... [--min TOPIC=COUNT]...
-// Prints a JSON summary on stdout; exits 1 with a message on the first failed check.
+//                                       [--metadata NAME]
+// Prints a JSON summary on stdout (with --metadata: "metadata", the pairs of every Metadata
+// record of that name, read through the summary's MetadataIndex); exits 1 with a message on
+// the first failed check.
 import { readFileSync } from "node:fs";
 import { McapIndexedReader, McapStreamReader } from "@mcap/core";
 import { parseIDL } from "@foxglove/omgidl-parser";
@@ -23,7 +26,13 @@ if (args.length < 1) fail("usage: node check-mcap.mjs FILE.mcap [--expect TOPIC=
 const file = args[0];
 const expect = new Map();
 const atLeast = new Map();
+let metadataName;
 for (let i = 1; i < args.length; i += 2) {
+  if (args[i] === "--metadata") {
+    metadataName = args[i + 1];
+    if (!metadataName) fail("--metadata needs a NAME");
+    continue;
+  }
   const [topic, count] = (args[i + 1] ?? "").split("=");
   if (!topic || count === undefined || !/^\d+$/.test(count)) fail(`bad argument ${args[i]} ${args[i + 1]}`);
   if (args[i] === "--expect") expect.set(topic, BigInt(count));
@@ -112,4 +121,8 @@ for (const [topic, n] of atLeast)
 
 const out = { file, records, messages: total.toString(), chunks: reader.chunkIndexes.length, topics: {} };
 for (const [t, n] of Object.entries(perTopic)) out.topics[t] = n.toString();
+if (metadataName !== undefined) {
+  out.metadata = [];
+  for await (const m of reader.readMetadata({ name: metadataName })) out.metadata.push(Object.fromEntries(m.metadata));
+}
 process.stdout.write(JSON.stringify(out) + "\n");

@@ -43,10 +43,20 @@ TEST(McapCorruptInput, IntactFileDataCrcMatches) {
   const Bytes f = write_file(200, opt);
   EXPECT_EQ(check_data_crc(f).state, DataCrcState::kMatch);
   EXPECT_NO_THROW(require_data_crc(f, "f.mcap"));
-  const RecoverReport rep = recover_into_memory(f);
+  Bytes out;
+  const RecoverReport rep = recover_into_memory(f, &out);
   EXPECT_EQ(rep.data_crc, DataCrcState::kMatch);
   EXPECT_EQ(rep.unverified_records, 0u);
   EXPECT_TRUE(rep.complete());
+  const Reader r(out);
+  EXPECT_NO_THROW(r.verify());
+  const auto marks = r.metadata(kRecoverMetadataName);
+  ASSERT_EQ(marks.size(), 1u);
+  EXPECT_EQ(marks[0].metadata.at("complete"), "true");
+  EXPECT_EQ(marks[0].metadata.at("data_crc"), "match");
+  EXPECT_EQ(marks[0].metadata.at("unverified_records"), "0");
+  EXPECT_EQ(marks[0].metadata.at("unverified"), "");
+  EXPECT_EQ(marks[0].metadata.at("messages"), "200");
 }
 
 TEST(McapCorruptInput, CorruptSchemaFailsTheDataCrcAndRecoverMarksIt) {
@@ -72,11 +82,27 @@ TEST(McapCorruptInput, CorruptSchemaFailsTheDataCrcAndRecoverMarksIt) {
     EXPECT_EQ(std::string(e.what()), expected);
   }
   // recover keeps what it can but says the result is not a verified copy.
-  const RecoverReport rep = recover_into_memory(f);
+  Bytes out;
+  const RecoverReport rep = recover_into_memory(f, &out);
   EXPECT_TRUE(rep.reached_data_end);
   EXPECT_EQ(rep.data_crc, DataCrcState::kMismatch);
   EXPECT_EQ(rep.unverified_records, 4u);  // 2 schemas + 2 channels outside the chunks
   EXPECT_FALSE(rep.complete());
+  // ... and the recovered file itself says which records those are.
+  const Reader in(f), r(out);
+  EXPECT_NO_THROW(r.verify());
+  const auto marks = r.metadata(kRecoverMetadataName);
+  ASSERT_EQ(marks.size(), 1u);
+  const auto& kv = marks[0].metadata;
+  std::string expected;
+  for (const auto& [id, s] : in.schemas()) expected += "schema " + std::to_string(id) + " " + s.name + "\n";
+  for (const auto& [id, c] : in.channels()) expected += "channel " + c.topic + "\n";
+  EXPECT_EQ(kv.at("unverified"), expected);
+  EXPECT_EQ(kv.at("unverified_records"), "4");
+  EXPECT_EQ(kv.at("data_crc"), "mismatch");
+  EXPECT_EQ(kv.at("complete"), "false");
+  EXPECT_EQ(kv.at("chunks_dropped"), "0");
+  EXPECT_EQ(kv.at("messages"), "200");
 }
 
 TEST(McapCorruptInput, HugeChunkSizeClaimIsNeverAllocated) {
