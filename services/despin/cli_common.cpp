@@ -21,21 +21,6 @@ scenario::LoadedScenario ScenarioArgs::load(const std::vector<scenario::Override
   return scenario::load_scenario(path, overrides);
 }
 
-void require_laser_outside_target(const scenario::LoadedScenario& scn, const mission::TargetModel& model) {
-  const double r = model.scene().bounding_radius_m();
-  const double d = scn.laser_position_N_m.norm();
-  // The merit maps view the target over asin(r / d) · 1.05 and need that below 90°.
-  if (d > r && std::asin(r / d) * 1.05 < M_PI / 2) return;
-  char msg[320];
-  std::snprintf(msg, sizeof msg,
-                "%s: geometry.laser_position_N_m: distance %.6g m is %s the target's bounding sphere "
-                "(radius %.6g m about the centre of mass, mesh %s); the laser must see the target "
-                "from outside (distance > %.6g m)",
-                scn.source_path.c_str(), d, d > r ? "too close to" : "inside", r,
-                scn.proto.target().mesh_path().c_str(), r / std::sin(M_PI / 2 / 1.05));
-  throw std::invalid_argument(msg);
-}
-
 int guarded(const std::string& command, const std::function<int()>& body) {
   try {
     return body();

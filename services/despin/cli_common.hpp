@@ -10,10 +10,6 @@
 
 #include "scenario/scenario_loader.hpp"
 
-namespace despin::mission {
-class TargetModel;  // mission/target_model.hpp
-}
-
 namespace despin::cli {
 
 // Options every scenario-taking command has: SCENARIO and repeated --set path=value.
@@ -24,10 +20,6 @@ struct ScenarioArgs {
   // Loads the scenario with the --set overrides plus `extra` (e.g. from --pulses).
   scenario::LoadedScenario load(const std::vector<scenario::Override>& extra = {}) const;
 };
-
-// Throws std::invalid_argument when the laser sits inside the target's bounding sphere or so
-// close that the optimiser's view of it reaches 90° (the merit maps would refuse it mid-run).
-void require_laser_outside_target(const scenario::LoadedScenario& scn, const mission::TargetModel& model);
 
 // Runs `body`, turning any exception into "despin <cmd>: <message>" on stderr and exit 1.
 int guarded(const std::string& command, const std::function<int()>& body);

@@ -18,7 +18,7 @@ void add_check_command(CLI::App& app, std::function<int()>& run) {
       return guarded("check", [&] {
         const auto scn = args->load();
         const mission::TargetModel model(scn);
-        require_laser_outside_target(scn, model);
+        mission::require_laser_outside_target(scn, model);
         std::cout << "# " << scn.source_path << ": OK (hash " << scn.hash << ")\n"
                   << scenario::resolved_text(scn);
         return 0;

@@ -119,7 +119,7 @@ int run_mission(const RunArgs& args, CLI::App* cmd) {
     distributed_report = std::move(d.report);
   } else {
     const mission::TargetModel model(scn);
-    require_laser_outside_target(scn, model);
+    mission::require_laser_outside_target(scn, model);
     mission::MapPictureRequest pictures{{}, out_dir + "/maps"};
     for (double t : a->map_pictures_at_s) {
       pictures.seqs.push_back(static_cast<uint64_t>(std::llround(t * scn.rep_rate_hz)));

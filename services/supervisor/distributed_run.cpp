@@ -8,6 +8,7 @@
 #include "dds/participant.hpp"
 #include "kit/service_shell.hpp"
 #include "kit/stop_signals.hpp"
+#include "mission/cores/target_model.hpp"
 #include "mission/estimation/estimator_config.hpp"
 #include "process_group.hpp"
 #include "recorder_process.hpp"
@@ -289,6 +290,12 @@ std::vector<std::string> services_for(const scenario::LoadedScenario& scn) {
 
 DistributedResult run_distributed(const scenario::LoadedScenario& scn, const mission::StopRule& stop,
                                   const DistributedOptions& options, const mission::ProgressFn& progress) {
+  {
+    // Refused before any service starts, with despin check's message: the optimiser would
+    // otherwise fail inside its first merit map. Also surfaces a mesh the services would refuse.
+    const mission::TargetModel model(scn);
+    mission::require_laser_outside_target(scn, model);
+  }
   set_rt_priority(options.rt_priority, "despin run");
   Wakeup wakeup;
   StopSignals signals([&](int) { wakeup.request_stop(); });  // before any DDS thread exists

@@ -51,6 +51,26 @@ TEST(BadInputCli, LaserInsideTheTargetRefusedByCheck) {
                      "bounding sphere (radius");
 }
 
+// The distributed supervisor refuses the same scenario before it starts any service (the
+// optimiser used to fail inside its first merit map), with check's message word for word.
+TEST(BadInputCli, LaserInsideTheTargetRefusedBeforeServicesStart) {
+  const std::string set = " --set geometry.laser_position_N_m.x=-0.5";
+  const Result c = despin("check " + kDmsp + set);
+  ASSERT_EQ(c.status, 1) << c.out;
+  const std::string message = c.out.substr(std::string("despin check: ").size());
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / ("despin_laser_inside_" + std::to_string(::getpid()));
+  const Result r = despin("run " + kDmsp + set + " --mode distributed --no-plots --no-record --out " +
+                          out.string());
+  EXPECT_EQ(r.status, 1) << r.out;
+  const size_t last = r.out.rfind("despin run: ");
+  ASSERT_NE(last, std::string::npos) << r.out;
+  EXPECT_EQ(r.out.substr(last), "despin run: " + message);
+  EXPECT_EQ(r.out.find("services ready"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("despin-optimiser"), std::string::npos) << r.out;
+  std::filesystem::remove_all(out);
+}
+
 TEST(BadInputCli, MeritExpressionRefusedByCheck) {
   expect_both_refuse("--set 'optimiser.merit_expression=sqrt(-1)'",
                      "optimiser.merit_expression: evaluates to nan at Lx=-0.01");

@@ -1,5 +1,7 @@
 #include "mission/cores/target_model.hpp"
 
+#include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "geometry/mesh_loader.hpp"
@@ -32,6 +34,21 @@ TargetModel::TargetModel(const scenario::LoadedScenario& scn, trace::TracerConfi
   }
   scene_ = std::make_unique<geometry::EmbreeScene>(mesh_);
   tracer_ = std::make_unique<trace::AblationTracer>(*scene_, scn.materials, scn.beam, tracer_cfg);
+}
+
+void require_laser_outside_target(const scenario::LoadedScenario& scn, const TargetModel& model) {
+  const double r = model.scene().bounding_radius_m();
+  const double d = scn.laser_position_N_m.norm();
+  // The merit maps view the target over asin(r / d) · 1.05 and need that below 90°.
+  if (d > r && std::asin(r / d) * 1.05 < M_PI / 2) return;
+  char msg[320];
+  std::snprintf(msg, sizeof msg,
+                "%s: geometry.laser_position_N_m: distance %.6g m is %s the target's bounding sphere "
+                "(radius %.6g m about the centre of mass, mesh %s); the laser must see the target "
+                "from outside (distance > %.6g m)",
+                scn.source_path.c_str(), d, d > r ? "too close to" : "inside", r,
+                scn.proto.target().mesh_path().c_str(), r / std::sin(M_PI / 2 / 1.05));
+  throw std::invalid_argument(msg);
 }
 
 }  // namespace despin::mission

@@ -34,4 +34,10 @@ class TargetModel {
   std::unique_ptr<trace::AblationTracer> tracer_;  // references *scene_
 };
 
+// Throws std::invalid_argument "<scenario>: geometry.laser_position_N_m: distance ... m is
+// inside the target's bounding sphere ..." when the laser sits inside the target's bounding
+// sphere or so close that the optimiser's view of it reaches 90° (the merit maps would refuse
+// it mid-run). `despin check`, the in-process run and the supervisor call it before any pulse.
+void require_laser_outside_target(const scenario::LoadedScenario& scn, const TargetModel& model);
+
 }  // namespace despin::mission
