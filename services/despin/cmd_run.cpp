@@ -107,6 +107,10 @@ int run_mission(const RunArgs& args, CLI::App* cmd) {
   if (distributed) {
     services::DistributedOptions options = a->distributed;
     if (!a->no_record) options.record_path = out_dir + "/run.mcap";
+    // Where despin-twin keeps its last applied state for a restart (docs/faults.md): fresh
+    // for every run, removed after a good one.
+    options.twin_checkpoint = out_dir + "/twin.checkpoint";
+    std::filesystem::remove(options.twin_checkpoint);
     if (options.security_dir.empty()) {
       std::cerr << "despin run: INSECURE: DDS Security is off (any participant on the domain may command the "
                    "laser); pass --security-dir DIR (docs/security.md)" << std::endl;
@@ -117,6 +121,7 @@ int run_mission(const RunArgs& args, CLI::App* cmd) {
     auto d = services::run_distributed(scn, stop, options, progress);
     result = std::move(d.run);
     distributed_report = std::move(d.report);
+    std::filesystem::remove(options.twin_checkpoint);
   } else {
     const mission::TargetModel model(scn);
     mission::require_laser_outside_target(scn, model);

@@ -52,13 +52,13 @@ class DistributedRun {
     try {
       if (recorder_joins_last()) {
         monitor_.announce();
-        services_.start(service_args());
+        services_.start(service_args(), per_service_args());
         wait_for_heartbeats();
         start_recorder();
       } else {
         start_recorder();
         monitor_.announce();
-        services_.start(service_args());
+        services_.start(service_args(), per_service_args());
       }
       if (!options_.pid_file.empty()) services_.write_pid_file(options_.pid_file);
       wait_until_ready();
@@ -96,6 +96,13 @@ class DistributedRun {
       args.push_back(options_.security_dir);
     }
     return args;
+  }
+
+  // The twin checkpoints its state where the supervisor says (open loop only: docs/faults.md),
+  // so that a twin killed and started again with the same flag resumes from it.
+  std::map<std::string, std::vector<std::string>> per_service_args() const {
+    if (options_.twin_checkpoint.empty() || run_.closed_loop) return {};
+    return {{"despin-twin", {"--checkpoint", options_.twin_checkpoint}}};
   }
 
   // Secure runs start the (Cyclone DDS) recorder after every service has authenticated with

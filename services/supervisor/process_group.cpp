@@ -34,9 +34,13 @@ ProcessGroup::ProcessGroup(std::string dir, std::vector<std::string> names)
   }
 }
 
-void ProcessGroup::start(const std::vector<std::string>& args) {
-  for (const auto& name : names_)
-    children_.push_back(std::make_unique<ChildProcess>(name, (fs::path(dir_) / name).string(), args));
+void ProcessGroup::start(const std::vector<std::string>& args,
+                         const std::map<std::string, std::vector<std::string>>& extra) {
+  for (const auto& name : names_) {
+    std::vector<std::string> a = args;
+    if (const auto it = extra.find(name); it != extra.end()) a.insert(a.end(), it->second.begin(), it->second.end());
+    children_.push_back(std::make_unique<ChildProcess>(name, (fs::path(dir_) / name).string(), a));
+  }
 }
 
 void ProcessGroup::write_pid_file(const std::string& path) const {

@@ -3,6 +3,7 @@
 // (RunControl STOP by the caller, then SIGTERM, then SIGKILL), every child reaped.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,7 +18,9 @@ class ProcessGroup {
   // Checks that every binary exists in `dir` before anything starts (throws naming it).
   ProcessGroup(std::string dir, std::vector<std::string> names);
 
-  void start(const std::vector<std::string>& args);  // the same flags for every service
+  // The same flags for every service, plus `extra` ones for the services it names.
+  void start(const std::vector<std::string>& args,
+             const std::map<std::string, std::vector<std::string>>& extra = {});
   void write_pid_file(const std::string& path) const;
   const std::vector<std::string>& names() const { return names_; }
 

@@ -24,6 +24,7 @@ struct DistributedOptions {
   std::string pid_file;             // if set: "name pid" per service, one a line
   std::string record_path;          // if set: despin-recorder records every topic into this MCAP
   std::string security_dir;         // if set: DDS Security for every participant of the run (make-pki.sh)
+  std::string twin_checkpoint;      // if set (open loop): despin-twin --checkpoint, removed after a good run
   SupervisorTimeouts timeouts;
 };
 

@@ -27,6 +27,9 @@ void TwinService::add_flags(CLI::App& app, Options& options) {
   app.add_option("--peer-timeout", options.peer_timeout_s,
                  "seconds without a heartbeat after which a peer counts as vanished")
       ->check(CLI::PositiveNumber);
+  app.add_option("--checkpoint", options.checkpoint_path,
+                 "file of the last applied state (written before every TwinState); a twin started "
+                 "with the file of its run resumes from it (docs/faults.md)");
   app.add_option("--resend-after", options.resend_after_s,
                  "lockstep: republish TwinState k when PulseResult k is this many seconds late")
       ->check(CLI::PositiveNumber);
@@ -40,13 +43,16 @@ TwinService::TwinService(dds::Participant& participant, ServiceShell& shell,
                          const scenario::LoadedScenario& scn, TwinOptions options)
     : state_out_(participant), pulse_in_(participant), peers_in_(participant),
       shell_(shell), options_(options), model_(scn), core_(mission::twin_config(scn, model_)),
-      stop_(mission::stop_rule(scn)), peer_names_(shell.heartbeat_peers()) {
+      stop_(mission::stop_rule(scn)), scenario_hash_(scn.hash), peer_names_(shell.heartbeat_peers()) {
   pulse_in_.on_data([this] { shell_.wakeup().notify(); });
   peers_in_.on_data([this] { shell_.wakeup().notify(); });
   if (mission::resync_policy(scn) != mission::ResyncPolicy::kNone) {
     estimator_.emplace(mission::estimator_config(scn, model_));
     measurements_in_.emplace(participant);
     measurements_in_->on_data([this] { shell_.wakeup().notify(); });
+    if (!options_.checkpoint_path.empty())
+      throw std::invalid_argument("--checkpoint: a closed-loop twin (resync policy != none) has estimator "
+                                  "state that is not checkpointed (docs/faults.md)");
   }
   const auto pacing = scn.proto.run().pacing();
   if (pacing != scenario::PACING_LOCKSTEP) {
@@ -78,8 +84,30 @@ void TwinService::take_measurements() {
   if (!batch.empty()) estimator_->add(batch);  // late ones are applied at their stamps
 }
 
+void TwinService::write_checkpoint() const {
+  const mission::TwinState s = core_.state();
+  write_twin_checkpoint(options_.checkpoint_path, {shell_.target_id(), scenario_hash_, s.seq, s.q_BN,
+                                                   s.omega_BN_B_rad_s, pulses_applied_});
+}
+
+void TwinService::resume_from_checkpoint() {
+  const auto c = read_twin_checkpoint(options_.checkpoint_path);
+  if (!c) return;
+  if (c->target_id != shell_.target_id() || c->scenario_hash != scenario_hash_) {
+    std::cerr << shell_.name() << ": " << options_.checkpoint_path << " belongs to another run (target "
+              << c->target_id << "); starting from the scenario's initial state" << std::endl;
+    return;
+  }
+  core_.restore(c->seq, c->q_BN, c->omega_BN_B_rad_s);
+  pulses_applied_ = c->pulses_applied;
+  std::cerr << shell_.name() << ": resuming from " << options_.checkpoint_path << " at seq " << c->seq
+            << " (" << c->pulses_applied << " pulses applied)" << std::endl;
+}
+
 void TwinService::publish_state(bool repeat) {
   const mission::TwinState s = current();
+  // The state is applied once it is on disk, before anyone can act on it.
+  if (!repeat && !options_.checkpoint_path.empty()) write_checkpoint();
   despin::TwinState w = to_wire(s, shell_.target_id());
   if (estimator_) {
     const mission::EstimateFigures e = mission::estimate_figures(estimator_->estimate());
@@ -123,6 +151,18 @@ void TwinService::apply(const despin::PulseResult* r) {
 
 void TwinService::check_peers() {
   const auto now = Clock::now();
+  const auto timeout = std::chrono::duration<double>(options_.peer_timeout_s);
+  // A gap in this loop longer than half the timeout means the twin itself did not run (it was
+  // frozen by SIGSTOP, or starved): the peers' silence over that gap is ours, not theirs, and
+  // their queued heartbeats may not have been delivered yet. Judge them from now on.
+  if (last_peer_check_ != Clock::time_point{} && now - last_peer_check_ > timeout / 2) {
+    std::cerr << shell_.name() << ": own loop stalled for "
+              << std::chrono::duration<double>(now - last_peer_check_).count()
+              << " s (frozen or starved) at seq " << current().seq
+              << "; peers' heartbeats are judged from now" << std::endl;
+    for (auto& [name, p] : peers_) p.last_beat = now;
+  }
+  last_peer_check_ = now;
   for (const auto& st : peers_in_.take_all()) {
     if (st.service_name() == shell_.name()) continue;
     if (!st.target_id().empty() && st.target_id() != shell_.target_id()) continue;
@@ -135,7 +175,6 @@ void TwinService::check_peers() {
                 << "); continuing at seq " << current().seq << std::endl;
     }
   }
-  const auto timeout = std::chrono::duration<double>(options_.peer_timeout_s);
   for (const std::string& name : peer_names_) {
     auto it = peers_.find(name);
     if (it == peers_.end() || it->second.vanished) continue;
@@ -183,6 +222,7 @@ int TwinService::run() {
   last_state_readers_ = state_out_.status().matched_readers;
   last_alive_tracers_ = pulse_in_.status().alive_writers;
 
+  if (!options_.checkpoint_path.empty()) resume_from_checkpoint();
   publish_state(false);
   auto slot_end = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                      std::chrono::duration<double>(period_s_));

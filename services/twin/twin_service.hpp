@@ -15,12 +15,14 @@
 #include "mission/cores/twin_core.hpp"
 #include "mission/estimation/twin_estimator.hpp"
 #include "kit/service_shell.hpp"
+#include "twin_checkpoint.hpp"
 
 namespace despin::services {
 
 struct TwinOptions {
   double peer_timeout_s = 3.0;  // heartbeat age after which a peer counts as vanished
   double resend_after_s = 2.0;  // lockstep: republish TwinState k when PulseResult k is this late
+  std::string checkpoint_path;  // last applied state, resumed from after a restart ("" = none)
 };
 
 class TwinService {
@@ -50,6 +52,8 @@ class TwinService {
   mission::TwinState current() const;  // the twin core's state, or the estimator's
   void take_measurements();
   despin::ServiceState service_state() const;
+  void resume_from_checkpoint();  // --checkpoint of this run: continue where the last twin stopped
+  void write_checkpoint() const;
 
   ServiceShell& shell_;
   TwinOptions options_;
@@ -57,6 +61,7 @@ class TwinService {
   mission::TwinCore core_;
   std::optional<mission::TwinEstimator> estimator_;  // resync policy != none
   mission::StopRule stop_;
+  std::string scenario_hash_;
   Pacing pacing_ = Pacing::kLockstep;
   double period_s_ = 0.02;  // wall-clock pulse period (1 / (f_rep · scale)) in realtime
   ServiceCounters counters_;
@@ -73,6 +78,7 @@ class TwinService {
   std::vector<std::string> peer_names_;  // the services whose heartbeats are watched (topology)
   uint32_t measurements_since_state_ = 0, last_measurements_ = 0;
   std::chrono::steady_clock::time_point last_publish_{};
+  std::chrono::steady_clock::time_point last_peer_check_{};  // a long gap: the twin itself stalled
 };
 
 }  // namespace despin::services

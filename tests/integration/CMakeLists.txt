@@ -41,3 +41,5 @@ add_executable(security_injector security_injector.cpp)
 target_link_libraries(security_injector PRIVATE despin_dds despin_warnings)
 set_target_properties(security_injector PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 despin_integration_test(security 190 600)
+# Process faults (docs/faults.md): kill -9 and restart, SIGSTOP, the supervisor killed.
+despin_integration_test(process_faults 198 600)

@@ -26,6 +26,11 @@ TwinState TwinCore::state() const {
   return s;
 }
 
+void TwinCore::restore(uint64_t seq, const Quat& q_BN, const Vec3& omega_BN_B_rad_s) {
+  body_.reset(physics::RigidBodyState{q_BN, omega_BN_B_rad_s});
+  seq_ = seq;
+}
+
 void TwinCore::step(const Vec3& delta_L_N_kgm2_s) {
   body_.apply_delta_L_N(delta_L_N_kgm2_s);
   body_.propagate(1.0 / cfg_.rep_rate_hz);

@@ -32,6 +32,9 @@ class TwinCore {
   // Applies pulse `seq`'s angular impulse (zero for a held pulse) at the pulse time, then
   // propagates torque-free to the next pulse and advances seq.
   void step(const Vec3& delta_L_N_kgm2_s);
+  // Continues from a state this core produced (a checkpoint of a killed twin): attitude,
+  // rates and seq; t_s and L_N follow from them. Bit-identical to never having stopped.
+  void restore(uint64_t seq, const Quat& q_BN, const Vec3& omega_BN_B_rad_s);
   const TwinConfig& config() const { return cfg_; }
   const physics::RigidBody& body() const { return body_; }
 
