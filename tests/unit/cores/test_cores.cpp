@@ -38,6 +38,27 @@ TEST(TwinCore, AppliesTheImpulseThenPropagatesOnePulsePeriod) {
   EXPECT_NEAR(angle, (s0.omega_BN_B_rad_s.z() + (-1e-3 / 460.0)) * 0.02, 1e-12);
 }
 
+// A killed twin's successor restores the checkpointed state and must continue bit for bit.
+TEST(TwinCore, RestoredStateContinuesBitIdentically) {
+  TwinConfig c = dmsp_twin();
+  c.initial.omega_BN_B = Vec3(0.05, -0.02, 2 * M_PI / 7.6);  // tumbling: every component moves
+  TwinCore a(c), b(c);
+  const Vec3 kick(2e-4, -1e-4, -3e-4);
+  for (int i = 0; i < 7; ++i) a.step(kick);
+  const TwinState at = a.state();
+  b.restore(at.seq, at.q_BN, at.omega_BN_B_rad_s);
+  for (int i = 0; i < 5; ++i) {
+    a.step(kick);
+    b.step(kick);
+  }
+  const TwinState x = a.state(), y = b.state();
+  EXPECT_EQ(y.seq, 12u);
+  EXPECT_EQ(x.t_s, y.t_s);
+  EXPECT_EQ(x.q_BN.coeffs(), y.q_BN.coeffs());
+  EXPECT_EQ(x.omega_BN_B_rad_s, y.omega_BN_B_rad_s);
+  EXPECT_EQ(x.L_N_kgm2_s, y.L_N_kgm2_s);
+}
+
 TEST(TwinCore, ResetReturnsToTheInitialState) {
   TwinCore twin(dmsp_twin());
   for (int i = 0; i < 10; ++i) twin.step(Vec3(1e-4, 0, -1e-4));
