@@ -104,6 +104,7 @@ int run_mission(const RunArgs& args, CLI::App* cmd) {
   }
   mission::RunResult result;
   nlohmann::json distributed_report;
+  std::string failure;  // a distributed run that failed after it started
   if (distributed) {
     services::DistributedOptions options = a->distributed;
     if (!a->no_record) options.record_path = out_dir + "/run.mcap";
@@ -118,10 +119,17 @@ int run_mission(const RunArgs& args, CLI::App* cmd) {
       std::cerr << "despin run: DDS Security on (identities, permissions and governance from "
                 << options.security_dir << ")" << std::endl;
     }
-    auto d = services::run_distributed(scn, stop, options, progress);
-    result = std::move(d.run);
-    distributed_report = std::move(d.report);
-    std::filesystem::remove(options.twin_checkpoint);
+    try {
+      auto d = services::run_distributed(scn, stop, options, progress);
+      result = std::move(d.run);
+      distributed_report = std::move(d.report);
+      std::filesystem::remove(options.twin_checkpoint);
+    } catch (services::RunFailed& f) {
+      // Outputs of what ran, marked incomplete; the error is raised after they are written.
+      failure = f.what();
+      result = std::move(f.partial.run);
+      distributed_report = std::move(f.partial.report);
+    }
   } else {
     const mission::TargetModel model(scn);
     mission::require_laser_outside_target(scn, model);
@@ -148,9 +156,17 @@ int run_mission(const RunArgs& args, CLI::App* cmd) {
   j["seed"] = scn.proto.run().seed();
   if (distributed) j["distributed"] = distributed_report;
   if (!resync_report.is_null()) j["resync"] = resync_report;
+  if (!failure.empty()) {
+    j["complete"] = false;
+    j["failure"] = failure;
+  }
   mission::write_pulses_csv(records, out_dir + "/pulses.csv");
   if (!a->no_plots) mission::write_mission_plots(records, out_dir);
   mission::write_summary_json(j, out_dir + "/summary.json");
+  if (!failure.empty()) {
+    throw std::runtime_error(failure + "; the " + std::to_string(records.size()) + " pulses that ran are in " +
+                             out_dir + "/pulses.csv and summary.json (\"complete\": false)");
+  }
   std::cout << j.dump(2) << std::endl;
   return 0;
 }

@@ -75,6 +75,22 @@ class DistributedRun {
       const double wall_s = seconds_since(t_start_);
       stop_all();
       return result(wall_s);
+    } catch (const Interrupted&) {
+      stop_all();
+      throw;
+    } catch (const std::exception& e) {
+      stop_all();
+      std::optional<DistributedResult> partial;
+      if (started_) {
+        try {
+          monitor_.end_at_last_state();
+          partial = result(seconds_since(t_start_));
+        } catch (const std::exception& j) {  // what ran does not join: the error alone
+          std::cerr << "despin run: no outputs of the failed run: " << j.what() << std::endl;
+        }
+      }
+      if (partial) throw RunFailed(e.what(), std::move(*partial));
+      throw;
     } catch (...) {
       stop_all();
       throw;
@@ -297,15 +313,17 @@ std::vector<std::string> services_for(const scenario::LoadedScenario& scn) {
 
 DistributedResult run_distributed(const scenario::LoadedScenario& scn, const mission::StopRule& stop,
                                   const DistributedOptions& options, const mission::ProgressFn& progress) {
+  set_rt_priority(options.rt_priority, "despin run");
+  Wakeup wakeup;
+  // Before any thread exists (DDS, and the TBB / Embree workers of the target model below):
+  // threads inherit the blocked stop signals, so only the sigwait thread receives Ctrl-C.
+  StopSignals signals([&](int) { wakeup.request_stop(); });
   {
     // Refused before any service starts, with despin check's message: the optimiser would
     // otherwise fail inside its first merit map. Also surfaces a mesh the services would refuse.
     const mission::TargetModel model(scn);
     mission::require_laser_outside_target(scn, model);
   }
-  set_rt_priority(options.rt_priority, "despin run");
-  Wakeup wakeup;
-  StopSignals signals([&](int) { wakeup.request_stop(); });  // before any DDS thread exists
   dds::ParticipantOptions po;
   po.profile_file = options.dds_profile;
   po.domain_id = options.domain_id;

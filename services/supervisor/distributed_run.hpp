@@ -28,11 +28,21 @@ struct DistributedResult {
   nlohmann::json report;   // summary.json "distributed": latencies, deadline misses, rates, services
 };
 
+// A run that failed after it started: the error, and what ran until then (the pulses the
+// join could complete), for outputs marked incomplete.
+class RunFailed : public std::runtime_error {
+ public:
+  RunFailed(const std::string& what, DistributedResult partial_result)
+      : std::runtime_error(what), partial(std::move(partial_result)) {}
+  DistributedResult partial;
+};
+
 // The services the supervisor starts for this scenario (from the topology), in start order.
 std::vector<std::string> services_for(const scenario::LoadedScenario& scn);
 
 // Throws (naming the service) when a binary is missing, a service fails or dies, discovery
-// times out or a pulse-cycle sample is lost; Interrupted on SIGINT / SIGTERM.
+// times out or a pulse-cycle sample is lost (RunFailed, with what ran, once the run had started
+// and its samples join); Interrupted on SIGINT / SIGTERM.
 DistributedResult run_distributed(const scenario::LoadedScenario& scn, const mission::StopRule& stop,
                                   const DistributedOptions& options,
                                   const mission::ProgressFn& progress = {});

@@ -63,6 +63,11 @@ class RunMonitor {
     double true_coupling_scale = 1.0;
   };
   Joined join() const;
+  // After a failure: the streams end at their last state (what ran), not at end_of_run.
+  void end_at_last_state() {
+    join_.allow_truncated();
+    truth_join_.allow_truncated();
+  }
   const std::vector<PulseArrival>& arrivals() const { return arrivals_.all(); }
   const std::map<std::string, despin::ServiceStatus>& status() const { return status_; }
 

@@ -52,6 +52,16 @@ run_and_kill dying despin-jitter 9
 grep -q "despin-jitter (pid [0-9]*) killed by signal 9 .*the other services were stopped" "$WORK/dying.err" \
   || { cat "$WORK/dying.err" >&2; fail "dying child: error does not name despin-jitter"; }
 echo "dying child: status $RC: $(grep despin-jitter "$WORK/dying.err" | head -1)"
+# ... and the pulses that ran are written, marked incomplete (summary "complete": false).
+[[ -s "$WORK/dying/pulses.csv" && -s "$WORK/dying/summary.json" ]] || fail "dying child: no outputs of what ran"
+rows=$(($(wc -l <"$WORK/dying/pulses.csv") - 1))
+[[ $rows -gt 0 ]] || fail "dying child: pulses.csv holds no pulse"
+[[ $(json "$WORK/dying/summary.json" "j['complete']") == False ]] || fail "dying child: summary not marked incomplete"
+json "$WORK/dying/summary.json" "j['failure']" | grep -q "despin-jitter (pid [0-9]*) killed by signal 9" ||
+  fail "dying child: summary failure does not name despin-jitter"
+grep -q "the $rows pulses that ran are in $WORK/dying/pulses.csv and summary.json (\"complete\": false)" "$WORK/dying.err" ||
+  { cat "$WORK/dying.err" >&2; fail "dying child: the error does not point at the outputs"; }
+echo "dying child: $rows pulses that ran written, summary marked incomplete"
 
 # 5. Ctrl-C (SIGINT to the supervisor): services stopped and reaped, status 130.
 run_and_kill interrupted supervisor INT

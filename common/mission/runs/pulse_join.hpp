@@ -49,6 +49,8 @@ struct PulseJoinOptions {
 class PulseJoiner {
  public:
   explicit PulseJoiner(PulseJoinOptions options = {});
+  // From now on a stream without an end_of_run state ends at its last state (a failed run).
+  void allow_truncated() { options_.allow_truncated = true; }
 
   // pulses_applied: the twin's count of applied PulseResults when it published the state.
   // false: a repeat of an already joined (topic, seq), ignored.
