@@ -2,6 +2,7 @@
 #include "geometry/ply_header_check.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cctype>
 #include <cerrno>
 #include <cstdint>
@@ -68,6 +69,19 @@ class PlyCheck {
   }
   std::string header_line() const { return "header line " + std::to_string(line_); }
 
+  // The first byte of `line` from `from` that is a control byte other than a tab, or -1.
+  static int control_byte(const std::string& line, size_t from) {
+    for (size_t i = from; i < line.size(); ++i) {
+      const unsigned char c = static_cast<unsigned char>(line[i]);
+      if ((c < 0x20 && c != '\t') || c == 0x7f) return c;
+    }
+    return -1;
+  }
+  static std::string hex(int c) {
+    static const char* digits = "0123456789abcdef";
+    return std::string("0x") + digits[(c >> 4) & 0xf] + digits[c & 0xf];
+  }
+
   static std::vector<std::string> words(const std::string& line) {
     std::istringstream s(line);
     return {std::istream_iterator<std::string>(s), std::istream_iterator<std::string>()};
@@ -96,6 +110,10 @@ class PlyCheck {
       pos = nl + 1;
       ++line_;
       if (line.find('\0') != std::string::npos) fail(header_line(), "contains a NUL byte");
+      // Our words() splits at any isspace byte, assimp only at spaces and tabs: a form feed
+      // inside "property float y" made the two read different headers (found by fuzzing).
+      if (const int c = control_byte(line, 0); c >= 0)
+        fail(header_line(), "control byte " + hex(c) + " (a PLY header is text separated by spaces or tabs)");
       const auto w = words(line);
       if (line_ == 1) {
         if (w.size() != 1 || w[0] != "ply") fail(header_line(), "the file must start with 'ply'");
@@ -250,6 +268,17 @@ class PlyCheck {
   }
 
   void walk_ascii() const {
+    // assimp reads an ASCII body as a C string: a NUL ends it early, and the truncated faces
+    // then abort it (found by fuzzing: "0\0 0 0" passed as the number 0).
+    if (const size_t nul = data_.find('\0', body_); nul != std::string::npos)
+      fail("body", "NUL byte at offset " + std::to_string(nul) + " (an ASCII body is text)");
+    // The same for the other control bytes assimp and istream split differently.
+    for (size_t at = body_; at < data_.size(); ++at) {
+      const unsigned char c = static_cast<unsigned char>(data_[at]);
+      if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f)
+        fail("body", "control byte " + hex(c) + " at offset " + std::to_string(at) +
+                         " (an ASCII body is numbers separated by spaces, tabs and line ends)");
+    }
     std::istringstream in(data_.substr(body_));
     std::string token;
     auto next = [&](const Element& e, long long i) {
@@ -271,13 +300,17 @@ class PlyCheck {
           }
           const double n = next(e, i);
           const bool faces = is_index_list(e, p);
-          if (n != static_cast<double>(static_cast<long long>(n)) || n < 0 || n > 1e9)
+          // The range first: casting 4e61 to an integer is undefined (found by fuzzing).
+          if (!(n >= 0 && n <= 1e9) || n != std::floor(n))
             fail("element " + e.name + " " + std::to_string(i), "list length '" + token + "' is not a count");
           if (faces) check_face(e, i, static_cast<long long>(n));
           for (long long k = 0; k < static_cast<long long>(n); ++k) {
             const double v = next(e, i);
             if (faces) {
-              if (v != static_cast<double>(static_cast<long long>(v)))
+              if (!(std::fabs(v) < 9e15))  // beyond every count, and castable
+                fail("element " + e.name + " " + std::to_string(i), "vertex index '" + token +
+                     "' out of range [0, " + std::to_string(vertex_count_) + ")");
+              if (v != std::floor(v))
                 fail("element " + e.name + " " + std::to_string(i), "vertex index '" + token + "' is not an integer");
               check_index(e, i, static_cast<long long>(v));
             }

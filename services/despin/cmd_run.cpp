@@ -126,10 +126,15 @@ int run_mission(const RunArgs& args, CLI::App* cmd) {
   }
   mission::RunResult result;
   nlohmann::json distributed_report;
+  std::string failure;  // a distributed run that failed after it started
   if (distributed) {
     services::DistributedOptions options = a->distributed;
     if (!a->no_record) options.record_path = out_dir + "/run.mcap";
     if (options.console) options.console_counters_path = out_dir + "/console.json";
+    // Where despin-twin keeps its last applied state for a restart (docs/faults.md): fresh
+    // for every run, removed after a good one.
+    options.twin_checkpoint = out_dir + "/twin.checkpoint";
+    std::filesystem::remove(options.twin_checkpoint);
     if (options.security_dir.empty()) {
       std::cerr << "despin run: INSECURE: DDS Security is off (any participant on the domain may command the "
                    "laser); pass --security-dir DIR (docs/security.md)" << std::endl;
@@ -137,12 +142,20 @@ int run_mission(const RunArgs& args, CLI::App* cmd) {
       std::cerr << "despin run: DDS Security on (identities, permissions and governance from "
                 << options.security_dir << ")" << std::endl;
     }
-    auto d = services::run_distributed(scn, stop, options, progress);
-    result = std::move(d.run);
-    distributed_report = std::move(d.report);
+    try {
+      auto d = services::run_distributed(scn, stop, options, progress);
+      result = std::move(d.run);
+      distributed_report = std::move(d.report);
+      std::filesystem::remove(options.twin_checkpoint);
+    } catch (services::RunFailed& f) {
+      // Outputs of what ran, marked incomplete; the error is raised after they are written.
+      failure = f.what();
+      result = std::move(f.partial.run);
+      distributed_report = std::move(f.partial.report);
+    }
   } else {
     const mission::TargetModel model(scn);
-    require_laser_outside_target(scn, model);
+    mission::require_laser_outside_target(scn, model);
     mission::MapPictureRequest pictures{{}, out_dir + "/maps"};
     for (double t : a->map_pictures_at_s) {
       pictures.seqs.push_back(static_cast<uint64_t>(std::llround(t * scn.rep_rate_hz)));
@@ -166,9 +179,17 @@ int run_mission(const RunArgs& args, CLI::App* cmd) {
   j["seed"] = scn.proto.run().seed();
   if (distributed) j["distributed"] = distributed_report;
   if (!resync_report.is_null()) j["resync"] = resync_report;
+  if (!failure.empty()) {
+    j["complete"] = false;
+    j["failure"] = failure;
+  }
   mission::write_pulses_csv(records, out_dir + "/pulses.csv");
   if (!a->no_plots) mission::write_mission_plots(records, out_dir);
   mission::write_summary_json(j, out_dir + "/summary.json");
+  if (!failure.empty()) {
+    throw std::runtime_error(failure + "; the " + std::to_string(records.size()) + " pulses that ran are in " +
+                             out_dir + "/pulses.csv and summary.json (\"complete\": false)");
+  }
   std::cout << j.dump(2) << std::endl;
   return 0;
 }

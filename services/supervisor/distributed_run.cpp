@@ -8,6 +8,7 @@
 #include "dds/participant.hpp"
 #include "kit/service_shell.hpp"
 #include "kit/stop_signals.hpp"
+#include "mission/cores/target_model.hpp"
 #include "mission/estimation/estimator_config.hpp"
 #include "host_placement.hpp"
 #include "process_group.hpp"
@@ -58,7 +59,7 @@ class DistributedRun {
     try {
       if (recorder_joins_last()) {
         monitor_.announce();
-        services_.start(service_args(), launcher());
+        services_.start(service_args(), per_service_args(), launcher());
         wait_for_heartbeats();
         start_recorder();
         start_console();
@@ -66,7 +67,7 @@ class DistributedRun {
         start_recorder();
         start_console();
         monitor_.announce();
-        services_.start(service_args(), launcher());
+        services_.start(service_args(), per_service_args(), launcher());
       }
       if (hosts_.active()) {
         std::vector<std::string> placed{"despin"};
@@ -89,6 +90,22 @@ class DistributedRun {
       const double wall_s = seconds_since(t_start_);
       stop_all();
       return result(wall_s);
+    } catch (const Interrupted&) {
+      stop_all();
+      throw;
+    } catch (const std::exception& e) {
+      stop_all();
+      std::optional<DistributedResult> partial;
+      if (started_) {
+        try {
+          monitor_.end_at_last_state();
+          partial = result(seconds_since(t_start_));
+        } catch (const std::exception& j) {  // what ran does not join: the error alone
+          std::cerr << "despin run: no outputs of the failed run: " << j.what() << std::endl;
+        }
+      }
+      if (partial) throw RunFailed(e.what(), std::move(*partial));
+      throw;
     } catch (...) {
       stop_all();
       throw;
@@ -122,6 +139,13 @@ class DistributedRun {
       args.push_back(options_.security_dir);
     }
     return args;
+  }
+
+  // The twin checkpoints its state where the supervisor says (open loop only: docs/faults.md),
+  // so that a twin killed and started again with the same flag resumes from it.
+  std::map<std::string, std::vector<std::string>> per_service_args() const {
+    if (options_.twin_checkpoint.empty() || run_.closed_loop) return {};
+    return {{"despin-twin", {"--checkpoint", options_.twin_checkpoint}}};
   }
 
   // Secure runs start the (Cyclone DDS) recorder after every service has authenticated with
@@ -341,7 +365,15 @@ DistributedResult run_distributed(const scenario::LoadedScenario& scn, const mis
   hosts.enter("despin");
   set_rt_priority(options.rt_priority, "despin run");
   Wakeup wakeup;
-  StopSignals signals([&](int) { wakeup.request_stop(); });  // before any DDS thread exists
+  // Before any thread exists (DDS, and the TBB / Embree workers of the target model below):
+  // threads inherit the blocked stop signals, so only the sigwait thread receives Ctrl-C.
+  StopSignals signals([&](int) { wakeup.request_stop(); });
+  {
+    // Refused before any service starts, with despin check's message: the optimiser would
+    // otherwise fail inside its first merit map. Also surfaces a mesh the services would refuse.
+    const mission::TargetModel model(scn);
+    mission::require_laser_outside_target(scn, model);
+  }
   dds::ParticipantOptions po;
   po.profile_file = hosts.active() ? hosts.host("despin").fastdds_profile : options.dds_profile;
   po.allow_non_loopback = hosts.active();  // the rig profile: the host's rig address only

@@ -34,9 +34,11 @@ ProcessGroup::ProcessGroup(std::string dir, std::vector<std::string> names)
   }
 }
 
-void ProcessGroup::start(const std::vector<std::string>& args, const Launcher& launch) {
+void ProcessGroup::start(const std::vector<std::string>& args,
+                         const std::map<std::string, std::vector<std::string>>& extra, const Launcher& launch) {
   for (const auto& name : names_) {
     LaunchCommand c{(fs::path(dir_) / name).string(), args};
+    if (const auto it = extra.find(name); it != extra.end()) c.args.insert(c.args.end(), it->second.begin(), it->second.end());
     if (launch) c = launch(name, c.path, c.args);
     children_.push_back(std::make_unique<ChildProcess>(name, c.path, c.args));
   }

@@ -3,6 +3,7 @@
 // (RunControl STOP by the caller, then SIGTERM, then SIGKILL), every child reaped.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,8 +19,10 @@ class ProcessGroup {
   // Checks that every binary exists in `dir` before anything starts (throws naming it).
   ProcessGroup(std::string dir, std::vector<std::string> names);
 
-  // The same flags for every service; `launch` (if set) says how each is started on its host.
-  void start(const std::vector<std::string>& args, const Launcher& launch = {});
+  // The same flags for every service, plus `extra` ones for the services it names; `launch` (if
+  // set) says how each is started on its host.
+  void start(const std::vector<std::string>& args,
+             const std::map<std::string, std::vector<std::string>>& extra = {}, const Launcher& launch = {});
   void write_pid_file(const std::string& path) const;
   const std::vector<std::string>& names() const { return names_; }
 

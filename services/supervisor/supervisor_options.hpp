@@ -31,6 +31,7 @@ struct DistributedOptions {
   bool console_attached = false;    // a despin-console started by hand takes part (--console-attached)
   int console_port = 8765;
   std::string console_counters_path;  // the started console's exit line (OUT/console.json)
+  std::string twin_checkpoint;      // if set (open loop): despin-twin --checkpoint, removed after a good run
   SupervisorTimeouts timeouts;
 };
 

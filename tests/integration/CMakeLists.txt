@@ -76,3 +76,5 @@ add_executable(validation_injector validation_injector.cpp)
 target_link_libraries(validation_injector PRIVATE despin_dds despin_warnings)
 set_target_properties(validation_injector PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 despin_integration_test(validation 199 300)
+# Process faults (docs/faults.md): kill -9 and restart, SIGSTOP, the supervisor killed.
+despin_integration_test(process_faults 170 600)

@@ -137,6 +137,33 @@ TEST_F(PlyFiles, BinaryBodyAssimpWouldMisreadIsRefused) {
                             "binary body must end where its elements end)");
 }
 
+// Found by fuzz/fuzz_mesh_ply: assimp stopped reading at the NUL and aborted on the cut faces.
+TEST_F(PlyFiles, AsciiBodyWithNulRefused) {
+  const std::string p = data("fuzz_ply_ascii_nul.ply");
+  EXPECT_EQ(refusal(p), "mesh '" + p + "': PLY body: NUL byte at offset 214 (an ASCII body is text)");
+}
+
+// Found by fuzz/fuzz_mesh_ply: form feeds inside "property float y" split the line for our
+// check but not for assimp, which then read another layout and crashed (SEGV).
+TEST_F(PlyFiles, ControlBytesInTextRefused) {
+  const std::string p = data("fuzz_ply_form_feed_header.ply");
+  EXPECT_EQ(refusal(p), "mesh '" + p + "': PLY header line 5: control byte 0x0c (a PLY header "
+                        "is text separated by spaces or tabs)");
+  const std::string body = write("vt.ply", kHeader + "0 0 0\n1\v0 0\n0 1 0\n0 0 1\n" + kFaces);
+  EXPECT_EQ(refusal(body), "mesh '" + body + "': PLY body: control byte 0x0b at offset " +
+                               std::to_string(kHeader.size() + 7) + " (an ASCII body is numbers "
+                               "separated by spaces, tabs and line ends)");
+}
+
+// Found by fuzz/fuzz_mesh_ply (UBSan): a list length of 4e61 was cast to an integer before
+// its range was checked.
+TEST_F(PlyFiles, HugeAsciiCountsRefusedBeforeAnyCast) {
+  const std::string p1 = write("len.ply", kHeader + kVertices + "4e61 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+  EXPECT_EQ(refusal(p1), "mesh '" + p1 + "': PLY element face 0: list length '4e61' is not a count");
+  const std::string p2 = write("idx.ply", kHeader + kVertices + "3 0 2 1e300\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+  EXPECT_EQ(refusal(p2), "mesh '" + p2 + "': PLY element face 0: vertex index '1e300' out of range [0, 4)");
+}
+
 TEST(MeshGuards, GltfOutOfRangeIndexRefusedNotDropped) {
   const std::string p = data("tetra_index_out_of_range.gltf");
   try {
