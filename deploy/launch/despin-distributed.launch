@@ -27,6 +27,8 @@
 #   despin-replay [ground, by hand]
 #       writes RotationMeasurement
 #       reads  RotationMeasurement, ServiceStatus
+#   despin-console [ground, console]
+#       reads  every topic
 #
 # Order does not matter: every service waits for its peers (--discovery-timeout) and for
 # RunControl START. `despin run SCENARIO --mode distributed` starts the 'always' services
