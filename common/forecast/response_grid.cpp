@@ -15,6 +15,8 @@ void require(bool ok, const std::string& field, double value, const std::string&
   }
 }
 
+}  // namespace
+
 PulseResponse blend(const PulseResponse& a, const PulseResponse& b, double f) {
   PulseResponse r;
   r.delta_L_B_kgm2_s = (1.0 - f) * a.delta_L_B_kgm2_s + f * b.delta_L_B_kgm2_s;
@@ -24,8 +26,6 @@ PulseResponse blend(const PulseResponse& a, const PulseResponse& b, double f) {
   r.fired = (1.0 - f) * a.fired + f * b.fired;
   return r;
 }
-
-}  // namespace
 
 void validate(const ResponseGridSpec& s) {
   const double half_pi = 0.5 * units::kPi;

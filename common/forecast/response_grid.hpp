@@ -25,6 +25,9 @@ struct PulseResponse {
   double fired = 0.0;  // 1 fired, 0 held; in [0, 1] when interpolated
 };
 
+// (1 − f)·a + f·b, every field: the linear interpolation the grids and roll slices use.
+PulseResponse blend(const PulseResponse& a, const PulseResponse& b, double f);
+
 struct ResponseGridSpec {
   int azimuth_nodes = 360;        // [4, 100 000]
   int elevation_nodes = 1;        // [1, 100 000]

@@ -9,15 +9,6 @@
 namespace despin::forecast {
 namespace {
 
-PulseResponse mix(const PulseResponse& a, const PulseResponse& b, double f) {
-  PulseResponse r;
-  r.delta_L_B_kgm2_s = (1.0 - f) * a.delta_L_B_kgm2_s + f * b.delta_L_B_kgm2_s;
-  r.delta_p_B_Ns = (1.0 - f) * a.delta_p_B_Ns + f * b.delta_p_B_Ns;
-  r.energy_on_target_J = (1.0 - f) * a.energy_on_target_J + f * b.energy_on_target_J;
-  r.energy_restricted_J = (1.0 - f) * a.energy_restricted_J + f * b.energy_restricted_J;
-  r.fired = (1.0 - f) * a.fired + f * b.fired;
-  return r;
-}
 
 }  // namespace
 
@@ -66,7 +57,7 @@ PulseResponse RollModel::at(const Quat& q_BN) {
   const int k0 = static_cast<int>(std::floor(x));
   const double f = x - k0;
   const PulseResponse a = slice(k0).at(view_B);
-  return mix(a, slice(k0 + 1).at(view_B), f);
+  return blend(a, slice(k0 + 1).at(view_B), f);
 }
 
 }  // namespace despin::forecast

@@ -36,6 +36,18 @@ std::map<std::uint16_t, std::uint64_t> get_u16_u64_map(Cursor& c, const char* wh
   return out;
 }
 
+// A map<string, string> of the spec: its byte length, then key and value strings in turn.
+std::map<std::string, std::string> get_string_map(Cursor& c, const char* what) {
+  const std::uint32_t n = c.u32();
+  Cursor m(c.take(n, what), what);
+  std::map<std::string, std::string> out;
+  while (!m.done()) {
+    std::string k = m.string("metadata key");
+    out[k] = m.string("metadata value");
+  }
+  return out;
+}
+
 }  // namespace
 
 void encode(Bytes& out, const Header& r) {
@@ -185,12 +197,7 @@ Channel decode_channel(std::span<const std::uint8_t> s) {
   r.schema_id = c.u16();
   r.topic = c.string("topic");
   r.message_encoding = c.string("message_encoding");
-  const std::uint32_t n = c.u32();
-  Cursor m(c.take(n, "metadata"), "Channel metadata");
-  while (!m.done()) {
-    std::string k = m.string("metadata key");
-    r.metadata[k] = m.string("metadata value");
-  }
+  r.metadata = get_string_map(c, "Channel metadata");
   return r;
 }
 
@@ -198,12 +205,7 @@ Metadata decode_metadata(std::span<const std::uint8_t> s) {
   Cursor c(s, "Metadata");
   Metadata r;
   r.name = c.string("name");
-  const std::uint32_t n = c.u32();
-  Cursor m(c.take(n, "metadata"), "Metadata pairs");
-  while (!m.done()) {
-    std::string k = m.string("metadata key");
-    r.metadata[k] = m.string("metadata value");
-  }
+  r.metadata = get_string_map(c, "Metadata pairs");
   return r;
 }
 
