@@ -5,6 +5,7 @@
 #include <boost/asio.hpp>
 #include <boost/beast.hpp>
 
+#include <array>
 #include <deque>
 #include <fstream>
 #include <iterator>
@@ -238,15 +239,31 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     });
   }
 
+  // Lingering close (RFC 9112 §9.6): a request refused before it was read whole (431, 413)
+  // leaves the client still sending; closing at once would answer that with a reset, which
+  // can throw our response away on the client's side. So after the response the sending side
+  // is shut and what still arrives is read and discarded, until the client closes, 2 s pass
+  // or 1 MiB has been thrown away.
   void shutdown() {
     beast::error_code ec;
     stream_.socket().shutdown(tcp::socket::shutdown_send, ec);
+    stream_.expires_after(std::chrono::seconds(2));
+    drain();
+  }
+
+  void drain() {
+    stream_.async_read_some(net::buffer(sink_), [self = shared_from_this()](beast::error_code ec, std::size_t n) {
+      self->drained_bytes_ += n;
+      if (!ec && self->drained_bytes_ < (1u << 20)) self->drain();
+    });
   }
 
   beast::tcp_stream stream_;
   WsServer::Impl& server_;
   beast::flat_buffer buffer_;
   std::optional<http::request_parser<http::string_body>> parser_;
+  std::array<char, 4096> sink_{};
+  std::size_t drained_bytes_ = 0;
 };
 
 void WsServer::Impl::accept() {

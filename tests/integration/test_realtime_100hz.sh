@@ -38,5 +38,9 @@ echo "100 Hz realtime $([[ $SPLIT == 1 ]] && echo "split over two hosts" || echo
 [[ "$misses" -le 120 ]] || fail "$misses deadline misses (at most 120 of 6000 allowed)"
 python3 -c "import sys; sys.exit(0 if float(sys.argv[1]) < 5.0 else 1)" "$p99" || fail "state-to-result p99 $p99 ms not below 5 ms"
 python3 -c "import sys; w=float(sys.argv[1]); sys.exit(0 if 59.98 <= w <= 60.05 else 1)" "$wall" || fail "wall time $wall s: not paced at 100 Hz"
-[[ "$(json "$S" 'j["distributed"]["recording"]["counters"]["topics"]["despin_PulseResult"]["written"]')" -ge 6000 ]] \
-  || fail "the recording misses PulseResults"
+# A slot the tracer skipped to stay current has no PulseResult (a deadline miss); every result
+# the tracer did publish is in the recording, and no more than the misses are absent.
+recorded=$(json "$S" 'j["distributed"]["recording"]["counters"]["topics"]["despin_PulseResult"]["written"]')
+published=$(json "$S" 'j["distributed"]["services"]["despin-tracer"]["samples_out"]')
+[[ "$recorded" == "$published" ]] || fail "the recording holds $recorded PulseResults, the tracer published $published"
+[[ "$recorded" -ge $((6000 - misses)) ]] || fail "$recorded PulseResults for 6000 slots with $misses misses"

@@ -65,7 +65,8 @@ class Server : public ::testing::Test {
   int http_status(const std::string& request, std::string* body = nullptr) {
     tcp::socket s(ioc_);
     s.connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), server_->port()));
-    net::write(s, net::buffer(request));
+    beast::error_code wec;  // a refused request may be cut off by the server: read its answer anyway
+    net::write(s, net::buffer(request), wec);
     beast::flat_buffer b;
     http::response<http::string_body> res;
     beast::error_code ec;
