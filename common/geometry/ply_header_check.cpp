@@ -279,11 +279,30 @@ class PlyCheck {
         fail("body", "control byte " + hex(c) + " at offset " + std::to_string(at) +
                          " (an ASCII body is numbers separated by spaces, tabs and line ends)");
     }
-    std::istringstream in(data_.substr(body_));
-    std::string token;
+    // assimp reads one item per line: a value left over on a line is dropped and the next
+    // line read as the next item, so a face line can become a face of 0 indices that aborts
+    // assimp's post-processing (found by fuzzing: "0 0 0 3" as a vertex). Each item must
+    // therefore be exactly one line holding exactly its values.
+    std::istringstream body(data_.substr(body_));
+    std::istringstream in;  // the current item's line
+    std::string line, token;
+    auto start_item = [&](const Element& e, long long i) {
+      if (!std::getline(body, line))
+        fail("element " + e.name + " " + std::to_string(i), "the file ends before this item (truncated?)");
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      in.clear();
+      in.str(line);
+    };
+    auto end_item = [&](const Element& e, long long i) {
+      if (in >> token)
+        fail("element " + e.name + " " + std::to_string(i),
+             "'" + token + "' after the item's last value (an ASCII PLY item is exactly one line)");
+    };
     auto next = [&](const Element& e, long long i) {
       if (!(in >> token))
-        fail("element " + e.name + " " + std::to_string(i), "the file ends before this item (truncated?)");
+        fail("element " + e.name + " " + std::to_string(i),
+             body.eof() ? "the file ends before this item (truncated?)"
+                        : "the line ends before the item's last value (an ASCII PLY item is exactly one line)");
       errno = 0;
       char* end = nullptr;
       const double v = std::strtod(token.c_str(), &end);
@@ -293,6 +312,7 @@ class PlyCheck {
     };
     for (const Element& e : elements_) {
       for (long long i = 0; i < e.count; ++i) {
+        start_item(e, i);
         for (const Property& p : e.properties) {
           if (!p.is_list) {
             next(e, i);
@@ -316,6 +336,7 @@ class PlyCheck {
             }
           }
         }
+        end_item(e, i);
       }
     }
   }

@@ -155,6 +155,17 @@ TEST_F(PlyFiles, ControlBytesInTextRefused) {
                                "separated by spaces, tabs and line ends)");
 }
 
+// Found by fuzz/fuzz_mesh_ply: assimp reads one item per line, so a vertex line with a fourth
+// value made the next line a face of 0 indices, which aborted assimp's post-processing.
+TEST_F(PlyFiles, AsciiItemIsExactlyOneLine) {
+  const std::string extra = write("extra.ply", kHeader + "0 0 0\n1 0 0\n0 1 0\n0 0 1 3\n" + kFaces);
+  EXPECT_EQ(refusal(extra), "mesh '" + extra + "': PLY element vertex 3: '3' after the item's last value "
+                            "(an ASCII PLY item is exactly one line)");
+  const std::string split = write("split.ply", kHeader + "0 0\n0\n1 0 0\n0 1 0\n0 0 1\n" + kFaces);
+  EXPECT_EQ(refusal(split), "mesh '" + split + "': PLY element vertex 0: the line ends before the item's "
+                            "last value (an ASCII PLY item is exactly one line)");
+}
+
 // Found by fuzz/fuzz_mesh_ply (UBSan): a list length of 4e61 was cast to an integer before
 // its range was checked.
 TEST_F(PlyFiles, HugeAsciiCountsRefusedBeforeAnyCast) {
