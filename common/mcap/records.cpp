@@ -36,6 +36,17 @@ std::map<std::uint16_t, std::uint64_t> get_u16_u64_map(Cursor& c, const char* wh
   return out;
 }
 
+// Writes a map<string, string> of the spec: its byte length, then key and value strings.
+void put_string_map(Bytes& out, const std::map<std::string, std::string>& m) {
+  std::size_t n = 0;
+  for (const auto& [k, v] : m) n += 8 + k.size() + v.size();
+  put_u32(out, static_cast<std::uint32_t>(n));
+  for (const auto& [k, v] : m) {
+    put_string(out, k);
+    put_string(out, v);
+  }
+}
+
 // A map<string, string> of the spec: its byte length, then key and value strings in turn.
 std::map<std::string, std::string> get_string_map(Cursor& c, const char* what) {
   const std::uint32_t n = c.u32();
@@ -72,13 +83,7 @@ void encode(Bytes& out, const Channel& r) {
   put_u16(out, r.schema_id);
   put_string(out, r.topic);
   put_string(out, r.message_encoding);
-  std::size_t n = 0;
-  for (const auto& [k, v] : r.metadata) n += 8 + k.size() + v.size();
-  put_u32(out, static_cast<std::uint32_t>(n));
-  for (const auto& [k, v] : r.metadata) {
-    put_string(out, k);
-    put_string(out, v);
-  }
+  put_string_map(out, r.metadata);
   end(out, p);
 }
 
@@ -136,13 +141,7 @@ void encode(Bytes& out, const SummaryOffset& r) {
 void encode(Bytes& out, const Metadata& r) {
   const auto p = begin(out, Op::Metadata);
   put_string(out, r.name);
-  std::size_t n = 0;
-  for (const auto& [k, v] : r.metadata) n += 8 + k.size() + v.size();
-  put_u32(out, static_cast<std::uint32_t>(n));
-  for (const auto& [k, v] : r.metadata) {
-    put_string(out, k);
-    put_string(out, v);
-  }
+  put_string_map(out, r.metadata);
   end(out, p);
 }
 
