@@ -1,5 +1,7 @@
 #include "console_process.hpp"
 
+#include "counters_file.hpp"
+
 #include <signal.h>
 #include <unistd.h>
 
@@ -48,15 +50,7 @@ void ConsoleProcess::stop(double timeout_s) {
 
 nlohmann::json ConsoleProcess::report() const {
   nlohmann::json r{{"url", url()}, {"console_exited_cleanly", exited_cleanly_}};
-  std::ifstream f(counters_path_);
-  std::string line;
-  if (std::getline(f, line)) {
-    try {
-      r["counters"] = nlohmann::json::parse(line);
-    } catch (const std::exception&) {
-      r["counters"] = line;
-    }
-  }
+  add_counters_from(r, counters_path_);
   return r;
 }
 

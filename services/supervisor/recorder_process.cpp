@@ -1,5 +1,7 @@
 #include "recorder_process.hpp"
 
+#include "counters_file.hpp"
+
 #include <signal.h>
 #include <unistd.h>
 
@@ -50,15 +52,7 @@ void RecorderProcess::stop(double timeout_s) {
 
 nlohmann::json RecorderProcess::report() const {
   nlohmann::json r{{"path", record_path_}, {"recorder_exited_cleanly", exited_cleanly_}};
-  std::ifstream f(record_path_ + ".counters.json");
-  std::string line;
-  if (std::getline(f, line)) {
-    try {
-      r["counters"] = nlohmann::json::parse(line);
-    } catch (const std::exception&) {
-      r["counters"] = line;
-    }
-  }
+  add_counters_from(r, record_path_ + ".counters.json");
   return r;
 }
 
