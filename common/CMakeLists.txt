@@ -1,4 +1,5 @@
 add_subdirectory(paths)
+add_subdirectory(log)
 add_subdirectory(topology)
 add_subdirectory(physics)
 add_subdirectory(scenario)

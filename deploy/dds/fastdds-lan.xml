@@ -76,9 +76,13 @@
       </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
+    <!-- As deep as the writers' history: a reader outside the lockstep loop (the supervisor)
+         may lag a loaded host's scheduling by up to 1024 samples, and a flood of refused
+         samples from a forging writer on the same instance (docs/security.md) does not push
+         a real one out before it is taken. -->
     <data_reader profile_name="despin_pulse_cycle">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>1024</depth></historyQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>

@@ -4,5 +4,5 @@
 find_package(CLI11 REQUIRED)
 add_library(despin_service_kit STATIC service_shell.cpp stop_signals.cpp)
 target_include_directories(despin_service_kit PUBLIC ${DESPIN_SOURCE_DIR}/services)
-target_link_libraries(despin_service_kit PUBLIC despin_dds despin_wire despin_estimation despin_topology despin_scenario CLI11::CLI11
+target_link_libraries(despin_service_kit PUBLIC despin_dds despin_wire despin_estimation despin_topology despin_scenario despin_log CLI11::CLI11
                       PRIVATE despin_warnings)

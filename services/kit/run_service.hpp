@@ -19,6 +19,7 @@
 
 #include "dds/participant.hpp"
 #include "kit/service_shell.hpp"
+#include "log/stderr_lines.hpp"
 #include "kit/stop_signals.hpp"
 
 namespace despin::services {
@@ -27,6 +28,7 @@ struct NoOptions {};
 
 template <class Service>
 int run_service(int argc, char** argv) {
+  log::whole_lines_on_stderr();  // one stderr shared by the run's processes
   ServiceOptions options;
   typename Service::Options own{};
   CLI::App app{Service::kHelp, Service::kName};

@@ -5,11 +5,12 @@
 namespace despin::services {
 
 StageLatencies stage_latencies(const std::vector<PulseArrival>& arrivals, uint64_t pulses) {
-  std::vector<double> jitter, aim, tracer, twin, cycle;
+  std::vector<double> jitter, aim, tracer, twin, cycle, pace;
   const auto ms = [](int64_t a, int64_t b) { return static_cast<double>(b - a) * 1e-6; };
   for (uint64_t k = 0; k < pulses && k < arrivals.size(); ++k) {
     const PulseArrival& p = arrivals[k];
     if (p.state < 0) continue;
+    if (k + 1 < arrivals.size() && arrivals[k + 1].state >= 0) pace.push_back(ms(p.state, arrivals[k + 1].state));
     if (p.disturbance >= 0) jitter.push_back(ms(p.state, p.disturbance));
     if (p.aim >= 0) aim.push_back(ms(p.state, p.aim));
     if (p.result >= 0) {
@@ -19,7 +20,7 @@ StageLatencies stage_latencies(const std::vector<PulseArrival>& arrivals, uint64
     }
   }
   return {latency_figures(jitter), latency_figures(aim), latency_figures(tracer), latency_figures(twin),
-          latency_figures(cycle)};
+          latency_figures(cycle), latency_figures(pace)};
 }
 
 nlohmann::json to_json(const RunFigures& f) {
@@ -43,7 +44,8 @@ nlohmann::json to_json(const RunFigures& f) {
                           {"state_to_aim", to_json(f.latency.state_to_aim)},
                           {"inputs_to_result", to_json(f.latency.inputs_to_result)},
                           {"result_to_next_state", to_json(f.latency.result_to_next_state)},
-                          {"state_to_result", to_json(f.latency.state_to_result)}}},
+                          {"state_to_result", to_json(f.latency.state_to_result)},
+                          {"state_interval", to_json(f.latency.state_interval)}}},
           {"services", services},
           {"rejected_samples", rejected}};
 }

@@ -41,9 +41,10 @@ class PulseArrivals {
 
 struct StageLatencies {
   LatencyFigures state_to_disturbance, state_to_aim, inputs_to_result, result_to_next_state, state_to_result;
+  LatencyFigures state_interval;  // state k to state k + 1: the twin's pace (20 ms at 50 Hz real time)
 };
 // Stages of pulses 0 .. pulses-1: jitter, optimiser, tracer (last of its three inputs to the
-// result), twin (result to the next state), and the whole pulse (state to result).
+// result), twin (result to the next state), the whole pulse (state to result), and the pace.
 StageLatencies stage_latencies(const std::vector<PulseArrival>& arrivals, uint64_t pulses);
 
 struct ServiceCountersSeen {

@@ -4,7 +4,7 @@
 # ACKNACK and GAP submessages (DESPIN_TEST_DROP_PERCENT, common/dds/test_loss.hpp), the tracer
 # on the ground host. Lockstep at 1, 5 and 20 %: pulses.csv byte-identical to the in-process
 # run (reliable QoS repairs every loss). Real time at 50 Hz, 10 s: deadline misses and the p99
-# state-to-result latency are tabulated; held pulses equal the misses, and the run stays paced.
+# state-to-result latency are tabulated; held pulses equal the misses, and the run stays paced (median state interval 20 ms).
 source "$(dirname "$0")/lib.sh"
 source "$(dirname "$0")/hosts_lib.sh"
 in_rig "$@"
@@ -23,8 +23,15 @@ for p in 1 5 20; do
   [[ "$(json "$S" 'j["distributed"]["pulses"]')" == 500 ]] || fail "realtime at $p %: expected 500 pulses"
   [[ "$(json "$S" 'j["pulses_held"]')" == "$(json "$S" 'j["distributed"]["deadline_misses"]')" ]] \
     || fail "realtime at $p %: held pulses differ from the deadline misses"
-  python3 -c "import sys; w=float(sys.argv[1]); sys.exit(0 if 9.96 <= w <= 10.1 else 1)" \
-    "$(json "$S" 'j["distributed"]["wall_time_s"]')" || fail "realtime at $p %: not paced"
+  # Paced: the twin's states keep the 20 ms slot (median interval at the supervisor), and the
+  # run ends 10 s after the start plus at most the repair of its last samples (the supervisor
+  # waits 2 s for them; a lost heartbeat or ACKNACK costs 100 ms each at 20 %).
+  python3 - "$S" <<'PY' || fail "realtime at $p %: not paced: $(json "$S" 'j["distributed"]["latency_ms"]["state_interval"]')"
+import json, sys
+d = json.load(open(sys.argv[1]))["distributed"]
+pace, wall = d["latency_ms"]["state_interval"], d["wall_time_s"]
+sys.exit(0 if pace["count"] >= 490 and 19.0 <= pace["p50_ms"] <= 21.0 and 9.96 <= wall <= 12.1 else 1)
+PY
   echo "| $p % | identical | $(json "$WORK/lock$p/summary.json" '"%.0f" % j["distributed"]["pulses_per_s"]') |" \
        "$(json "$S" 'j["distributed"]["deadline_misses"]') |" \
        "$(json "$S" '"%.2f" % j["distributed"]["latency_ms"]["state_to_result"]["p99_ms"]') |"

@@ -89,6 +89,8 @@ TEST(RunReport, StageLatenciesComeFromTheArrivalTimes) {
   EXPECT_DOUBLE_EQ(l.inputs_to_result.p99_ms, 2.0);  // from the last input (the aim)
   EXPECT_DOUBLE_EQ(l.state_to_result.mean_ms, 7.0);
   EXPECT_DOUBLE_EQ(l.result_to_next_state.p50_ms, 13.0);
+  EXPECT_EQ(l.state_interval.count, 4u);  // 0->1 .. 3->4
+  EXPECT_DOUBLE_EQ(l.state_interval.max_ms, 20.0);
 
   RunFigures f;
   f.pacing = "lockstep";
@@ -98,4 +100,5 @@ TEST(RunReport, StageLatenciesComeFromTheArrivalTimes) {
   const auto j = to_json(f);
   EXPECT_DOUBLE_EQ(j["pulses_per_s"].get<double>(), 50.0);
   EXPECT_EQ(j["latency_ms"]["state_to_aim"]["count"].get<size_t>(), 4u);
+  EXPECT_DOUBLE_EQ(j["latency_ms"]["state_interval"]["p50_ms"].get<double>(), 20.0);
 }
