@@ -8,12 +8,20 @@
 // hands each batch to the handler, on that thread, in the order DDS delivered it per topic.
 // log_time = receive time, publish_time = the sample's source timestamp (ns since the Unix
 // epoch). Readers use reader_qos() (reliable, deep history, transient-local).
+//
+// A sample delivered twice is handed over once: Cyclone DDS re-delivers a transient-local
+// writer's history when it matches that writer anew (seen under load with DDS Security,
+// where a match can be re-established), and the repeat carries the same writer, source
+// timestamp and bytes. Such repeats are dropped and counted (duplicates()); the key is kept
+// for the last kRepeatWindow samples of each topic, the depth of the readers' history.
 #pragma once
 
 #include <atomic>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <thread>
+#include <unordered_set>
 #include <vector>
 
 #include "cyclone/cyclone_topics.hpp"
@@ -45,8 +53,18 @@ class RawSampleReaders {
   const std::vector<const CycloneTopic*>& topics() const { return topics_; }
   // Writers currently matched by the reader of topic i (0 on error).
   int matched_writers(std::size_t i) const;
+  // Repeated deliveries dropped so far, all topics.
+  std::uint64_t duplicates() const { return duplicates_.load(); }
+
+  static constexpr std::size_t kRepeatWindow = 4096;
 
  private:
+  // The samples of one topic seen last: (writer, source timestamp, bytes) hashed.
+  struct RecentKeys {
+    std::deque<std::uint64_t> order;
+    std::unordered_multiset<std::uint64_t> keys;
+  };
+  bool repeat(std::size_t i, const dds_sample_info_t& info, const std::vector<std::uint8_t>& data);
   void take_loop();
   void take_from(std::size_t i);
 
@@ -55,6 +73,8 @@ class RawSampleReaders {
   std::vector<dds_entity_t> readers_;   // deleted with the participant
   dds_entity_t waitset_ = 0;
   dds_entity_t guard_ = 0;
+  std::vector<RecentKeys> recent_;      // per reader, used on the taking thread only
+  std::atomic<std::uint64_t> duplicates_{0};
   std::atomic<bool> stop_{false};
   std::thread taker_;
 };

@@ -196,6 +196,7 @@ bool ReaderBase::take_raw(void* sample, std::chrono::nanoseconds timeout) {
     const ReturnCode_t rc = reader_->take_next_sample(sample, &info);
     if (rc == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;  // dispose / unregister notification: no sample
+      last_source_time_ns_ = info.source_timestamp.to_ns();
       if (!accepted_names_.empty()) last_accepted_ = accepted_writer(&info);
       std::lock_guard<std::mutex> lock(listener_->mutex);
       ++listener_->status.samples_taken;

@@ -74,6 +74,7 @@ class ReaderBase {
   void accept_writers_from(std::vector<std::string> names);
   bool last_from_accepted_writer() const { return last_accepted_; }
   const std::string& last_writer_name() const { return last_writer_name_; }  // "" when unknown
+  int64_t last_source_time_ns() const { return last_source_time_ns_; }  // the writer's clock
   const std::string& topic_name() const { return topic_name_; }
   eprosima::fastdds::dds::DataReader& native() const { return *reader_; }
 
@@ -84,6 +85,7 @@ class ReaderBase {
   bool last_accepted_ = true;
   std::set<std::array<std::uint8_t, 16>> unnamed_writers_;  // writer GUIDs waited for once, still unnamed
   std::string last_writer_name_;
+  int64_t last_source_time_ns_ = -1;
   std::shared_ptr<ParticipantCore> core_;
   std::unique_ptr<Listener> listener_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;  // owned: deleted in ~ReaderBase

@@ -46,6 +46,9 @@ class Reader {
   void accept_writers_from(std::vector<std::string> names) { base_.accept_writers_from(std::move(names)); }
   bool last_from_accepted_writer() const { return base_.last_from_accepted_writer(); }
   const std::string& last_writer_name() const { return base_.last_writer_name(); }
+  // The source timestamp of the last sample taken (ns on the writer's system clock): when
+  // it was written, whatever the link did to its delivery.
+  int64_t last_source_time_ns() const { return base_.last_source_time_ns(); }
   const std::string& topic_name() const { return base_.topic_name(); }
   eprosima::fastdds::dds::DataReader& native() const { return base_.native(); }
 

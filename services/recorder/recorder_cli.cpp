@@ -95,7 +95,8 @@ int despin::ground::recorder_main(int argc, char** argv) {
       first = false;
       drops += c.dropped;
     }
-    json += "},\"dropped\":" + std::to_string(drops) + "}";
+    json += "},\"dropped\":" + std::to_string(drops) +
+            ",\"repeats_dropped\":" + std::to_string(recorder.repeats_dropped()) + "}";
     std::cout << json << std::endl;
     if (drops) std::fprintf(stderr, "despin-recorder: %llu samples dropped (write queue full)\n", (unsigned long long)drops);
     return 0;

@@ -107,7 +107,10 @@ bool RunMonitor::take_samples() {
   while (auto s = take_valid(state_in_, rejected_, [&](const auto& x) { return check_twin_state(x, id); })) {
     any = true;
     const mission::TwinState st = from_wire(*s);
-    if (join_.add_state(st, s->pulses_applied(), s->end_of_run())) arrivals_.state(s->seq(), now_ns());
+    if (join_.add_state(st, s->pulses_applied(), s->end_of_run())) {
+      arrivals_.state(s->seq(), now_ns());
+      arrivals_.state_written(s->seq(), state_in_.last_source_time_ns());
+    }
     if (run_.closed_loop) {
       grow_to(twin_side_, s->seq());
       if (!twin_side_[s->seq()])

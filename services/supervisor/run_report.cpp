@@ -10,7 +10,8 @@ StageLatencies stage_latencies(const std::vector<PulseArrival>& arrivals, uint64
   for (uint64_t k = 0; k < pulses && k < arrivals.size(); ++k) {
     const PulseArrival& p = arrivals[k];
     if (p.state < 0) continue;
-    if (k + 1 < arrivals.size() && arrivals[k + 1].state >= 0) pace.push_back(ms(p.state, arrivals[k + 1].state));
+    if (k + 1 < arrivals.size() && p.state_written >= 0 && arrivals[k + 1].state_written >= 0)
+      pace.push_back(ms(p.state_written, arrivals[k + 1].state_written));
     if (p.disturbance >= 0) jitter.push_back(ms(p.state, p.disturbance));
     if (p.aim >= 0) aim.push_back(ms(p.state, p.aim));
     if (p.result >= 0) {

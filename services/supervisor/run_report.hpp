@@ -17,12 +17,14 @@ namespace despin::services {
 // Arrival times [ns since START] of pulse k's samples at the supervisor; -1 = not seen.
 struct PulseArrival {
   int64_t state = -1, disturbance = -1, aim = -1, result = -1;
+  int64_t state_written = -1;  // the TwinState's source timestamp (the twin's clock, ns)
 };
 
 class PulseArrivals {
  public:
   // Records the first arrival of each sample of seq (later repeats keep the first time).
   void state(uint64_t seq, int64_t t_ns) { first(at(seq).state, t_ns); }
+  void state_written(uint64_t seq, int64_t t_ns) { first(at(seq).state_written, t_ns); }
   void disturbance(uint64_t seq, int64_t t_ns) { first(at(seq).disturbance, t_ns); }
   void aim(uint64_t seq, int64_t t_ns) { first(at(seq).aim, t_ns); }
   void result(uint64_t seq, int64_t t_ns) { first(at(seq).result, t_ns); }
@@ -41,7 +43,9 @@ class PulseArrivals {
 
 struct StageLatencies {
   LatencyFigures state_to_disturbance, state_to_aim, inputs_to_result, result_to_next_state, state_to_result;
-  LatencyFigures state_interval;  // state k to state k + 1: the twin's pace (20 ms at 50 Hz real time)
+  // TwinState k to k + 1 as the twin wrote them (source timestamps): its pace, 20 ms at 50 Hz
+  // in real time whatever a lossy link does to the delivery of single samples.
+  LatencyFigures state_interval;
 };
 // Stages of pulses 0 .. pulses-1: jitter, optimiser, tracer (last of its three inputs to the
 // result), twin (result to the next state), the whole pulse (state to result), and the pace.

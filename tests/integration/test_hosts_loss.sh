@@ -23,7 +23,8 @@ for p in 1 5 20; do
   [[ "$(json "$S" 'j["distributed"]["pulses"]')" == 500 ]] || fail "realtime at $p %: expected 500 pulses"
   [[ "$(json "$S" 'j["pulses_held"]')" == "$(json "$S" 'j["distributed"]["deadline_misses"]')" ]] \
     || fail "realtime at $p %: held pulses differ from the deadline misses"
-  # Paced: the twin's states keep the 20 ms slot (median interval at the supervisor), and the
+  # Paced: the twin writes its states in 20 ms slots (median interval of their source
+  # timestamps: reliable delivery after a loss comes in bursts, the writing does not), and the
   # run ends 10 s after the start plus at most the repair of its last samples (the supervisor
   # waits 2 s for them; a lost heartbeat or ACKNACK costs 100 ms each at 20 %).
   python3 - "$S" <<'PY' || fail "realtime at $p %: not paced: $(json "$S" 'j["distributed"]["latency_ms"]["state_interval"]')"

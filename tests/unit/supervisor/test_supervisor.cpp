@@ -76,12 +76,14 @@ TEST(RunReport, StageLatenciesComeFromTheArrivalTimes) {
   for (uint64_t k = 0; k < 4; ++k) {
     const int64_t t0 = static_cast<int64_t>(k) * 20 * ms;
     a.state(k, t0);
+    a.state_written(k, 1'000 * ms + t0 - 2 * ms * static_cast<int64_t>(k % 2));  // another clock
     a.disturbance(k, t0 + 1 * ms);
     a.aim(k, t0 + 5 * ms);
     a.result(k, t0 + 7 * ms);
     a.aim(k, t0 + 9 * ms);  // a repeat: the first arrival counts
   }
   a.state(4, 80 * ms);
+  a.state_written(4, 1'080 * ms);
   const StageLatencies l = stage_latencies(a.all(), 4);
   EXPECT_EQ(l.state_to_disturbance.count, 4u);
   EXPECT_DOUBLE_EQ(l.state_to_disturbance.p50_ms, 1.0);
@@ -89,8 +91,9 @@ TEST(RunReport, StageLatenciesComeFromTheArrivalTimes) {
   EXPECT_DOUBLE_EQ(l.inputs_to_result.p99_ms, 2.0);  // from the last input (the aim)
   EXPECT_DOUBLE_EQ(l.state_to_result.mean_ms, 7.0);
   EXPECT_DOUBLE_EQ(l.result_to_next_state.p50_ms, 13.0);
-  EXPECT_EQ(l.state_interval.count, 4u);  // 0->1 .. 3->4
-  EXPECT_DOUBLE_EQ(l.state_interval.max_ms, 20.0);
+  EXPECT_EQ(l.state_interval.count, 4u);  // 0->1 .. 3->4, from the written times
+  EXPECT_DOUBLE_EQ(l.state_interval.max_ms, 22.0);
+  EXPECT_DOUBLE_EQ(l.state_interval.p50_ms, 18.0);
 
   RunFigures f;
   f.pacing = "lockstep";
@@ -100,5 +103,5 @@ TEST(RunReport, StageLatenciesComeFromTheArrivalTimes) {
   const auto j = to_json(f);
   EXPECT_DOUBLE_EQ(j["pulses_per_s"].get<double>(), 50.0);
   EXPECT_EQ(j["latency_ms"]["state_to_aim"]["count"].get<size_t>(), 4u);
-  EXPECT_DOUBLE_EQ(j["latency_ms"]["state_interval"]["p50_ms"].get<double>(), 20.0);
+  EXPECT_DOUBLE_EQ(j["latency_ms"]["state_interval"]["p50_ms"].get<double>(), 18.0);
 }
