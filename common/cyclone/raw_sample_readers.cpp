@@ -33,24 +33,9 @@ RawSampleReaders::RawSampleReaders(dds_entity_t participant, std::vector<const C
   }
   for (std::size_t i = 0; i < readers_.size(); ++i)
     check(dds_waitset_attach(waitset_, readers_[i], static_cast<dds_attach_t>(i + 1)), "dds_waitset_attach");
-  recent_.resize(readers_.size());
+  recent_.resize(readers_.size(), RepeatFilter(4096));  // reader_qos(): 4096 deep
 }
 
-bool RawSampleReaders::repeat(std::size_t i, const dds_sample_info_t& info, const std::vector<std::uint8_t>& data) {
-  const std::string_view bytes(reinterpret_cast<const char*>(data.data()), data.size());
-  std::uint64_t key = std::hash<std::string_view>{}(bytes);
-  key ^= std::hash<std::uint64_t>{}(info.publication_handle) + 0x9e3779b97f4a7c15ULL + (key << 6) + (key >> 2);
-  key ^= std::hash<std::int64_t>{}(info.source_timestamp) + 0x9e3779b97f4a7c15ULL + (key << 6) + (key >> 2);
-  RecentKeys& r = recent_[i];
-  if (r.keys.count(key) != 0) return true;
-  r.keys.insert(key);
-  r.order.push_back(key);
-  if (r.order.size() > kRepeatWindow) {
-    r.keys.erase(r.keys.find(r.order.front()));
-    r.order.pop_front();
-  }
-  return false;
-}
 
 RawSampleReaders::~RawSampleReaders() { stop(); }
 
@@ -86,7 +71,8 @@ void RawSampleReaders::take_from(std::size_t i) {
         RawSample s{t, info[k].source_timestamp > 0 ? static_cast<std::uint64_t>(info[k].source_timestamp) : t,
                     std::vector<std::uint8_t>(size)};
         ddsi_serdata_to_ser(buf[k], 0, size, s.data.data());
-        if (repeat(i, info[k], s.data))
+        const std::string_view bytes(reinterpret_cast<const char*>(s.data.data()), s.data.size());
+        if (recent_[i].repeat(info[k].publication_handle, info[k].source_timestamp, bytes))
           ++duplicates_;
         else
           batch.push_back(std::move(s));

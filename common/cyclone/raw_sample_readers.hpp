@@ -9,22 +9,18 @@
 // log_time = receive time, publish_time = the sample's source timestamp (ns since the Unix
 // epoch). Readers use reader_qos() (reliable, deep history, transient-local).
 //
-// A sample delivered twice is handed over once: Cyclone DDS re-delivers a transient-local
-// writer's history when it matches that writer anew (seen under load with DDS Security,
-// where a match can be re-established), and the repeat carries the same writer, source
-// timestamp and bytes. Such repeats are dropped and counted (duplicates()); the key is kept
-// for the last kRepeatWindow samples of each topic, the depth of the readers' history.
+// A sample delivered twice is handed over once (cyclone/repeat_filter.hpp, a window of the
+// readers' history depth per topic); repeats are dropped and counted (duplicates()).
 #pragma once
 
 #include <atomic>
 #include <cstdint>
-#include <deque>
 #include <functional>
 #include <thread>
-#include <unordered_set>
 #include <vector>
 
 #include "cyclone/cyclone_topics.hpp"
+#include "cyclone/repeat_filter.hpp"
 
 namespace despin::ground {
 
@@ -56,15 +52,8 @@ class RawSampleReaders {
   // Repeated deliveries dropped so far, all topics.
   std::uint64_t duplicates() const { return duplicates_.load(); }
 
-  static constexpr std::size_t kRepeatWindow = 4096;
 
  private:
-  // The samples of one topic seen last: (writer, source timestamp, bytes) hashed.
-  struct RecentKeys {
-    std::deque<std::uint64_t> order;
-    std::unordered_multiset<std::uint64_t> keys;
-  };
-  bool repeat(std::size_t i, const dds_sample_info_t& info, const std::vector<std::uint8_t>& data);
   void take_loop();
   void take_from(std::size_t i);
 
@@ -73,7 +62,7 @@ class RawSampleReaders {
   std::vector<dds_entity_t> readers_;   // deleted with the participant
   dds_entity_t waitset_ = 0;
   dds_entity_t guard_ = 0;
-  std::vector<RecentKeys> recent_;      // per reader, used on the taking thread only
+  std::vector<RepeatFilter> recent_;    // per reader, used on the taking thread only
   std::atomic<std::uint64_t> duplicates_{0};
   std::atomic<bool> stop_{false};
   std::thread taker_;
