@@ -5,7 +5,7 @@ find_package(CLI11 REQUIRED)
 # (Fast DDS types decode the recorded CDR; the pulse join builds the records).
 add_library(despin_recorded_mission STATIC recorded_mission.cpp)
 target_include_directories(despin_recorded_mission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(despin_recorded_mission PUBLIC despin_mcap despin_wire despin_runs despin_outputs
+target_link_libraries(despin_recorded_mission PUBLIC despin_mcap despin_recorded_samples despin_runs despin_outputs
                       PRIVATE despin_warnings)
 
 despin_add_program(NAME despin

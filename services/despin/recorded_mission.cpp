@@ -1,37 +1,16 @@
 #include "recorded_mission.hpp"
 
-#include <fastdds/rtps/common/SerializedPayload.h>
-
-#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 
-#include "despin.h"              // Fast DDS (fastddsgen) types: CDR decoding
-#include "despinPubSubTypes.h"
 #include "mcap/despin_schemas.hpp"
 #include "mission/outputs/mission_outputs.hpp"
 #include "mission/outputs/mission_summary.hpp"
 #include "mission/runs/pulse_join.hpp"
+#include "wire/recorded_samples.hpp"
 #include "wire/wire_convert.hpp"
 
 namespace despin::ground {
-namespace {
-
-template <class T, class PubSub>
-T decode(const mcap::Message& m, const std::string& topic) {
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(m.data.size()));
-  std::memcpy(payload.data, m.data.data(), m.data.size());
-  payload.length = static_cast<std::uint32_t>(m.data.size());
-  PubSub type;
-  T sample;
-  if (!type.deserialize(&payload, &sample))
-    throw std::runtime_error("report: " + topic + " message " + std::to_string(m.sequence) + " does not decode as CDR");
-  return sample;
-}
-
-std::string dds_topic(std::string_view type) { return mcap::despin_channel(type, 0).topic; }
-
-}  // namespace
 
 RecordedMission mission_from_recording(const mcap::Reader& rec, const std::string& target_id) {
   RecordedMission out;
@@ -39,32 +18,30 @@ RecordedMission mission_from_recording(const mcap::Reader& rec, const std::strin
   // A recording is joined like a live stream; one cut short ends at its last state.
   mission::PulseJoiner join({.lockstep = false, .allow_truncated = true});
   bool any_state = false;
-  rec.for_each_message([&](const mcap::Channel& c, const mcap::Message& m) {
-    if (c.message_encoding != "cdr") return;
-    if (c.topic == dds_topic("TwinState")) {
-      auto s = decode<despin::TwinState, despin::TwinStatePubSubType>(m, c.topic);
-      if (out.target_id.empty()) out.target_id = s.target_id();
-      if (s.target_id() != out.target_id) return;
-      ++out.twin_states;
-      any_state = true;
-      join.add_state(services::from_wire(s), s.pulses_applied(), s.end_of_run());
-    } else if (c.topic == dds_topic("AimCommand")) {
-      auto a = decode<despin::AimCommand, despin::AimCommandPubSubType>(m, c.topic);
-      if (!out.target_id.empty() && a.target_id() != out.target_id) return;
-      ++out.aim_commands;
-      join.add_aim(a.seq(), services::from_wire(a));
-    } else if (c.topic == dds_topic("PulseResult")) {
-      auto p = decode<despin::PulseResult, despin::PulseResultPubSubType>(m, c.topic);
-      if (!out.target_id.empty() && p.target_id() != out.target_id) return;
-      ++out.pulse_results;
-      join.add_result(p.seq(), services::from_wire(p), p.held());
-    } else if (c.topic == dds_topic("ScenarioAnnouncement")) {
-      auto a = decode<despin::ScenarioAnnouncement, despin::ScenarioAnnouncementPubSubType>(m, c.topic);
-      if (out.target_id.empty() || a.target_id() == out.target_id) out.scenario_text = a.scenario_text();
-    }
-  });
+  services::RecordedSampleHandlers on;
+  on.state = [&](const despin::TwinState& s) {
+    if (out.target_id.empty()) out.target_id = s.target_id();
+    if (s.target_id() != out.target_id) return;
+    ++out.twin_states;
+    any_state = true;
+    join.add_state(services::from_wire(s), s.pulses_applied(), s.end_of_run());
+  };
+  on.aim = [&](const despin::AimCommand& a) {
+    if (!out.target_id.empty() && a.target_id() != out.target_id) return;
+    ++out.aim_commands;
+    join.add_aim(a.seq(), services::from_wire(a));
+  };
+  on.result = [&](const despin::PulseResult& p) {
+    if (!out.target_id.empty() && p.target_id() != out.target_id) return;
+    ++out.pulse_results;
+    join.add_result(p.seq(), services::from_wire(p), p.held());
+  };
+  on.scenario = [&](const despin::ScenarioAnnouncement& a) {
+    if (out.target_id.empty() || a.target_id() == out.target_id) out.scenario_text = a.scenario_text();
+  };
+  services::for_each_recorded_sample(rec, on);
   if (!any_state)
-    throw std::runtime_error("report: the recording holds no " + dds_topic("TwinState") +
+    throw std::runtime_error("report: the recording holds no " + mcap::despin_channel("TwinState", 0).topic +
                              (target_id.empty() ? std::string() : " of target " + target_id));
   mission::PulseJoiner::Joined j = join.join();
   out.records = std::move(j.records);

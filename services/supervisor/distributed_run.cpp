@@ -1,6 +1,7 @@
 #include "distributed_run.hpp"
 
 #include <functional>
+#include <iomanip>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -89,6 +90,7 @@ class DistributedRun {
       collect(progress);
       const double wall_s = seconds_since(t_start_);
       stop_all();
+      if (!monitor_.complete()) monitor_.complete_from_recording(options_.record_path);
       return result(wall_s);
     } catch (const Interrupted&) {
       stop_all();
@@ -256,18 +258,28 @@ class DistributedRun {
     started_ = true;
     std::optional<Clock::time_point> end_seen;
     uint64_t reported = 0;
+    Clock::time_point last_loop = Clock::now();
     while (!monitor_.complete()) {
       const uint64_t gen = wakeup_.generation();
+      // Its own loop stalled (it waits at most 50 ms): the heartbeats are judged from now.
+      const bool stalled = seconds_since(last_loop) > t_.peer_silent_s / 2;
+      if (stalled)
+        std::cerr << "despin run: own loop stalled for " << std::setprecision(3) << seconds_since(last_loop)
+                  << std::setprecision(6) << " s (frozen or starved) at seq " << monitor_.last_seq() << "; heartbeats are judged from now\n";
+      last_loop = Clock::now();
       check_children();
       monitor_.take_status();
+      monitor_.watch_heartbeats(services_.names(), t_.peer_silent_s, stalled);
       const bool any = monitor_.take_samples();
       if (progress && monitor_.last_seq() > reported) {
         reported = monitor_.last_seq();
         progress(reported, stop_.max_pulses);
       }
       if (monitor_.end_seen() && !end_seen) end_seen = Clock::now();
-      if (end_seen && seconds_since(*end_seen) > (lockstep() ? t_.end_wait_lockstep_s : t_.end_wait_realtime_s))
+      if (end_seen && seconds_since(*end_seen) > (lockstep() ? t_.end_wait_lockstep_s : t_.end_wait_realtime_s)) {
+        if (recorder_) return;  // the rest from the recording once it is closed (RunMonitor)
         throw std::runtime_error("pulse-cycle samples lost: " + monitor_.first_gap());
+      }
       const double quiet = seconds_since(monitor_.last_progress());
       if (!dead_.empty() && quiet > t_.replace_grace_s) {
         throw std::runtime_error(dead_.front() + "; no replacement within " + fmt_s(t_.replace_grace_s) +
@@ -316,12 +328,7 @@ class DistributedRun {
     f.deadline_misses = j.deadline_misses;
     f.services_replaced = dead_.size();
     f.latency = stage_latencies(monitor_.arrivals(), f.pulses);
-    for (const auto& [name, s] : monitor_.status()) {
-      f.services[name] = {s.samples_in(), s.samples_out(), s.deadline_misses(), s.liveliness_lost()};
-      for (size_t i = 0; i < s.rejected_reasons().size() && i < s.rejected_counts().size(); ++i)
-        f.rejected[name][s.rejected_reasons()[i]] = s.rejected_counts()[i];
-    }
-    if (monitor_.rejected().total() > 0) f.rejected["despin"] = monitor_.rejected().counts();
+    monitor_.add_service_figures(f);
     out.report = to_json(f);
     if (recorder_) out.report["recording"] = recorder_->report();
     if (console_) out.report["console"] = console_->report();

@@ -1,7 +1,11 @@
 #include "run_monitor.hpp"
 
 #include "dds/scenario_hash.hpp"
+#include <iomanip>
+#include <iostream>
+
 #include "wire/plant_truth_wire.hpp"
+#include "wire/recorded_samples.hpp"
 #include "wire/sample_checks.hpp"
 #include "wire/wire_convert.hpp"
 
@@ -67,7 +71,18 @@ void RunMonitor::take_status() {
   const auto check = [&](const despin::ServiceStatus& s) -> Rejection {
     return !s.target_id().empty() && s.target_id() != target_id_ ? Rejection("") : std::nullopt;  // another run's
   };
-  while (auto s = take_valid(status_in_, rejected_, check)) status_[s->service_name()] = *s;
+  while (auto s = take_valid(status_in_, rejected_, check)) {
+    Heard& h = heard_[s->service_name()];
+    const auto now = Clock::now();
+    if (h.silent) {
+      std::cerr << "despin run: " << s->service_name() << " heard again after " << std::fixed << std::setprecision(1)
+                << std::chrono::duration<double>(now - h.last).count() << std::defaultfloat << " s (" << s->detail() << ") at seq "
+                << last_seq_ << std::endl;
+      h.silent = false;
+    }
+    h.last = now;
+    status_[s->service_name()] = *s;
+  }
 }
 
 std::string RunMonitor::not_ready(const std::vector<std::string>& names) const {
@@ -101,23 +116,55 @@ int64_t RunMonitor::now_ns() const {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t_start_).count();
 }
 
+// One handler per topic for the live readers and the recording alike; true when the sample
+// was new to the join (a repeat is ignored). Arrival times only for live samples.
+bool RunMonitor::on_state(const despin::TwinState& s, bool live) {
+  const mission::TwinState st = from_wire(s);
+  const bool added = join_.add_state(st, s.pulses_applied(), s.end_of_run());
+  if (added && live) arrivals_.state(s.seq(), now_ns());
+  if (run_.closed_loop) {
+    grow_to(twin_side_, s.seq());
+    if (!twin_side_[s.seq()])
+      twin_side_[s.seq()] = TwinSide{st, {s.coupling_scale(), s.coupling_scale_sigma(), s.omega_sigma_rad_s()},
+                                     s.measurements()};
+  }
+  if (s.seq() >= last_seq_ && live) {
+    last_seq_ = s.seq();
+    last_progress_ = Clock::now();
+  }
+  return added;
+}
+
+bool RunMonitor::on_aim(const despin::AimCommand& a, bool live) {
+  const optimise::AimDecision aim = from_wire(a);
+  const bool added = join_.add_aim(a.seq(), aim);
+  if (added && live) arrivals_.aim(a.seq(), now_ns());
+  if (run_.closed_loop) truth_join_.add_aim(a.seq(), aim);
+  return added;
+}
+
+bool RunMonitor::on_result(const despin::PulseResult& r, bool live) {
+  const bool added = join_.add_result(r.seq(), from_wire(r), r.held());
+  if (added && live) arrivals_.result(r.seq(), now_ns());
+  return added;
+}
+
+bool RunMonitor::on_truth(const despin::PlantTruth& t) {
+  const TruthSample s = from_wire(t);
+  true_coupling_scale_ = s.coupling_scale;
+  const bool added = truth_join_.add_state(s.state, s.state.seq, s.end_of_run);
+  if (!s.end_of_run) truth_join_.add_result(s.state.seq, s.pulse, s.held);
+  grow_to(truth_states_, s.state.seq);
+  if (!truth_states_[s.state.seq]) truth_states_[s.state.seq] = s.state;
+  return added;
+}
+
 bool RunMonitor::take_samples() {
   bool any = false;
   const std::string& id = target_id_;
   while (auto s = take_valid(state_in_, rejected_, [&](const auto& x) { return check_twin_state(x, id); })) {
     any = true;
-    const mission::TwinState st = from_wire(*s);
-    if (join_.add_state(st, s->pulses_applied(), s->end_of_run())) arrivals_.state(s->seq(), now_ns());
-    if (run_.closed_loop) {
-      grow_to(twin_side_, s->seq());
-      if (!twin_side_[s->seq()])
-        twin_side_[s->seq()] = TwinSide{st, {s->coupling_scale(), s->coupling_scale_sigma(), s->omega_sigma_rad_s()},
-                                        s->measurements()};
-    }
-    if (s->seq() >= last_seq_) {
-      last_seq_ = s->seq();
-      last_progress_ = Clock::now();
-    }
+    on_state(*s, true);
   }
   while (auto d = take_valid(disturbance_in_, rejected_, [&](const auto& x) { return check_disturbance(x, id); })) {
     any = true;
@@ -125,26 +172,57 @@ bool RunMonitor::take_samples() {
   }
   while (auto a = take_valid(aim_in_, rejected_, [&](const auto& x) { return check_aim(x, id); })) {
     any = true;
-    const optimise::AimDecision aim = from_wire(*a);
-    if (join_.add_aim(a->seq(), aim)) arrivals_.aim(a->seq(), now_ns());
-    if (run_.closed_loop) truth_join_.add_aim(a->seq(), aim);
+    on_aim(*a, true);
   }
   while (auto r = take_valid(pulse_in_, rejected_, [&](const auto& x) { return check_pulse(x, id); })) {
     any = true;
-    if (join_.add_result(r->seq(), from_wire(*r), r->held())) arrivals_.result(r->seq(), now_ns());
+    on_result(*r, true);
   }
   if (truth_in_) {
     while (auto t = take_valid(*truth_in_, rejected_, [&](const auto& x) { return check_plant_truth(x, id); })) {
       any = true;
-      const TruthSample s = from_wire(*t);
-      true_coupling_scale_ = s.coupling_scale;
-      truth_join_.add_state(s.state, s.state.seq, s.end_of_run);
-      if (!s.end_of_run) truth_join_.add_result(s.state.seq, s.pulse, s.held);
-      grow_to(truth_states_, s.state.seq);
-      if (!truth_states_[s.state.seq]) truth_states_[s.state.seq] = s.state;
+      on_truth(*t);
     }
   }
   return any;
+}
+
+uint64_t RunMonitor::take_from_recording(const std::string& mcap_path) {
+  const mcap::Reader rec = mcap::Reader::open(mcap_path);
+  const std::string& id = target_id_;
+  uint64_t added = 0;
+  // The same content checks as the live readers (the recording holds every writer's samples).
+  RecordedSampleHandlers on;
+  on.state = [&](const despin::TwinState& s) { added += !check_twin_state(s, id) && on_state(s, false); };
+  on.aim = [&](const despin::AimCommand& a) { added += !check_aim(a, id) && on_aim(a, false); };
+  on.result = [&](const despin::PulseResult& r) { added += !check_pulse(r, id) && on_result(r, false); };
+  if (run_.closed_loop)
+    on.truth = [&](const despin::PlantTruth& t) { added += !check_plant_truth(t, id) && on_truth(t); };
+  for_each_recorded_sample(rec, on);
+  return added;
+}
+
+void RunMonitor::complete_from_recording(const std::string& mcap_path) {
+  const std::string gap = first_gap();
+  const uint64_t n = take_from_recording(mcap_path);
+  if (!complete())
+    throw std::runtime_error("pulse-cycle samples lost: " + first_gap() + " (not in the recording " + mcap_path + " either)");
+  std::cerr << "despin run: " << n << " pulse-cycle samples the supervisor missed (first: " << gap
+            << ") taken from the recording " << mcap_path << std::endl;
+}
+
+void RunMonitor::watch_heartbeats(const std::vector<std::string>& names, double silent_s, bool restart_clocks) {
+  const auto now = Clock::now();
+  for (const auto& name : names) {
+    Heard& h = heard_[name];
+    if (restart_clocks || h.last == Clock::time_point{}) h.last = now;
+    const double quiet = std::chrono::duration<double>(now - h.last).count();
+    if (!h.silent && quiet > silent_s) {
+      h.silent = true;
+      std::cerr << "despin run: " << name << " silent (no heartbeat for " << silent_s << " s) at seq " << last_seq_
+                << ": frozen, starved or cut off" << std::endl;
+    }
+  }
 }
 
 bool RunMonitor::complete() const { return join_.complete() && (!run_.closed_loop || truth_join_.complete()); }
@@ -176,6 +254,19 @@ RunMonitor::Joined RunMonitor::join() const {
     out.resync.push_back(mission::resync_row(t.state, *truth_states_[k], t.estimate, t.measurements));
   }
   return out;
+}
+
+}  // namespace despin::services
+
+namespace despin::services {
+
+void RunMonitor::add_service_figures(RunFigures& f) const {
+  for (const auto& [name, s] : status_) {
+    f.services[name] = {s.samples_in(), s.samples_out(), s.deadline_misses(), s.liveliness_lost()};
+    for (size_t i = 0; i < s.rejected_reasons().size() && i < s.rejected_counts().size(); ++i)
+      f.rejected[name][s.rejected_reasons()[i]] = s.rejected_counts()[i];
+  }
+  if (rejected_.total() > 0) f.rejected["despin"] = rejected_.counts();
 }
 
 }  // namespace despin::services

@@ -49,6 +49,17 @@ class RunMonitor {
 
   void start_clock();
   bool take_samples();  // true if anything arrived
+  // After the run, with the recorder stopped: the samples the supervisor's readers missed (it
+  // was frozen or starved while the run went on further than the writers' history of 1024
+  // samples, docs/faults.md) taken from the recording, with the live readers' content checks.
+  // Returns how many were new to the join.
+  uint64_t take_from_recording(const std::string& mcap_path);
+  // take_from_recording, then the join must be complete: says how many samples came from the
+  // file, or throws "pulse-cycle samples lost: ... (not in the recording either)".
+  void complete_from_recording(const std::string& mcap_path);
+  // Says once when a service in `names` has sent no heartbeat for `silent_s` (take_status says
+  // when it is heard again). restart_clocks: the supervisor itself stalled; judge from now.
+  void watch_heartbeats(const std::vector<std::string>& names, double silent_s, bool restart_clocks);
   uint64_t last_seq() const { return last_seq_; }
   std::chrono::steady_clock::time_point last_progress() const { return last_progress_; }
   bool end_seen() const { return join_.end_seq().has_value(); }
@@ -69,6 +80,8 @@ class RunMonitor {
     join_.allow_truncated();
     truth_join_.allow_truncated();
   }
+  // The services' last heartbeat counters and every refused sample, into the run's figures.
+  void add_service_figures(RunFigures& f) const;
   const std::vector<PulseArrival>& arrivals() const { return arrivals_.all(); }
   const std::map<std::string, despin::ServiceStatus>& status() const { return status_; }
   // The samples the supervisor refused (wire/sample_checks.hpp), per reason.
@@ -76,7 +89,10 @@ class RunMonitor {
 
  private:
   int64_t now_ns() const;
-  void take_truth();
+  bool on_state(const despin::TwinState& s, bool live);
+  bool on_aim(const despin::AimCommand& a, bool live);
+  bool on_result(const despin::PulseResult& r, bool live);
+  bool on_truth(const despin::PlantTruth& t);
 
   Wakeup& wakeup_;
   const scenario::LoadedScenario& scn_;
@@ -95,6 +111,11 @@ class RunMonitor {
   double true_coupling_scale_ = 1.0;
   PulseArrivals arrivals_;
   std::map<std::string, despin::ServiceStatus> status_;
+  struct Heard {  // a service's last heartbeat at the supervisor
+    std::chrono::steady_clock::time_point last{};
+    bool silent = false;
+  };
+  std::map<std::string, Heard> heard_;
   Rejections rejected_{"despin"};
   uint64_t last_seq_ = 0;
   std::chrono::steady_clock::time_point t_start_ = std::chrono::steady_clock::now();

@@ -15,6 +15,7 @@ struct SupervisorTimeouts {
   double stop_s = 5;                // after RunControl STOP, before SIGTERM
   double terminate_s = 3;           // after SIGTERM, before SIGKILL
   double recorder_stop_s = 15;      // after SIGINT to the recorder, before SIGKILL
+  double peer_silent_s = 3;         // a service without a heartbeat this long is named (as the twin's peer timeout)
 };
 
 struct DistributedOptions {

@@ -81,3 +81,5 @@ set_target_properties(validation_injector PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${
 despin_integration_test(validation 199 300)
 # Process faults (docs/faults.md): kill -9 and restart, SIGSTOP, the supervisor killed.
 despin_integration_test(process_faults 170 600)
+# kill -STOP 5 s of every service in turn and of the supervisor, in one lockstep run (docs/faults.md).
+despin_integration_test(process_freezes 203 240)
