@@ -13,6 +13,10 @@
 namespace despin::ground {
 
 RecordedMission mission_from_recording(const mcap::Reader& rec, const std::string& target_id) {
+  return mission_from_recording(std::vector<const mcap::Reader*>{&rec}, target_id);
+}
+
+RecordedMission mission_from_recording(const std::vector<const mcap::Reader*>& files, const std::string& target_id) {
   RecordedMission out;
   out.target_id = target_id;
   // A recording is joined like a live stream; one cut short ends at its last state.
@@ -24,22 +28,22 @@ RecordedMission mission_from_recording(const mcap::Reader& rec, const std::strin
     if (s.target_id() != out.target_id) return;
     ++out.twin_states;
     any_state = true;
-    join.add_state(services::from_wire(s), s.pulses_applied(), s.end_of_run());
+    out.repeats += !join.add_state(services::from_wire(s), s.pulses_applied(), s.end_of_run());
   };
   on.aim = [&](const despin::AimCommand& a) {
     if (!out.target_id.empty() && a.target_id() != out.target_id) return;
     ++out.aim_commands;
-    join.add_aim(a.seq(), services::from_wire(a));
+    out.repeats += !join.add_aim(a.seq(), services::from_wire(a));
   };
   on.result = [&](const despin::PulseResult& p) {
     if (!out.target_id.empty() && p.target_id() != out.target_id) return;
     ++out.pulse_results;
-    join.add_result(p.seq(), services::from_wire(p), p.held());
+    out.repeats += !join.add_result(p.seq(), services::from_wire(p), p.held());
   };
   on.scenario = [&](const despin::ScenarioAnnouncement& a) {
     if (out.target_id.empty() || a.target_id() == out.target_id) out.scenario_text = a.scenario_text();
   };
-  services::for_each_recorded_sample(rec, on);
+  for (const mcap::Reader* rec : files) services::for_each_recorded_sample(*rec, on);
   if (!any_state)
     throw std::runtime_error("report: the recording holds no " + mcap::despin_channel("TwinState", 0).topic +
                              (target_id.empty() ? std::string() : " of target " + target_id));

@@ -24,6 +24,7 @@ struct RecordedMission {
   std::string scenario_text;                    // last ScenarioAnnouncement of the target ("" if none)
   std::uint64_t twin_states = 0, aim_commands = 0, pulse_results = 0;
   std::uint64_t deadline_misses = 0;            // pulses the twin did not apply (real time)
+  std::uint64_t repeats = 0;                    // samples of a (topic, seq) already joined: counted once
   bool truncated = false;                       // no end_of_run state: the recording was cut short
 };
 
@@ -31,6 +32,8 @@ struct RecordedMission {
 // recording holds no TwinState of that target, a payload does not decode, or the streams have
 // a gap (mission::PulseJoinError: "PulseResult 73 missing").
 RecordedMission mission_from_recording(const mcap::Reader& recording, const std::string& target_id = "");
+// Several files of one recording in order (a restarted recorder's: docs/faults.md), joined as one.
+RecordedMission mission_from_recording(const std::vector<const mcap::Reader*>& files, const std::string& target_id = "");
 
 // Writes OUT/pulses.csv, OUT/summary.json and the plots. `in` carries what the scenario
 // fixes (rep_rate_hz, efficiency_total, capture_rate_rad_s); the initial and final ω and

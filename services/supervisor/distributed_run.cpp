@@ -1,7 +1,6 @@
 #include "distributed_run.hpp"
 
 #include <functional>
-#include <iomanip>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -15,6 +14,7 @@
 #include "process_group.hpp"
 #include "console_process.hpp"
 #include "recorder_process.hpp"
+#include "recorder_restart.hpp"
 #include "run_monitor.hpp"
 
 namespace despin::services {
@@ -90,7 +90,7 @@ class DistributedRun {
       collect(progress);
       const double wall_s = seconds_since(t_start_);
       stop_all();
-      if (!monitor_.complete()) monitor_.complete_from_recording(options_.record_path);
+      if (!monitor_.complete()) monitor_.complete_from_recording(recorder_->files());
       return result(wall_s);
     } catch (const Interrupted&) {
       stop_all();
@@ -185,10 +185,9 @@ class DistributedRun {
     }
   }
 
-  // Even so, a secure pair sometimes stays unmatched (docs/security.md: seen in about 1 of 4
-  // secure recorded runs): when the services are still not ready 10 s after the recorder
-  // joined, a new recorder participant authenticates afresh with the now idle services.
-  // Before START, so nothing of the run is lost; at most kRecorderAttempts, said every time.
+  // Even so, a secure pair sometimes stays unmatched (docs/security.md: ~1 of 4 secure recorded
+  // runs): not ready 10 s after the recorder joined, a new recorder authenticates afresh with
+  // the idle services. Before START (nothing lost); at most kRecorderAttempts, said every time.
   static constexpr int kRecorderAttempts = 3;
   bool recorder_stuck() const {
     return recorder_joins_last() && recorder_attempts_ < kRecorderAttempts &&
@@ -223,12 +222,17 @@ class DistributedRun {
     }
   }
 
-  // A child that ended: an error naming it, unless a replacement may come.
+  // A child that ended: an error naming it, unless a replacement may come (a recorder is
+  // replaced by the supervisor itself, recorder_restart.hpp).
   void check_children() {
     if (wakeup_.stop_requested())
       throw Interrupted("interrupted at seq " + std::to_string(monitor_.last_seq()) + "; services stopped");
-    if (recorder_ && recorder_started_ && !recorder_->running())
-      throw std::runtime_error(recorder_->description() + "; the services were stopped");
+    if (recorder_ && recorder_started_ && !recorder_->running()) {
+      if (!started_ || recorder_->files().size() > kRecorderRestarts)
+        throw std::runtime_error(recorder_->description() + "; the services were stopped");
+      replace_dead_recorder(*recorder_, monitor_, participant_.domain_id(), options_.security_dir, lockstep(),
+                            t_.discovery_s);
+    }
     // Before the start the services wait for the console's readers; after it, a console
     // that dies costs the operator the view, not the run.
     if (console_ && !started_ && !console_->running())
@@ -261,15 +265,11 @@ class DistributedRun {
     Clock::time_point last_loop = Clock::now();
     while (!monitor_.complete()) {
       const uint64_t gen = wakeup_.generation();
-      // Its own loop stalled (it waits at most 50 ms): the heartbeats are judged from now.
-      const bool stalled = seconds_since(last_loop) > t_.peer_silent_s / 2;
-      if (stalled)
-        std::cerr << "despin run: own loop stalled for " << std::setprecision(3) << seconds_since(last_loop)
-                  << std::setprecision(6) << " s (frozen or starved) at seq " << monitor_.last_seq() << "; heartbeats are judged from now\n";
+      const double since_last_loop = seconds_since(last_loop);  // the loop waits at most 50 ms
       last_loop = Clock::now();
       check_children();
       monitor_.take_status();
-      monitor_.watch_heartbeats(services_.names(), t_.peer_silent_s, stalled);
+      monitor_.watch_heartbeats(services_.names(), t_.peer_silent_s, since_last_loop);
       const bool any = monitor_.take_samples();
       if (progress && monitor_.last_seq() > reported) {
         reported = monitor_.last_seq();
@@ -305,7 +305,10 @@ class DistributedRun {
         if (started_) std::cerr << "despin run: " << what << " while stopping" << std::endl;
       monitor_.take_status();  // the services' last heartbeats (final counters)
     }
-    if (recorder_) recorder_->stop(t_.recorder_stop_s);
+    if (recorder_) {
+      recorder_->stop(t_.recorder_stop_s);
+      recorder_->recover_cut_files();
+    }
     if (console_) console_->stop(t_.stop_s);
   }
 

@@ -1,6 +1,7 @@
 #include "recorder_process.hpp"
 
 #include "counters_file.hpp"
+#include "mcap/recover.hpp"
 
 #include <signal.h>
 #include <unistd.h>
@@ -14,7 +15,8 @@
 namespace despin::services {
 
 RecorderProcess::RecorderProcess(const std::string& dir, std::string record_path)
-    : path_((std::filesystem::path(dir) / "despin-recorder").string()), record_path_(std::move(record_path)) {
+    : path_((std::filesystem::path(dir) / "despin-recorder").string()), record_path_(std::move(record_path)),
+      files_{record_path_} {
   if (access(path_.c_str(), X_OK) != 0) {
     throw std::runtime_error("despin-recorder not found or not executable: " + path_ + " (build it, or run with --no-record)");
   }
@@ -50,9 +52,48 @@ void RecorderProcess::stop(double timeout_s) {
   child_.reset();
 }
 
+std::string RecorderProcess::restart(int domain_id, const std::string& security_dir) {
+  if (child_) child_->wait_exit(std::chrono::milliseconds(0));
+  child_.reset();
+  cut_.push_back(record_path_);
+  std::filesystem::path next(files_.front());
+  next.replace_extension();
+  record_path_ = next.string() + "." + std::to_string(files_.size() + 1) + ".mcap";  // run.2.mcap
+  files_.push_back(record_path_);
+  start(domain_id, security_dir);
+  return record_path_;
+}
+
+void RecorderProcess::recover_cut_files() {
+  for (const std::string& f : cut_) {
+    std::filesystem::remove(f + ".counters.json");  // empty: the killed recorder never wrote its counters
+    const std::string tmp = f + ".recovering";
+    try {
+      const mcap::RecoverReport r = mcap::recover_file(f, tmp);
+      std::filesystem::rename(tmp, f);
+      std::cerr << "despin run: " << f << " (cut when its recorder died) recovered in place: " << r.messages
+                << " messages kept" << (r.chunks_dropped ? ", " + std::to_string(r.chunks_dropped) + " damaged chunks dropped" : "")
+                << std::endl;
+    } catch (const std::exception& e) {
+      std::filesystem::remove(tmp);
+      std::cerr << "despin run: " << f << " (cut when its recorder died) could not be recovered: " << e.what()
+                << " (despin-recorder recover)" << std::endl;
+    }
+  }
+  cut_.clear();
+}
+
 nlohmann::json RecorderProcess::report() const {
   nlohmann::json r{{"path", record_path_}, {"recorder_exited_cleanly", exited_cleanly_}};
   add_counters_from(r, record_path_ + ".counters.json");
+  if (files_.size() > 1) {
+    r["restarts"] = files_.size() - 1;
+    for (const std::string& f : files_) {
+      nlohmann::json one{{"path", f}};
+      add_counters_from(one, f + ".counters.json");
+      r["files"].push_back(one);
+    }
+  }
   return r;
 }
 

@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -23,11 +24,21 @@ class RecorderProcess {
   std::string description() const;  // "despin-recorder (pid N) exited with status 1"
   // SIGINT (the recorder closes its last chunk and writes the summary), SIGKILL after timeout_s.
   void stop(double timeout_s);
-  // summary.json "recording": path, clean exit, the recorder's counters.
+  // After the recorder died during the run: the file it was writing is cut. A new recorder
+  // starts on the next file (run.mcap, run.2.mcap, ...; docs/faults.md); returns its path.
+  std::string restart(int domain_id, const std::string& security_dir = {});
+  // After stop(): each file cut by a recorder's death rebuilt in place (mcap::recover_file),
+  // said on stderr with what it kept.
+  void recover_cut_files();
+  const std::vector<std::string>& files() const { return files_; }
+  // summary.json "recording": path, clean exit, the recorder's counters (of the last file);
+  // after a restart also "restarts" and "files": every file with its counters, in order.
   nlohmann::json report() const;
 
  private:
   std::string path_, record_path_;
+  std::vector<std::string> files_;  // every file of the run, the current one last
+  std::vector<std::string> cut_;    // files a killed recorder left cut
   std::unique_ptr<ChildProcess> child_;
   Launcher launch_;
   bool exited_cleanly_ = false;

@@ -1,8 +1,12 @@
 #include "run_monitor.hpp"
 
-#include "dds/scenario_hash.hpp"
+#include <fastdds/dds/publisher/DataWriter.hpp>
+
 #include <iomanip>
 #include <iostream>
+#include <thread>
+
+#include "dds/scenario_hash.hpp"
 
 #include "wire/plant_truth_wire.hpp"
 #include "wire/recorded_samples.hpp"
@@ -65,6 +69,28 @@ void RunMonitor::command(despin::RunCommand c) {
 
 bool RunMonitor::wait_for_recorder(std::chrono::milliseconds timeout) {
   return scenario_out_.wait_for_readers(1, timeout) && control_out_.wait_for_readers(1, timeout);
+}
+
+namespace {
+int matches_ever(const eprosima::fastdds::dds::DataWriter& w) {
+  eprosima::fastdds::dds::PublicationMatchedStatus st;
+  const_cast<eprosima::fastdds::dds::DataWriter&>(w).get_publication_matched_status(st);
+  return st.total_count;  // grows with every reader matched, never falls when one leaves
+}
+}  // namespace
+
+RunMonitor::LatchedMatches RunMonitor::latched_matches() const {
+  return {matches_ever(scenario_out_.native()), matches_ever(control_out_.native())};
+}
+
+bool RunMonitor::wait_for_new_recorder(const LatchedMatches& before, std::chrono::milliseconds timeout) {
+  const auto until = Clock::now() + timeout;
+  for (;;) {
+    const LatchedMatches now = latched_matches();
+    if (now.scenario > before.scenario && now.control > before.control) return true;
+    if (Clock::now() >= until || wakeup_.stop_requested()) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
 }
 
 void RunMonitor::take_status() {
@@ -202,17 +228,26 @@ uint64_t RunMonitor::take_from_recording(const std::string& mcap_path) {
   return added;
 }
 
-void RunMonitor::complete_from_recording(const std::string& mcap_path) {
+void RunMonitor::complete_from_recording(const std::vector<std::string>& files) {
   const std::string gap = first_gap();
-  const uint64_t n = take_from_recording(mcap_path);
+  uint64_t n = 0;
+  std::string names;
+  for (const std::string& f : files) {
+    n += take_from_recording(f);
+    names += (names.empty() ? "" : " + ") + f;
+  }
   if (!complete())
-    throw std::runtime_error("pulse-cycle samples lost: " + first_gap() + " (not in the recording " + mcap_path + " either)");
+    throw std::runtime_error("pulse-cycle samples lost: " + first_gap() + " (not in the recording " + names + " either)");
   std::cerr << "despin run: " << n << " pulse-cycle samples the supervisor missed (first: " << gap
-            << ") taken from the recording " << mcap_path << std::endl;
+            << ") taken from the recording " << names << std::endl;
 }
 
-void RunMonitor::watch_heartbeats(const std::vector<std::string>& names, double silent_s, bool restart_clocks) {
+void RunMonitor::watch_heartbeats(const std::vector<std::string>& names, double silent_s, double own_stall_s) {
   const auto now = Clock::now();
+  const bool restart_clocks = own_stall_s > silent_s / 2;
+  if (restart_clocks)
+    std::cerr << "despin run: own loop stalled for " << std::setprecision(3) << own_stall_s << std::setprecision(6)
+              << " s (frozen or starved) at seq " << last_seq_ << "; heartbeats are judged from now" << std::endl;
   for (const auto& name : names) {
     Heard& h = heard_[name];
     if (restart_clocks || h.last == Clock::time_point{}) h.last = now;

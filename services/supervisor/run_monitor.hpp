@@ -41,6 +41,13 @@ class RunMonitor {
   void command(despin::RunCommand c);
   // The recorder (an observer of every topic) has subscribed the latched topics.
   bool wait_for_recorder(std::chrono::milliseconds timeout);
+  // How many readers the latched writers have matched so far; a restarted recorder's are new
+  // matches (the dead recorder's stay matched until its lease ends, so the current count is no sign).
+  struct LatchedMatches {
+    int scenario = 0, control = 0;
+  };
+  LatchedMatches latched_matches() const;
+  bool wait_for_new_recorder(const LatchedMatches& before, std::chrono::milliseconds timeout);
 
   void take_status();
   // "" when every service in `names` beats READY (or later) and every supervisor reader has a
@@ -56,10 +63,11 @@ class RunMonitor {
   uint64_t take_from_recording(const std::string& mcap_path);
   // take_from_recording, then the join must be complete: says how many samples came from the
   // file, or throws "pulse-cycle samples lost: ... (not in the recording either)".
-  void complete_from_recording(const std::string& mcap_path);
+  void complete_from_recording(const std::vector<std::string>& files);
   // Says once when a service in `names` has sent no heartbeat for `silent_s` (take_status says
-  // when it is heard again). restart_clocks: the supervisor itself stalled; judge from now.
-  void watch_heartbeats(const std::vector<std::string>& names, double silent_s, bool restart_clocks);
+  // when it is heard again). own_stall_s: time since the supervisor's previous loop; beyond
+  // silent_s / 2 it says its own loop stalled and judges the heartbeats from now.
+  void watch_heartbeats(const std::vector<std::string>& names, double silent_s, double own_stall_s);
   uint64_t last_seq() const { return last_seq_; }
   std::chrono::steady_clock::time_point last_progress() const { return last_progress_; }
   bool end_seen() const { return join_.end_seq().has_value(); }
