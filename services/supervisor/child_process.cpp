@@ -1,6 +1,7 @@
 #include "child_process.hpp"
 
 #include <fcntl.h>
+#include <linux/close_range.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -43,6 +44,11 @@ ChildProcess::ChildProcess(std::string name, std::string path, std::vector<std::
     if (getppid() != parent) _exit(127);  // the parent died before prctl took effect
     StopSignals::unblock_in_child();
     if (out_fd >= 0 && dup2(out_fd, STDOUT_FILENO) < 0) _exit(127);  // dup2 clears CLOEXEC
+    // Nothing but stdin, stdout and stderr crosses exec: the supervisor's DDS sockets (asio opens
+    // them without SOCK_CLOEXEC) were inherited by every child, so a service on another host of
+    // the rig held the supervisor's bound ports, and a killed supervisor's ports stayed bound by
+    // its children until they exited.
+    close_range(3, ~0U, CLOSE_RANGE_CLOEXEC);
     execv(argv[0], argv.data());
     const int err = errno;
     (void)!write(fds[1], &err, sizeof err);

@@ -2,12 +2,15 @@
 // failing one, one that ignores SIGTERM) and the run figures from arrival times.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <thread>
 
+#include "child_process.hpp"
 #include "process_group.hpp"
 #include "run_report.hpp"
 
@@ -68,6 +71,24 @@ TEST(ProcessGroup, AChildIgnoringSigtermIsKilledAndSaidSo) {
   ASSERT_EQ(unclean.size(), 1u);
   EXPECT_EQ(unclean[0], "svc-stubborn ignored STOP and SIGTERM; killed");
   EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(3));
+}
+
+// The supervisor's DDS sockets are opened without close-on-exec: a child must not inherit
+// them (nor any other descriptor but stdin, stdout and stderr).
+TEST(ChildProcess, InheritsOnlyStdinStdoutAndStderr) {
+  const std::string out = (std::filesystem::temp_directory_path() / ("despin-fds-" + std::to_string(getpid()))).string();
+  const int leak = open("/dev/null", O_RDONLY);  // no O_CLOEXEC, like an asio socket
+  ASSERT_GE(leak, 3);
+  {
+    ChildProcess c("fds", "/bin/sh", {"-c", "ls /proc/$$/fd"}, out);
+    ASSERT_TRUE(c.wait_exit(std::chrono::seconds(10)));
+  }
+  close(leak);
+  std::ifstream f(out);
+  std::vector<std::string> fds;
+  for (std::string l; std::getline(f, l);) fds.push_back(l);
+  std::filesystem::remove(out);
+  EXPECT_EQ(fds, (std::vector<std::string>{"0", "1", "2"}));
 }
 
 TEST(RunReport, StageLatenciesComeFromTheArrivalTimes) {
