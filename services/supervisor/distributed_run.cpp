@@ -14,6 +14,7 @@
 #include "process_group.hpp"
 #include "console_process.hpp"
 #include "recorder_process.hpp"
+#include "recorder_restart.hpp"
 #include "run_monitor.hpp"
 
 namespace despin::services {
@@ -89,6 +90,7 @@ class DistributedRun {
       collect(progress);
       const double wall_s = seconds_since(t_start_);
       stop_all();
+      if (!monitor_.complete()) monitor_.complete_from_recording(recorder_->files());
       return result(wall_s);
     } catch (const Interrupted&) {
       stop_all();
@@ -183,10 +185,9 @@ class DistributedRun {
     }
   }
 
-  // Even so, a secure pair sometimes stays unmatched (docs/security.md: seen in about 1 of 4
-  // secure recorded runs): when the services are still not ready 10 s after the recorder
-  // joined, a new recorder participant authenticates afresh with the now idle services.
-  // Before START, so nothing of the run is lost; at most kRecorderAttempts, said every time.
+  // Even so, a secure pair sometimes stays unmatched (docs/security.md: ~1 of 4 secure recorded
+  // runs): not ready 10 s after the recorder joined, a new recorder authenticates afresh with
+  // the idle services. Before START (nothing lost); at most kRecorderAttempts, said every time.
   static constexpr int kRecorderAttempts = 3;
   bool recorder_stuck() const {
     return recorder_joins_last() && recorder_attempts_ < kRecorderAttempts &&
@@ -221,12 +222,17 @@ class DistributedRun {
     }
   }
 
-  // A child that ended: an error naming it, unless a replacement may come.
+  // A child that ended: an error naming it, unless a replacement may come (a recorder is
+  // replaced by the supervisor itself, recorder_restart.hpp).
   void check_children() {
     if (wakeup_.stop_requested())
       throw Interrupted("interrupted at seq " + std::to_string(monitor_.last_seq()) + "; services stopped");
-    if (recorder_ && recorder_started_ && !recorder_->running())
-      throw std::runtime_error(recorder_->description() + "; the services were stopped");
+    if (recorder_ && recorder_started_ && !recorder_->running()) {
+      if (!started_ || recorder_->files().size() > kRecorderRestarts)
+        throw std::runtime_error(recorder_->description() + "; the services were stopped");
+      replace_dead_recorder(*recorder_, monitor_, participant_.domain_id(), options_.security_dir, lockstep(),
+                            t_.discovery_s);
+    }
     // Before the start the services wait for the console's readers; after it, a console
     // that dies costs the operator the view, not the run.
     if (console_ && !started_ && !console_->running())
@@ -256,18 +262,24 @@ class DistributedRun {
     started_ = true;
     std::optional<Clock::time_point> end_seen;
     uint64_t reported = 0;
+    Clock::time_point last_loop = Clock::now();
     while (!monitor_.complete()) {
       const uint64_t gen = wakeup_.generation();
+      const double since_last_loop = seconds_since(last_loop);  // the loop waits at most 50 ms
+      last_loop = Clock::now();
       check_children();
       monitor_.take_status();
+      monitor_.watch_heartbeats(services_.names(), t_.peer_silent_s, since_last_loop);
       const bool any = monitor_.take_samples();
       if (progress && monitor_.last_seq() > reported) {
         reported = monitor_.last_seq();
         progress(reported, stop_.max_pulses);
       }
       if (monitor_.end_seen() && !end_seen) end_seen = Clock::now();
-      if (end_seen && seconds_since(*end_seen) > (lockstep() ? t_.end_wait_lockstep_s : t_.end_wait_realtime_s))
+      if (end_seen && seconds_since(*end_seen) > (lockstep() ? t_.end_wait_lockstep_s : t_.end_wait_realtime_s)) {
+        if (recorder_) return;  // the rest from the recording once it is closed (RunMonitor)
         throw std::runtime_error("pulse-cycle samples lost: " + monitor_.first_gap());
+      }
       const double quiet = seconds_since(monitor_.last_progress());
       if (!dead_.empty() && quiet > t_.replace_grace_s) {
         throw std::runtime_error(dead_.front() + "; no replacement within " + fmt_s(t_.replace_grace_s) +
@@ -293,7 +305,10 @@ class DistributedRun {
         if (started_) std::cerr << "despin run: " << what << " while stopping" << std::endl;
       monitor_.take_status();  // the services' last heartbeats (final counters)
     }
-    if (recorder_) recorder_->stop(t_.recorder_stop_s);
+    if (recorder_) {
+      recorder_->stop(t_.recorder_stop_s);
+      recorder_->recover_cut_files();
+    }
     if (console_) console_->stop(t_.stop_s);
   }
 
@@ -316,12 +331,7 @@ class DistributedRun {
     f.deadline_misses = j.deadline_misses;
     f.services_replaced = dead_.size();
     f.latency = stage_latencies(monitor_.arrivals(), f.pulses);
-    for (const auto& [name, s] : monitor_.status()) {
-      f.services[name] = {s.samples_in(), s.samples_out(), s.deadline_misses(), s.liveliness_lost()};
-      for (size_t i = 0; i < s.rejected_reasons().size() && i < s.rejected_counts().size(); ++i)
-        f.rejected[name][s.rejected_reasons()[i]] = s.rejected_counts()[i];
-    }
-    if (monitor_.rejected().total() > 0) f.rejected["despin"] = monitor_.rejected().counts();
+    monitor_.add_service_figures(f);
     out.report = to_json(f);
     if (recorder_) out.report["recording"] = recorder_->report();
     if (console_) out.report["console"] = console_->report();
