@@ -2,7 +2,7 @@
 # Installs the dependencies, builds despin and its four services and runs the main job: the
 # DMSP 5D-2 F11 de-spin (paper §5) for one revolution as five processes over Fast DDS
 # (despin run --mode distributed: twin, jitter, optimiser and tracer services plus the
-# supervisor, loopback only; despin-recorder writes the MCAP recording, despin-console shows it
+# supervisor, loopback only, DDS Security on with the PKI made by make-pki.sh; despin-recorder writes the MCAP recording, despin-console shows it
 # live at http://127.0.0.1:8765/ or $DESPIN_CONSOLE_PORT), printing the laser budget and the
 # mission summary.
 # Outputs land in out/quickstart/ (summary.json, pulses.csv, plots, run.mcap).
@@ -12,6 +12,9 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 DESPIN_CMAKE_ARGS="${DESPIN_CMAKE_ARGS:-}" "$here/deploy/build.sh" \
   --target despin despin-twin despin-jitter despin-optimiser despin-tracer despin-recorder despin-console
 bin="${DESPIN_BUILD_DIR:-$here/build}/bin"
+# Secure by default (docs/security.md): the run's CA, identities, governance and permissions,
+# made once beside the build (build/etc/despin/pki, or $DESPIN_PKI_DIR; kept on later runs).
+"$here/deploy/security/make-pki.sh" --despin "$bin/despin" | tail -n 1
 scenario="$here/deploy/scenarios/dmsp-5d2-f11.pbtxt"
 out="${DESPIN_OUT:-$here/out/quickstart}"
 # Every process loads the loopback-only profile (docs/architecture.md).

@@ -40,7 +40,8 @@ void topics_rule(std::ostringstream& o, const char* element, const std::vector<s
 
 DomainRange parse_domain_range(const std::string& text) {
   const auto fail = [&] {
-    throw std::invalid_argument("domain range '" + text + "': expected MIN-MAX or ID with 0 <= MIN <= MAX <= 232");
+    throw std::invalid_argument("domain range '" + text + "': expected MIN-MAX or ID with 0 <= MIN <= MAX <= 230 "
+                                "(Cyclone DDS 0.10 cannot parse a governance or permissions document naming 231 or 232)");
   };
   DomainRange r;
   try {
@@ -58,7 +59,7 @@ DomainRange parse_domain_range(const std::string& text) {
   } catch (const std::logic_error&) {
     fail();
   }
-  if (r.min < 0 || r.max > 232 || r.min > r.max) fail();
+  if (r.min < 0 || r.max > 230 || r.min > r.max) fail();
   return r;
 }
 

@@ -8,7 +8,9 @@
 # Idempotent: an existing CA, key or certificate is kept (a certificate is re-issued only
 # when it no longer verifies against the CA, expires within a day, or breaks the handshake
 # order below); governance and permissions are rebuilt and re-signed on every run.
-# Private keys are 0600 in a 0700 directory; DIR must not be committed (default build/pki).
+# Private keys are 0600 in a 0700 directory; DIR must never be committed. Default DIR: the
+# default PKI of the despin binary used, $DESPIN_PKI_DIR or <its bin>/../etc/despin/pki
+# (build/etc/despin/pki in the build tree; `despin run --mode distributed` looks there).
 #
 # Handshake order: with security on, Fast DDS 2.9 and Cyclone DDS 0.10 both take bytes 0-5
 # of the GUID prefix from SHA-256 of the DER subject name (0x80 | the first 47 bits), and
@@ -19,8 +21,8 @@
 #
 # Usage: make-pki.sh [--out DIR] [--days N] [--domains MIN-MAX] [--despin BIN]
 set -euo pipefail
-here="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-out="$here/build/pki"; days=365; domains="0-232"; despin=""
+self="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"  # deploy/security, or <prefix>/share/despin/security
+out=""; days=365; domains="0-230"; despin=""
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --out) out="$2"; shift 2 ;;
@@ -32,12 +34,15 @@ while [[ $# -gt 0 ]]; do
 done
 [[ $days =~ ^[0-9]+$ && $days -ge 1 ]] || { echo "make-pki.sh: --days $days: expected a whole number >= 1" >&2; exit 2; }
 if [[ -z $despin ]]; then
-  if [[ -x $here/build/bin/despin ]]; then despin="$here/build/bin/despin"; else despin="$(command -v despin || true)"; fi
+  for b in "${DESPIN_BUILD_DIR:-$self/../../build}/bin/despin" "$self/../../../bin/despin" "$(command -v despin || true)"; do
+    [[ -n $b && -x $b ]] && { despin="$b"; break; }
+  done
 fi
 [[ -x $despin ]] || { echo "make-pki.sh: no despin binary (build it, or pass --despin BIN)" >&2; exit 2; }
-topology="$here/deploy/topology/despin.topology"
+[[ -n $out ]] || out="${DESPIN_PKI_DIR:-$(cd "$(dirname "$despin")/.." && pwd)/etc/despin/pki}"
+topology="$self/../topology/despin.topology"  # the source tree's deploy/ or the install's share/despin/
 umask 077
-mkdir -p "$out"; chmod 700 "$out"
+mkdir -p "$out"; chmod 700 "$out"; out="$(cd "$out" && pwd)"
 tmp="$(mktemp -d)"; trap 'rm -rf "$tmp"' EXIT
 
 newkey() { [[ -s $1 ]] || openssl genpkey -algorithm EC -pkeyopt ec_paramgen_curve:prime256v1 \

@@ -78,6 +78,8 @@ int console_main(int argc, char** argv) {
     o.server.mounts = page_mounts(page_dir);
     if (!o.security_dir.empty())
       security::check_identity(security::identity_files(o.security_dir, "despin-console"));
+    else if (o.mcap_path.empty())
+      std::fprintf(stderr, "despin-console: INSECURE: DDS Security is off (no --security-dir; development only)\n");
     // SIGINT/SIGTERM blocked before any thread exists; the main loop takes them with sigtimedwait.
     sigset_t stop_set;
     sigemptyset(&stop_set);

@@ -12,5 +12,5 @@ despin_add_program(NAME despin
   SOURCES main.cpp despin_cli.cpp cli_common.cpp cmd_check.cpp cmd_laser_budget.cpp cmd_pulse.cpp
           cmd_inspect_mesh.cpp cmd_run.cpp cmd_run_capture.cpp cmd_campaign.cpp cmd_compare.cpp cmd_report.cpp
           cmd_topology.cpp
-  LIBS despin_supervisor despin_recorded_mission despin_studies despin_outputs despin_runs
+  LIBS despin_supervisor despin_recorded_mission despin_studies despin_outputs despin_runs despin_security
        despin_topology despin_paths despin_geometry despin_scenario despin_physics CLI11::CLI11)

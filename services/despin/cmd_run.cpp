@@ -18,6 +18,7 @@
 #include "mission/outputs/mission_summary.hpp"
 #include "mission/outputs/resync_outputs.hpp"
 #include "distributed_run.hpp"
+#include "security/default_pki.hpp"
 
 namespace despin::cli {
 
@@ -38,6 +39,7 @@ struct RunArgs {
   std::string pacing;  // lockstep | realtime | scaled (default: the scenario's)
   double time_scale = 0.0;
   services::DistributedOptions distributed;
+  bool insecure = false;  // distributed: no DDS Security (development); else --security-dir or the default PKI
   CaptureArgs capture;  // in-process --until-capture: the whole de-spin from the response model
 };
 
@@ -97,6 +99,13 @@ int run_mission(const RunArgs& args, CLI::App* cmd) {
   if (cmd->count("--time-scale")) extra.push_back({"run.time_scale", std::to_string(a->time_scale)});
   const auto scn = a->scenario.load(extra);
   const bool distributed = scn.proto.run().mode() == scenario::RUN_MODE_DISTRIBUTED;
+  // Secure by default (docs/security.md): --security-dir, else the default PKI, which must
+  // exist; only --insecure runs without DDS Security. Checked before any output is touched.
+  services::DistributedOptions dist = a->distributed;
+  if (distributed && !a->insecure && dist.security_dir.empty()) {
+    dist.security_dir = security::default_pki_dir();
+    security::require_pki(dist.security_dir);
+  }
   const std::string out_dir = scn.proto.run().output_dir();
   require_writable_outputs(out_dir);
 
@@ -128,16 +137,16 @@ int run_mission(const RunArgs& args, CLI::App* cmd) {
   nlohmann::json distributed_report;
   std::string failure;  // a distributed run that failed after it started
   if (distributed) {
-    services::DistributedOptions options = a->distributed;
+    services::DistributedOptions options = dist;
     if (!a->no_record) options.record_path = out_dir + "/run.mcap";
     if (options.console) options.console_counters_path = out_dir + "/console.json";
     // Where despin-twin keeps its last applied state for a restart (docs/faults.md): fresh
     // for every run, removed after a good one.
     options.twin_checkpoint = out_dir + "/twin.checkpoint";
     std::filesystem::remove(options.twin_checkpoint);
-    if (options.security_dir.empty()) {
-      std::cerr << "despin run: INSECURE: DDS Security is off (any participant on the domain may command the "
-                   "laser); pass --security-dir DIR (docs/security.md)" << std::endl;
+    if (a->insecure) {
+      std::cerr << "despin run: INSECURE: DDS Security is off (--insecure, for development only: any participant "
+                   "on the domain may command the laser; docs/security.md)" << std::endl;
     } else {
       std::cerr << "despin run: DDS Security on (identities, permissions and governance from "
                 << options.security_dir << ")" << std::endl;
@@ -260,9 +269,13 @@ void add_run_command(CLI::App& app, std::function<int()>& run) {
                   "namespace with that host's LAN profile (docs/hil.md)")->check(CLI::ExistingFile);
   cmd->add_option("--place", a->distributed.place,
                   "distributed, with --hosts: PROCESS=HOST moves a process to another host of the rig (repeatable)");
-  cmd->add_option("--security-dir", a->distributed.security_dir,
+  auto* sec = cmd->add_option("--security-dir", a->distributed.security_dir,
                   "distributed: DDS Security for every participant, identities from this "
-                  "deploy/security/make-pki.sh directory (docs/security.md); without it the run is insecure and says so");
+                  "deploy/security/make-pki.sh directory (default: $DESPIN_PKI_DIR, else <prefix>/etc/despin/pki "
+                  "beside bin/; docs/security.md)");
+  cmd->add_flag("--insecure", a->insecure,
+                "distributed: no DDS Security, for development only (any participant on the domain may command "
+                "the laser); every process says INSECURE when it starts")->excludes(sec);
   cmd->callback([a, cmd, &run] {
     run = [a, cmd] {
       return guarded("run", [&] {

@@ -18,7 +18,7 @@ namespace {
 struct TopologyArgs {
   std::string what;
   std::string checkout = ".";
-  std::string process, subject, domains = "0-232";
+  std::string process, subject, domains = "0-230";
   topology::GrantValidity validity;
 };
 

@@ -13,6 +13,7 @@
 //   static std::optional<int> run_subcommand(const Options&);  // a subcommand without DDS
 #pragma once
 
+#include <iostream>
 #include <optional>
 
 #include <CLI/CLI.hpp>
@@ -40,6 +41,10 @@ int run_service(int argc, char** argv) {
       if (const std::optional<int> rc = Service::run_subcommand(own)) return *rc;
     }
     set_rt_priority(options.rt_priority, Service::kName);
+    if (options.security_dir.empty()) {  // said on every start (docs/security.md)
+      std::cerr << Service::kName << ": INSECURE: DDS Security is off (no --security-dir; development only: any "
+                                     "participant on the domain may publish to this service)" << std::endl;
+    }
     Wakeup wakeup;
     StopSignals signals([&](int) { wakeup.request_stop(); });  // before any DDS thread exists
     dds::Participant participant(participant_options(options, Service::kName));

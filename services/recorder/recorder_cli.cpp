@@ -65,6 +65,8 @@ int despin::ground::recorder_main(int argc, char** argv) {
     // A bad identity stops the recorder before it creates any file.
     if (!security_dir.empty())
       despin::security::check_identity(despin::security::identity_files(security_dir, "despin-recorder"));
+    else
+      std::fprintf(stderr, "despin-recorder: INSECURE: DDS Security is off (no --security-dir; development only)\n");
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     despin::mcap::SplittingWriter sink(

@@ -50,6 +50,8 @@ int despin::ground::replay_main(int argc, char** argv) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   o.stop = &g_stop;
+  if (o.security_dir.empty())
+    std::fprintf(stderr, "despin-replay: INSECURE: DDS Security is off (no --security-dir; development only)\n");
   try {
     const auto rec = despin::mcap::Reader::open(file);
     if (!ignore_crc) despin::mcap::require_data_crc(rec.bytes(), file);

@@ -204,6 +204,7 @@ class DistributedRun {
   void start_console() {
     if (!console_) return;
     console_->start(participant_.domain_id(), options_.security_dir);
+    console_started_ = true;
     std::cerr << "despin run: operator console " << console_->url() << " (Foxglove WebSocket ws://127.0.0.1:"
               << options_.console_port << "/)" << std::endl;
   }
@@ -229,7 +230,7 @@ class DistributedRun {
       throw std::runtime_error(recorder_->description() + "; the services were stopped");
     // Before the start the services wait for the console's readers; after it, a console
     // that dies costs the operator the view, not the run.
-    if (console_ && !started_ && !console_->running())
+    if (console_ && console_started_ && !started_ && !console_->running())
       throw std::runtime_error(console_->description() + " before the run started; the services were stopped");
     for (const std::string& what : services_.take_ended()) {
       if (t_.replace_grace_s <= 0.0 || !started_) {
@@ -344,6 +345,7 @@ class DistributedRun {
   std::vector<std::string> dead_;
   bool started_ = false;
   bool recorder_started_ = false;
+  bool console_started_ = false;  // a secure run starts it after the services' first heartbeats
   int recorder_attempts_ = 0;
   Clock::time_point recorder_started_at_ = Clock::now();
   Clock::time_point t_start_ = Clock::now();

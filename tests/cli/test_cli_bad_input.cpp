@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -60,7 +61,7 @@ TEST(BadInputCli, LaserInsideTheTargetRefusedBeforeServicesStart) {
   const std::string message = c.out.substr(std::string("despin check: ").size());
   const std::filesystem::path out =
       std::filesystem::temp_directory_path() / ("despin_laser_inside_" + std::to_string(::getpid()));
-  const Result r = despin("run " + kDmsp + set + " --mode distributed --no-plots --no-record --out " +
+  const Result r = despin("run " + kDmsp + set + " --mode distributed --insecure --no-plots --no-record --out " +
                           out.string());
   EXPECT_EQ(r.status, 1) << r.out;
   const size_t last = r.out.rfind("despin run: ");
@@ -157,3 +158,24 @@ TEST(BadInputCli, OutputPathTakenByADirectoryRefusedBeforeTheRunNoPartialLeft) {
 }
 
 }  // namespace
+
+// Secure by default (docs/security.md): a distributed run without --security-dir uses the
+// default PKI; when it is missing, one message names it and the ways out, exit 1, before
+// any service starts or any output is made.
+TEST(BadInputCli, DistributedRunWithoutItsPkiRefusedAtOnce) {
+  const std::filesystem::path base =
+      std::filesystem::temp_directory_path() / ("despin_no_pki_" + std::to_string(::getpid()));
+  const std::string pki = (base / "pki").string(), out = (base / "out").string();
+  ::setenv("DESPIN_PKI_DIR", pki.c_str(), 1);
+  const Result r = despin_cli_test::despin("run " + kDmsp + " --mode distributed --no-plots --out " + out);
+  ::unsetenv("DESPIN_PKI_DIR");
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_EQ(r.out, "despin run: DDS Security is on by default and its PKI " + pki +
+                       " is missing or incomplete: make it with `deploy/security/make-pki.sh --out " + pki +
+                       "` (deploy/quickstart.sh and the install do), or pass --security-dir DIR; --insecure runs "
+                       "without security (development only; docs/security.md)\n");
+  EXPECT_FALSE(std::filesystem::exists(out));
+  const Result both = despin_cli_test::despin("run " + kDmsp + " --mode distributed --insecure --security-dir " + pki);
+  EXPECT_EQ(both.status, 2) << both.out;
+  EXPECT_TRUE(contains(both, "--security-dir excludes --insecure")) << both.out;
+}

@@ -15,6 +15,6 @@ in_rig() {
 # rig_run OUT PLACEMENT... -- ARGS...: a distributed run on the rig; stderr in OUT.log.
 rig_run() {
   local out=$1; shift
-  "$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --no-plots --out "$out" --mode distributed \
+  "$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --no-plots --out "$out" --mode distributed --insecure \
     --hosts "$DESPIN_HOSTS_FILE" "$@" >/dev/null 2>"$out.log"
 }

@@ -11,7 +11,7 @@ N=1000
 
 closed_loop() {  # closed_loop NAME [--set ...]
   local name=$1; shift
-  "$BIN/despin" run "$SCN" --pulses $N --out "$WORK/$name" --mode distributed --pacing lockstep --no-record "$@" \
+  "$BIN/despin" run "$SCN" --pulses $N --out "$WORK/$name" --mode distributed --insecure --pacing lockstep --no-record "$@" \
     >"$WORK/$name.out" 2>"$WORK/$name.err" || { cat "$WORK/$name.err" >&2; fail "$name: distributed run failed"; }
   grep -q "despin-plant" "$WORK/$name.err" || fail "$name: the supervisor did not start despin-plant"
   [[ -s "$WORK/$name/resync.csv" ]] || fail "$name: no resync.csv"

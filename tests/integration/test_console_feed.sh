@@ -46,7 +46,7 @@ PIDS+=("$FEED")
 for _ in $(seq 200); do grep -q "waiting for the run" "$WORK/feed.err" && break; kill -0 $FEED 2>/dev/null || break; sleep 0.1; done
 grep -q "waiting for the run" "$WORK/feed.err" || { cat "$WORK/feed.json" "$WORK/feed.err" >&2; fail "the client did not subscribe"; }
 
-"$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses $N --no-plots --out "$WORK/run" --mode distributed \
+"$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses $N --no-plots --out "$WORK/run" --mode distributed --insecure \
   --pacing lockstep --console-attached >/dev/null
 touch "$WORK/done"
 wait $FEED || { cat "$WORK/feed.json" "$WORK/feed.err" >&2; fail "live feed differs from the recording"; }
@@ -79,7 +79,7 @@ echo "despin-console --mcap: $(cat "$WORK/playback-feed.json")"
 # The front door: despin run --console starts the console, which sees the whole run.
 free_port="$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')"
 M=10
-"$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses $M --no-plots --out "$WORK/run2" --mode distributed \
+"$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses $M --no-plots --out "$WORK/run2" --mode distributed --insecure \
   --pacing lockstep --no-record --console --console-port "$free_port" >/dev/null 2>"$WORK/run2.err"
 grep -q "operator console http://127.0.0.1:$free_port/" "$WORK/run2.err" || { cat "$WORK/run2.err" >&2; fail "no console URL printed"; }
 python3 - "$WORK/run2/summary.json" $M <<'PY'

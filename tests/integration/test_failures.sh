@@ -25,14 +25,14 @@ expect_fail missing_peer "missing peer: TwinState readers" -- \
 mkdir "$WORK/partial"
 for s in despin-twin despin-jitter despin-optimiser; do ln -s "$BIN/$s" "$WORK/partial/$s"; done
 expect_fail missing_binary "despin-tracer not found" -- \
-  "$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses 10 --no-plots --out "$WORK/mb" --mode distributed \
+  "$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses 10 --no-plots --out "$WORK/mb" --mode distributed --insecure \
   --service-dir "$WORK/partial"
 
 # 4. a child dying mid-run: the error names it, the other services are stopped and reaped.
 HEAVY=(--set optimiser.map_resolution=64 --set optimiser.candidates=2)
 run_and_kill() {  # run_and_kill NAME SIGNAL-TARGET SIGNAL
   rm -f "$WORK/services.pid"
-  "$BIN/despin" run "$SCENARIO" "${HEAVY[@]}" --pulses 100000 --no-plots --out "$WORK/$1" --mode distributed \
+  "$BIN/despin" run "$SCENARIO" "${HEAVY[@]}" --pulses 100000 --no-plots --out "$WORK/$1" --mode distributed --insecure \
     --pid-file "$WORK/services.pid" >"$WORK/$1.out" 2>"$WORK/$1.err" &
   local sup=$!
   PIDS+=("$sup")

@@ -4,7 +4,7 @@
 source "$(dirname "$0")/lib.sh"
 N=1000
 "$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses $N --no-plots --out "$WORK/inproc" --mode inproc >/dev/null
-"$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses $N --no-plots --out "$WORK/dist" --mode distributed \
+"$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses $N --no-plots --out "$WORK/dist" --mode distributed --insecure \
   --pacing lockstep >/dev/null
 rows=$(($(wc -l <"$WORK/dist/pulses.csv") - 1))
 [[ $rows -eq $N ]] || fail "distributed pulses.csv has $rows rows, expected $N"

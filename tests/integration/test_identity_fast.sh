@@ -9,7 +9,7 @@ FAST=(--set optimiser.map_packets=true --set optimiser.candidate_rays=500
 "$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" "${FAST[@]}" --pulses $N --no-plots --out "$WORK/inproc" \
   --mode inproc >/dev/null
 "$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" "${FAST[@]}" --pulses $N --no-plots --out "$WORK/dist" \
-  --mode distributed --pacing lockstep >/dev/null
+  --mode distributed --insecure --pacing lockstep >/dev/null
 rows=$(($(wc -l <"$WORK/dist/pulses.csv") - 1))
 [[ $rows -eq $N ]] || fail "distributed pulses.csv has $rows rows, expected $N"
 cmp "$WORK/inproc/pulses.csv" "$WORK/dist/pulses.csv" || fail "pulses.csv differ"

@@ -8,7 +8,7 @@ POINTING=(--set pointing.bias_1_urad=30 --set pointing.bias_2_urad=-20 --set poi
 "$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" "${POINTING[@]}" --pulses $N --no-plots --out "$WORK/inproc" \
   --mode inproc >/dev/null
 "$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" "${POINTING[@]}" --pulses $N --no-plots --out "$WORK/dist" \
-  --mode distributed --pacing lockstep >/dev/null
+  --mode distributed --insecure --pacing lockstep >/dev/null
 cmp "$WORK/inproc/pulses.csv" "$WORK/dist/pulses.csv" || fail "pulses.csv differ with the pointing model on"
 # The model is really on: the same run without it differs.
 "$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses $N --no-plots --out "$WORK/plain" --mode inproc >/dev/null

@@ -18,7 +18,7 @@ HEAVY=(--set optimiser.map_resolution=64 --set optimiser.candidates=2
 start_run() {
   local name=$1; shift
   rm -f "$WORK/services.pid"
-  "$BIN/despin" run "$SCENARIO" "${HEAVY[@]}" --pulses "$N" --no-plots --out "$WORK/$name" --mode distributed \
+  "$BIN/despin" run "$SCENARIO" "${HEAVY[@]}" --pulses "$N" --no-plots --out "$WORK/$name" --mode distributed --insecure \
     --pacing lockstep --pid-file "$WORK/services.pid" "$@" >"$WORK/$name.out" 2>"$WORK/$name.err" &
   SUP=$!
   PIDS+=("$SUP")

@@ -11,7 +11,7 @@ RT=(--set optimiser.map_resolution=32 --set laser.rays_per_pulse=2000 --set opti
     --set jitter.angle_1.sigma_urad=40 --set jitter.angle_2.sigma_urad=40)
 # Without the recorder: this test measures the pulse cycle's pacing; the recorder (not
 # real-time, zstd + disk) once cost 3 slots here on a loaded host (see the closing notes).
-"$BIN/despin" run "$SCENARIO" "${RT[@]}" --duration 10 --no-plots --no-record --out "$WORK/rt" --mode distributed \
+"$BIN/despin" run "$SCENARIO" "${RT[@]}" --duration 10 --no-plots --no-record --out "$WORK/rt" --mode distributed --insecure \
   --pacing realtime --rt-priority 20 >/dev/null
 S="$WORK/rt/summary.json"
 [[ "$(json "$S" 'j["distributed"]["pulses"]')" == 500 ]] || fail "expected 500 pulses"

@@ -15,7 +15,7 @@ if [[ $SPLIT == 1 ]]; then
   ARGS=(--hosts "$DESPIN_HOSTS_FILE" --place despin-tracer=ground)
 fi
 "$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --set laser.rep_rate_hz=100 --duration 60 --no-plots \
-  --out "$WORK/rt" --mode distributed --pacing realtime --rt-priority 20 "${ARGS[@]}" >/dev/null 2>"$WORK/rt.log" \
+  --out "$WORK/rt" --mode distributed --insecure --pacing realtime --rt-priority 20 "${ARGS[@]}" >/dev/null 2>"$WORK/rt.log" \
   || { cat "$WORK/rt.log" >&2; fail "the 100 Hz run failed"; }
 S="$WORK/rt/summary.json"
 # UDP datagrams dropped because a socket's receive buffer was full (per namespace on the rig):

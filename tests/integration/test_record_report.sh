@@ -5,7 +5,7 @@
 # installed, and `despin report` rebuilds pulses.csv from the file bit for bit.
 source "$(dirname "$0")/lib.sh"
 N=300
-"$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses $N --no-plots --out "$WORK/run" --mode distributed \
+"$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses $N --no-plots --out "$WORK/run" --mode distributed --insecure \
   --pacing lockstep >/dev/null
 [[ -s "$WORK/run/run.mcap" ]] || fail "no run.mcap"
 count() { json "$WORK/run/summary.json" "j['distributed']['recording']['counters']['topics']['$1']['written']"; }

@@ -12,6 +12,11 @@
 #     samples arrive and are refused by the validators (so it is a real attacker);
 #  5. Cyclone -> Fast DDS secure data (replay -> Fast DDS reader), and the replay refused
 #     every pulse-cycle topic.
+#  6. Secure by default: `despin run --mode distributed` with no flag uses the default PKI
+#     ($DESPIN_PKI_DIR here) and refuses to start when it is missing; --insecure is said by the
+#     supervisor and every service and the recorder;
+#  7. the recording of the secure run is complete and the independent Node reader decodes
+#     every message of it (issue 15 test (d)).
 source "$(dirname "$0")/lib.sh"
 N=50
 PKI="$WORK/pki"
@@ -42,16 +47,39 @@ run() {  # run OUT [flags...]: a light distributed lockstep run, recorded
 }
 count() { json "$1/summary.json" "j['distributed']['recording']['counters']['topics']['$2']['written']"; }
 
-run "$WORK/plain" || { cat "$WORK/plain.err" >&2; fail "plain run failed"; }
-grep -q "INSECURE" "$WORK/plain.err" || fail "the plain run does not say it is insecure"
-run "$WORK/secure" --security-dir "$PKI" || { cat "$WORK/secure.err" >&2; fail "secure run failed"; }
-grep -q "DDS Security on" "$WORK/secure.err" || fail "the secure run does not say it is secure"
+# 6. Without its PKI the default (secure) run refuses at once, naming the path and the way out.
+rc=0
+DESPIN_PKI_DIR="$WORK/no-pki" timeout 60 "$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses $N --no-plots \
+  --mode distributed --out "$WORK/nopki" >/dev/null 2>"$WORK/nopki.err" || rc=$?
+[[ $rc == 1 ]] || fail "a default run without its PKI exited $rc (expected 1): $(cat "$WORK/nopki.err")"
+grep -q "DDS Security is on by default and its PKI $WORK/no-pki is missing" "$WORK/nopki.err" &&
+  grep -q "make-pki.sh --out $WORK/no-pki" "$WORK/nopki.err" && grep -q -- "--insecure" "$WORK/nopki.err" ||
+  fail "unclear message without a PKI: $(cat "$WORK/nopki.err")"
+[[ ! -e "$WORK/nopki" ]] || fail "the refused run created its output folder"
+
+run "$WORK/plain" --insecure || { cat "$WORK/plain.err" >&2; fail "plain run failed"; }
+for p in "despin run" despin-twin despin-jitter despin-optimiser despin-tracer despin-recorder; do
+  grep -q "^$p: INSECURE" "$WORK/plain.err" || fail "$p does not say INSECURE on an --insecure run: $(cat "$WORK/plain.err")"
+done
+DESPIN_PKI_DIR="$PKI" run "$WORK/secure" || { cat "$WORK/secure.err" >&2; fail "secure run failed"; }
+grep -q "DDS Security on (identities, permissions and governance from $PKI)" "$WORK/secure.err" ||
+  fail "the default run is not secure with the default PKI: $(cat "$WORK/secure.err")"
+! grep -q "INSECURE" "$WORK/secure.err" || fail "a secure run says INSECURE: $(cat "$WORK/secure.err")"
 cmp "$WORK/plain/pulses.csv" "$WORK/secure/pulses.csv" || fail "secure pulses.csv differs from the plain run's"
 [[ "$(count "$WORK/secure" despin_TwinState)" == $((N + 1)) ]] || fail "secure TwinState recorded $(count "$WORK/secure" despin_TwinState)"
 [[ "$(count "$WORK/secure" despin_AimCommand)" == $N ]] || fail "secure AimCommand recorded $(count "$WORK/secure" despin_AimCommand)"
 [[ "$(count "$WORK/secure" despin_PulseResult)" == $N ]] || fail "secure PulseResult recorded $(count "$WORK/secure" despin_PulseResult)"
 [[ "$(json "$WORK/secure/summary.json" "j['distributed']['recording']['counters']['dropped']")" == 0 ]] ||
   fail "the secure recorder dropped samples"
+# 7. The secure recording decoded by the independent Node reader: every message, every pulse.
+if [[ -n "${DESPIN_NODE_CHECK:-}" ]]; then
+  $DESPIN_NODE_CHECK "$WORK/secure/run.mcap" --expect despin_TwinState=$((N + 1)) --expect despin_AimCommand=$N \
+    --expect despin_PulseResult=$N --expect despin_PointingDisturbance=$N --expect despin_MeritMap=$N \
+    --min despin_ServiceStatus=4 >"$WORK/node.json" || fail "the Node reader refused the secure run.mcap"
+  echo "secure recording decoded by the Node reader: $(cat "$WORK/node.json")"
+else
+  fail "DESPIN_NODE_CHECK unset: tests/mcap-reader/node_modules missing (deploy/install-deps.sh installs it)"
+fi
 echo "secure run: pulses.csv identical, recorder complete"
 
 # 3. Bad identities stop a service at start, with a message naming what is wrong.
@@ -134,7 +162,7 @@ echo "injectors: 0 readers matched without credentials; writers refused without 
 # them (docs/security.md): counted as unexpected_writer, pulses.csv still identical.
 "$BIN/security_injector" "$TARGET" 40 >"$WORK/inj-plain.json" 2>&1 & PIDS+=($!); inj3=$!
 sleep 2
-run "$WORK/plain-attacked" || { cat "$WORK/plain-attacked.err" >&2; fail "plain run under attack failed"; }
+run "$WORK/plain-attacked" --insecure || { cat "$WORK/plain-attacked.err" >&2; fail "plain run under attack failed"; }
 kill $inj3 2>/dev/null || true
 cmp "$WORK/plain/pulses.csv" "$WORK/plain-attacked/pulses.csv" || fail "the injector changed a plain run"
 for p in despin-tracer despin-twin; do

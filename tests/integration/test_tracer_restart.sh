@@ -9,7 +9,7 @@ HEAVY=(--set optimiser.map_resolution=64 --set optimiser.candidates=2
        --set jitter.angle_1.sigma_urad=40 --set jitter.angle_2.sigma_urad=40)
 "$BIN/despin" run "$SCENARIO" "${HEAVY[@]}" --pulses $N --no-plots --out "$WORK/ref" --mode inproc >/dev/null
 
-"$BIN/despin" run "$SCENARIO" "${HEAVY[@]}" --pulses $N --no-plots --out "$WORK/dist" --mode distributed \
+"$BIN/despin" run "$SCENARIO" "${HEAVY[@]}" --pulses $N --no-plots --out "$WORK/dist" --mode distributed --insecure \
   --pacing lockstep --replace-grace 60 --pid-file "$WORK/services.pid" >"$WORK/dist.out" 2>"$WORK/dist.err" &
 SUP=$!
 PIDS+=("$SUP")

@@ -9,7 +9,7 @@ N=1500  # long enough (seconds) for the injector to join a running run
 TARGET=dmsp-5d2-f11  # the scenario's target name = target_id
 run() {  # run OUT: a light distributed lockstep run
   local out=$1; shift
-  "$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses $N --no-plots --mode distributed --pacing lockstep \
+  "$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses $N --no-plots --mode distributed --insecure --pacing lockstep \
     --discovery-timeout 60 --out "$out" "$@" >/dev/null 2>"$out.err"
 }
 run "$WORK/clean" || { cat "$WORK/clean.err" >&2; fail "clean run failed"; }
@@ -42,7 +42,7 @@ echo "validation: every forged sample refused and counted, pulses.csv identical"
 # with the reason and publishes nothing; the default replay (partition despin-replay) of the
 # clean run's recording, end-of-run state included, leaves the live run identical.
 M=3000
-"$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses $M --no-plots --mode distributed --pacing lockstep \
+"$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses $M --no-plots --mode distributed --insecure --pacing lockstep \
   --discovery-timeout 60 --no-record --out "$WORK/live" >/dev/null 2>"$WORK/live.err" & PIDS+=($!); live=$!
 "$BIN/validation_injector" "$TARGET" 60 --wait-running || fail "the live run did not start"
 rc=0
