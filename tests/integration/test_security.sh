@@ -73,9 +73,20 @@ cmp "$WORK/plain/pulses.csv" "$WORK/secure/pulses.csv" || fail "secure pulses.cs
   fail "the secure recorder dropped samples"
 # 7. The secure recording decoded by the independent Node reader: every message, every pulse.
 if [[ -n "${DESPIN_NODE_CHECK:-}" ]]; then
-  $DESPIN_NODE_CHECK "$WORK/secure/run.mcap" --expect despin_TwinState=$((N + 1)) --expect despin_AimCommand=$N \
-    --expect despin_PulseResult=$N --expect despin_PointingDisturbance=$N --expect despin_MeritMap=$N \
-    --min despin_ServiceStatus=4 >"$WORK/node.json" || fail "the Node reader refused the secure run.mcap"
+  # Every topic as many messages as the plain run recorded, except two that depend on when
+  # the recorder joined (a secure one joins after the services' first heartbeats and the
+  # first of the supervisor's two announcements): ServiceStatus and ScenarioAnnouncement, of
+  # which at least one each.
+  mapfile -t expect < <(json "$WORK/plain/summary.json" "'\\n'.join(f'--expect {t}={c[\"written\"]}' for t, c in
+    j['distributed']['recording']['counters']['topics'].items()
+    if t not in ('despin_ServiceStatus', 'despin_ScenarioAnnouncement'))" | tr ' ' '\n')
+  $DESPIN_NODE_CHECK "$WORK/secure/run.mcap" "${expect[@]}" --min despin_ServiceStatus=1 \
+    --min despin_ScenarioAnnouncement=1 >"$WORK/node.json" ||
+    fail "the Node reader refused the secure run.mcap (plain run: ${expect[*]})"
+  # Complete enough to stand alone: its own ScenarioAnnouncement rebuilds the run bit for bit.
+  "$BIN/despin" report "$WORK/secure/run.mcap" --out "$WORK/secure-report" >/dev/null 2>"$WORK/report.err" ||
+    fail "despin report of the secure recording alone failed: $(cat "$WORK/report.err")"
+  cmp "$WORK/plain/pulses.csv" "$WORK/secure-report/pulses.csv" || fail "the secure recording does not rebuild pulses.csv"
   echo "secure recording decoded by the Node reader: $(cat "$WORK/node.json")"
 else
   fail "DESPIN_NODE_CHECK unset: tests/mcap-reader/node_modules missing (deploy/install-deps.sh installs it)"
