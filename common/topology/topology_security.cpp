@@ -63,6 +63,25 @@ DomainRange parse_domain_range(const std::string& text) {
   return r;
 }
 
+const std::vector<std::string>& command_path_types() {
+  static const std::vector<std::string> types{"AimCommand", "PulseResult", "RunControl", "ScenarioAnnouncement"};
+  return types;
+}
+
+namespace {
+void topic_rule(std::ostringstream& o, const std::string& expression, const char* metadata_kind) {
+  o << "        <topic_rule>\n"
+       "          <topic_expression>" << expression << "</topic_expression>\n"
+       "          <enable_discovery_protection>true</enable_discovery_protection>\n"
+       "          <enable_liveliness_protection>true</enable_liveliness_protection>\n"
+       "          <enable_read_access_control>true</enable_read_access_control>\n"
+       "          <enable_write_access_control>true</enable_write_access_control>\n"
+       "          <metadata_protection_kind>" << metadata_kind << "</metadata_protection_kind>\n"
+       "          <data_protection_kind>NONE</data_protection_kind>\n"
+       "        </topic_rule>\n";
+}
+}  // namespace
+
 std::string governance_xml(const DomainRange& domains) {
   std::ostringstream o;
   o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
@@ -76,15 +95,14 @@ std::string governance_xml(const DomainRange& domains) {
        "      <discovery_protection_kind>ENCRYPT</discovery_protection_kind>\n"
        "      <liveliness_protection_kind>ENCRYPT</liveliness_protection_kind>\n"
        "      <rtps_protection_kind>ENCRYPT</rtps_protection_kind>\n"
-       "      <topic_access_rules>\n        <topic_rule>\n"
-       "          <topic_expression>*</topic_expression>\n"
-       "          <enable_discovery_protection>true</enable_discovery_protection>\n"
-       "          <enable_liveliness_protection>true</enable_liveliness_protection>\n"
-       "          <enable_read_access_control>true</enable_read_access_control>\n"
-       "          <enable_write_access_control>true</enable_write_access_control>\n"
-       "          <metadata_protection_kind>ENCRYPT</metadata_protection_kind>\n"
-       "          <data_protection_kind>ENCRYPT</data_protection_kind>\n"
-       "        </topic_rule>\n      </topic_access_rules>\n"
+       "      <topic_access_rules>\n";
+  // The first rule that matches a topic applies: the command path first, then the rest.
+  for (const auto& t : despin_topology().topic()) {
+    for (const auto& type : command_path_types())
+      if (t.type() == type) topic_rule(o, t.name(), kCommandPathProtection);
+  }
+  topic_rule(o, "*", "NONE");
+  o << "      </topic_access_rules>\n"
        "    </domain_rule>\n  </domain_access_rules>\n</dds>\n";
   return o.str();
 }

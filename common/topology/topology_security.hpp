@@ -20,9 +20,15 @@ struct DomainRange {
 // "0-232" or "190" -> range; throws std::invalid_argument naming the text and the allowed range.
 DomainRange parse_domain_range(const std::string& text);
 
+// The laser command path: the types whose writers' submessages are also protected with a
+// key of that writer, given only to the readers the permissions allow (docs/security.md).
+const std::vector<std::string>& command_path_types();
+inline constexpr const char* kCommandPathProtection = "SIGN";
+
 // The governance: no unauthenticated participants, join and read/write access control on,
-// RTPS messages, discovery, liveliness, metadata and data ENCRYPTed (docs/security.md says
-// why ENCRYPT and not SIGN).
+// every RTPS message between authenticated participants ENCRYPTed, discovery and liveliness
+// ENCRYPTed, the command path's submessages also protected (kCommandPathProtection), no
+// second (payload) encryption (docs/security.md says why).
 std::string governance_xml(const DomainRange& domains);
 
 struct GrantValidity {

@@ -66,7 +66,7 @@ void add_service_flags(CLI::App& app, ServiceOptions& o) {
                  "real-time pacing on a loaded host; needs CAP_SYS_NICE")->check(CLI::Range(0, 99));
   app.add_option("--security-dir", o.security_dir,
                  "DDS Security: a deploy/security/make-pki.sh directory; the service authenticates "
-                 "as its topology process, with its permissions, all traffic encrypted (docs/security.md); "
+                 "as its topology process, with its permissions, every RTPS message encrypted (docs/security.md); "
                  "without it the service runs without DDS Security");
   app.add_flag("--dds-allow-lan", o.allow_lan,
                "accept a non-loopback profile (deploy/dds/fastdds-lan.xml); never in tests");

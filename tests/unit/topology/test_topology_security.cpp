@@ -82,20 +82,39 @@ TEST(TopologySecurity, TheReplayMayNotDriveThePulseCycle) {
             (std::set<std::string>{"despin_RotationMeasurement", "despin_ServiceStatus"}));
 }
 
-TEST(TopologySecurity, GovernanceEncryptsEverythingOnTheDomainRange) {
+// docs/security.md, "What is signed and what is encrypted": every RTPS message, discovery
+// and liveliness encrypted; the command path's submessages also signed with per-writer keys,
+// in rules before the catch-all (the first matching rule applies); no payload encryption.
+TEST(TopologySecurity, GovernanceEncryptsMessagesAndProtectsTheCommandPath) {
   const std::string xml = governance_xml({181, 199});
   EXPECT_NE(xml.find("<min>181</min><max>199</max>"), std::string::npos);
   EXPECT_NE(xml.find("<allow_unauthenticated_participants>false<"), std::string::npos);
-  for (const char* kind : {"discovery", "liveliness", "rtps", "metadata", "data"})
+  EXPECT_NE(xml.find("<enable_join_access_control>true<"), std::string::npos);
+  for (const char* kind : {"discovery", "liveliness", "rtps"})
     EXPECT_NE(xml.find(std::string("<") + kind + "_protection_kind>ENCRYPT<"), std::string::npos) << kind;
-  EXPECT_EQ(xml.find("SIGN"), std::string::npos);
+  const size_t catch_all = xml.find("<topic_expression>*</topic_expression>");
+  ASSERT_NE(catch_all, std::string::npos);
+  const auto kind_after = [&](size_t at) {
+    const std::string open = "<metadata_protection_kind>";
+    const size_t b = xml.find(open, at) + open.size();
+    return xml.substr(b, xml.find('<', b) - b);
+  };
+  EXPECT_EQ(kind_after(catch_all), "NONE");
+  for (const char* topic : {"despin_AimCommand", "despin_PulseResult", "despin_RunControl", "despin_ScenarioAnnouncement"}) {
+    const size_t rule = xml.find(std::string("<topic_expression>") + topic + "<");
+    ASSERT_NE(rule, std::string::npos) << topic;
+    EXPECT_LT(rule, catch_all) << topic;
+    EXPECT_EQ(kind_after(rule), kCommandPathProtection) << topic;
+  }
+  EXPECT_EQ(xml.find("<data_protection_kind>ENCRYPT"), std::string::npos);
+  EXPECT_EQ(xml.find("<data_protection_kind>SIGN"), std::string::npos);
 }
 
 TEST(TopologySecurity, DomainRangesAreChecked) {
   EXPECT_EQ(parse_domain_range("190-195").min, 190);
   EXPECT_EQ(parse_domain_range("190-195").max, 195);
   EXPECT_EQ(parse_domain_range("7").max, 7);
-  for (const char* bad : {"", "x", "5-", "9-3", "0-233", "-1", "1-2x"})
+  for (const char* bad : {"", "x", "5-", "9-3", "0-233", "0-231", "231", "-1", "1-2x"})
     EXPECT_THROW(parse_domain_range(bad), std::invalid_argument) << bad;
 }
 
