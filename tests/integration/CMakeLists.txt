@@ -42,7 +42,7 @@ add_subdirectory(mcap)
 despin_integration_test(closed_loop 196 300)
 # despin run --until-capture: cache, exact window, Ctrl-C, damaged cache (in process, ≈ 1 min).
 despin_integration_test(capture 198 300)
-despin_integration_test(install 197 300)
+despin_integration_test(install 197 600)  # a secure distributed run since secure became the default
 # DDS Security (docs/security.md): secure run identical to the plain one and fully recorded,
 # bad certificates refused at start, an injector without credentials or permission ignored.
 add_executable(security_injector security_injector.cpp)
