@@ -50,7 +50,7 @@ assert sum(int(r["measurements"]) for r in rows) == 0
 PY
 # kill -9 of the plant: the supervisor names it and the run fails with what ran, marked incomplete.
 rm -f "$WORK/services.pid"
-"$BIN/despin" run "$SCN" --pulses 50000 --out "$WORK/plant_killed" --mode distributed --pacing lockstep --no-record \
+"$BIN/despin" run "$SCN" --pulses 50000 --out "$WORK/plant_killed" --mode distributed --insecure --pacing lockstep --no-record \
   --pid-file "$WORK/services.pid" >"$WORK/plant_killed.out" 2>"$WORK/plant_killed.err" &
 sup=$!
 PIDS+=("$sup")

@@ -15,7 +15,7 @@ source "$(dirname "$0")/lib.sh"
 N=${DESPIN_FREEZE_PULSES:-3000}
 "$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses "$N" --no-plots --out "$WORK/ref" --mode inproc >/dev/null
 
-"$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses "$N" --no-plots --out "$WORK/run" --mode distributed \
+"$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses "$N" --no-plots --out "$WORK/run" --mode distributed --insecure \
   --pacing lockstep --pid-file "$WORK/services.pid" >"$WORK/run.out" 2>"$WORK/run.err" &
 SUP=$!
 PIDS+=("$SUP")
