@@ -25,6 +25,7 @@ const dds_topic_descriptor_t* descriptor_of(std::string_view type) {
       {"ServiceStatus", &despin_ServiceStatus_desc},
       {"ScenarioAnnouncement", &despin_ScenarioAnnouncement_desc},
       {"RunControl", &despin_RunControl_desc},
+      {"OperatorAction", &despin_OperatorAction_desc},
   };
   for (const auto& [t, d] : kDescriptors)
     if (t == type) return d;
@@ -101,7 +102,8 @@ dds_qos_t* writer_qos(const CycloneTopic& t) {
   // Transient-local like the onboard writers (deploy/dds): a recorder on the other end
   // requests transient-local on every topic; volatile onboard readers get no history.
   dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
-  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, latched(t) ? 1 : t.profile == "despin_bulk" ? 2 : 64);
+  dds_qset_history(q, DDS_HISTORY_KEEP_LAST,
+                   latched(t) ? 1 : t.profile == "despin_bulk" ? 2 : t.profile == "despin_log" ? 1024 : 64);
   // Fast DDS readers of despin_pulse_cycle and despin_health request a 1 s automatic
   // liveliness lease and (health) a 1 s deadline: offer no less.
   dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC, DDS_SECS(1));
@@ -134,9 +136,14 @@ dds_entity_t create_participant(const std::string& security_dir, const std::stri
   }
   if (!security_dir.empty()) enable_security(security_dir, process);
   const int domain = domain_id_from_env();
-  return check(dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr),
-               "dds_create_participant (domain " + std::to_string(domain) + ", CYCLONEDDS_URI " +
-                   std::getenv("CYCLONEDDS_URI") + ")");
+  // The participant's name in discovery is its topology process: the onboard services accept
+  // a topic only from the participants the topology names as its publishers.
+  dds_qos_t* q = dds_create_qos();
+  if (!process.empty()) dds_qset_entity_name(q, process.c_str());
+  const dds_entity_t p = dds_create_participant(static_cast<dds_domainid_t>(domain), q, nullptr);
+  dds_delete_qos(q);
+  return check(p, "dds_create_participant (domain " + std::to_string(domain) + ", CYCLONEDDS_URI " +
+                      std::getenv("CYCLONEDDS_URI") + ")");
 }
 
 }  // namespace despin::ground

@@ -116,6 +116,8 @@ Rejection check_run_control(const despin::RunControl& c, const std::string& targ
     case despin::RUN_PAUSE: return state.paused ? Rejection("not_allowed") : Rejection();
     case despin::RUN_RESUME: return state.started && !state.paused ? Rejection("not_allowed") : Rejection();
     case despin::RUN_STOP: return std::nullopt;
+    case despin::RUN_HOLD_FIRE: return state.started && state.fire_held ? Rejection("not_allowed") : Rejection();
+    case despin::RUN_RELEASE_FIRE: return state.started && !state.fire_held ? Rejection("not_allowed") : Rejection();
   }
   return "not_allowed";  // an enum value this build does not know
 }

@@ -49,10 +49,12 @@ Rejection check_announcement(const despin::ScenarioAnnouncement& a);
 struct RunControlState {
   bool started = false;
   bool paused = false;
+  bool fire_held = false;  // the operator's HOLD FIRE is on
 };
 // START and STOP always (a repeated START is a repeat of the latched sample); PAUSE not while
-// paused; RESUME not while running (before the start, PAUSE / RESUME start a late joiner). `target_id`
-// empty: any (before the scenario is known).
+// paused; RESUME not while running; HOLD FIRE not while fire is held, RELEASE FIRE not while it
+// is not (before the start any of them starts a late joiner). `target_id` empty: any (before
+// the scenario is known).
 Rejection check_run_control(const despin::RunControl& c, const std::string& target_id, RunControlState state);
 
 }  // namespace despin::services

@@ -184,6 +184,33 @@
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
 
+    <!-- OperatorAction (and later event logs): every event matters and a late reader wants
+         the recent ones: reliable, transient-local, deep writer history. Published by the
+         ground console (Cyclone DDS mirror in common/cyclone/); no onboard reader yet. -->
+    <data_writer profile_name="despin_log">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1024</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+          <max_blocking_time><sec>1</sec></max_blocking_time>
+        </reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="despin_log">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
+
     <!-- ServiceStatus: latched heartbeat, one instance per service. Deadline 1 s per
          instance (services beat at >= 2 Hz) and automatic liveliness with a 1 s lease:
          a stalled or dead service shows up as a counted deadline miss / liveliness loss. -->

@@ -6,7 +6,7 @@
 # Wiring (topics and QoS in docs/dds.md):
 #   despin [onboard, supervisor]
 #       writes ScenarioAnnouncement, RunControl
-#       reads  TwinState, PointingDisturbance, AimCommand, PulseResult, PlantTruth, ServiceStatus
+#       reads  TwinState, PointingDisturbance, AimCommand, PulseResult, PlantTruth, ServiceStatus, RunControl
 #   despin-twin [onboard, always]
 #       writes TwinState, ServiceStatus
 #       reads  PulseResult, RotationMeasurement, ServiceStatus, ScenarioAnnouncement, RunControl
@@ -28,6 +28,7 @@
 #       writes RotationMeasurement
 #       reads  RotationMeasurement, ServiceStatus
 #   despin-console [ground, console]
+#       writes RunControl, OperatorAction
 #       reads  every topic
 #
 # Order does not matter: every service waits for its peers (--discovery-timeout) and for

@@ -182,6 +182,9 @@ int run_mission(const RunArgs& args, CLI::App* cmd) {
   if (!failure.empty()) {
     j["complete"] = false;
     j["failure"] = failure;
+  } else if (distributed_report.contains("operator") && distributed_report["operator"].value("stopped", false)) {
+    j["complete"] = false;  // ended by the operator's STOP (docs/console.md): what ran, exit 0
+    j["stop_reason"] = "operator_stop";
   }
   mission::write_pulses_csv(records, out_dir + "/pulses.csv");
   if (!a->no_plots) mission::write_mission_plots(records, out_dir);

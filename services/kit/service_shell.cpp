@@ -267,13 +267,20 @@ bool ServiceShell::wait_for_start(const ServiceCounters& counters) {
 }
 
 void ServiceShell::poll_control() {
-  const auto check = [&](const despin::RunControl& c) { return check_run_control(c, target_id_, {started_, paused_}); };
+  const auto check = [&](const despin::RunControl& c) {
+    return check_run_control(c, target_id_, {started_, paused_, fire_held_});
+  };
   while (auto c = take_valid(control_in_, rejected_, check)) {
+    // fire_held carries the operator's HOLD FIRE through the other commands (a restarted
+    // service learns it from the console's latched PAUSE as well); the supervisor's are false.
+    if (c->fire_held()) fire_held_ = true;
     switch (c->command()) {
       case despin::RUN_START: started_ = true; paused_ = false; break;
       case despin::RUN_PAUSE: started_ = true; paused_ = true; break;
       case despin::RUN_RESUME: started_ = true; paused_ = false; break;
       case despin::RUN_STOP: wakeup_.request_stop(); break;
+      case despin::RUN_HOLD_FIRE: started_ = true; fire_held_ = true; break;
+      case despin::RUN_RELEASE_FIRE: started_ = true; fire_held_ = false; break;
     }
   }
 }

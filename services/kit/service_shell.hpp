@@ -116,10 +116,13 @@ class ServiceShell {
   // Waits for RunControl START (beats READY). False if stopped first.
   bool wait_for_start(const ServiceCounters& counters);
 
-  // Takes RunControl samples: STOP requests stop, PAUSE / RESUME toggle paused().
+  // Takes RunControl samples: STOP requests stop, PAUSE / RESUME toggle paused(), HOLD FIRE /
+  // RELEASE FIRE toggle fire_held().
   void poll_control();
   bool stopping() const { return wakeup_.stop_requested(); }
   bool paused() const { return paused_; }
+  // The operator's HOLD FIRE (docs/console.md): the optimiser aims no pulse while it is on.
+  bool fire_held() const { return fire_held_; }
 
   // Publishes a ServiceStatus when 250 ms have passed since the last one (or `force`).
   void beat(despin::ServiceState state, const ServiceCounters& counters,
@@ -135,7 +138,7 @@ class ServiceShell {
   bool closed_loop_ = false;  // the scenario's resync policy is not none
   std::string target_id_;
   Rejections rejected_;  // RunControl and ScenarioAnnouncement samples refused
-  bool started_ = false, paused_ = false;
+  bool started_ = false, paused_ = false, fire_held_ = false;
   uint64_t beat_seq_ = 0;
   std::chrono::steady_clock::time_point last_beat_{};
 };

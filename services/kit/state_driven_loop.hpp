@@ -1,10 +1,12 @@
 // The run loop of a service that answers each TwinState with one output sample
 // (despin-jitter: PointingDisturbance, despin-optimiser: AimCommand): wait for its peers and
 // START, then per state call `on_state`, re-send the last output when a new reader matches
-// (a late or restarted consumer catches up), and heartbeat until STOP.
+// (a late or restarted consumer catches up), and heartbeat until STOP (with `detail()` in the
+// heartbeat's detail, when given).
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -17,7 +19,8 @@ namespace despin::services {
 template <class Out, class OnState>
 int run_state_driven(ServiceShell& shell, dds::Reader<despin::TwinState>& state_in,
                      dds::Writer<Out>& out, const std::optional<Out>& last,
-                     ServiceCounters& counters, OnState on_state) {
+                     ServiceCounters& counters, OnState on_state,
+                     const std::function<std::string()>& detail = {}) {
   shell.accept_topology_writers(state_in);  // the twin's states only
   counters.rejected.set_who(shell.name());
   if (!shell.wait_until_ready([&] {
@@ -39,10 +42,10 @@ int run_state_driven(ServiceShell& shell, dds::Reader<despin::TwinState>& state_
       any = true;
       on_state(*s);
     }
-    shell.beat(shell.paused() ? despin::SERVICE_PAUSED : despin::SERVICE_RUNNING, counters);
+    shell.beat(shell.paused() ? despin::SERVICE_PAUSED : despin::SERVICE_RUNNING, counters, detail ? detail() : "");
     if (!any) shell.wakeup().wait(gen, std::chrono::steady_clock::now() + std::chrono::milliseconds(50));
   }
-  shell.beat(despin::SERVICE_STOPPING, counters, {}, true);
+  shell.beat(despin::SERVICE_STOPPING, counters, detail ? detail() : "", true);
   out.wait_for_acknowledgments(std::chrono::seconds(5));  // the last sample reaches every reader
   return 0;
 }

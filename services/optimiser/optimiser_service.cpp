@@ -11,7 +11,8 @@ const char* const OptimiserService::kHelp = R"(despin-optimiser: aim selection o
 On TwinState k renders the merit maps of the target as seen from the laser, applies the
 scenario's merit expression (and, in robust mode, erosion and low-pass by the jitter RMS of
 the scenario), and publishes AimCommand k: the beam axis in N and the aim point in B, or hold
-fire when no pixel is aimable. Every --merit-map-every pulses it also publishes a downsampled
+fire when no pixel is aimable or while the operator's HOLD FIRE is on (RunControl, counted in
+the heartbeat's detail). Every --merit-map-every pulses it also publishes a downsampled
 MeritMap for consoles. A repeated TwinState k gives the same AimCommand k again.)";
 
 void OptimiserService::add_flags(CLI::App& app, Options& options) {
@@ -34,8 +35,13 @@ void OptimiserService::on_state(const despin::TwinState& w) {
   ++counters_.samples_in;
   if (!last_ || last_->seq() != w.seq()) {
     const mission::TwinState s = from_wire(w);
-    const optimise::AimDecision aim =
-        core_.step({s.seq, s.q_BN, s.omega_BN_B_rad_s, laser_position_N_m_});
+    optimise::AimDecision aim;  // hold fire by default
+    aim.seq = s.seq;
+    if (shell_.fire_held()) {
+      ++held_by_operator_;  // the operator's HOLD FIRE: no aim, the pulse is held (docs/console.md)
+    } else {
+      aim = core_.step({s.seq, s.q_BN, s.omega_BN_B_rad_s, laser_position_N_m_});
+    }
     last_ = to_wire(aim, s.t_s, shell_.target_id());
     aim_out_.write(*last_);
     if (options_.merit_map_every > 0 && s.seq % static_cast<uint64_t>(options_.merit_map_every) == 0) {
@@ -76,8 +82,10 @@ void OptimiserService::publish_map(uint64_t seq, double t_s) {
 }
 
 int OptimiserService::run() {
-  return run_state_driven(shell_, state_in_, aim_out_, last_, counters_, 
-                          [this](const despin::TwinState& s) { on_state(s); });
+  return run_state_driven(shell_, state_in_, aim_out_, last_, counters_,
+                          [this](const despin::TwinState& s) { on_state(s); },
+                          [this] { return held_by_operator_ ? "held by operator: " + std::to_string(held_by_operator_) + " pulses"
+                                                            : std::string(); });
 }
 
 }  // namespace despin::services

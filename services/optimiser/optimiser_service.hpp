@@ -44,6 +44,7 @@ class OptimiserService {
   optimise::AimOptimiser core_;
   ServiceCounters counters_;
   std::optional<despin::AimCommand> last_;  // repeated for a repeated seq / a late reader
+  uint64_t held_by_operator_ = 0;           // pulses not aimed under the operator's HOLD FIRE
 };
 
 }  // namespace despin::services

@@ -22,6 +22,9 @@ ConsoleProcess::ConsoleProcess(const std::string& dir, int port, std::string cou
 void ConsoleProcess::start(int domain_id, const std::string& security_dir) {
   ::setenv("DESPIN_DOMAIN_ID", std::to_string(domain_id).c_str(), 1);
   std::vector<std::string> args{"--port", std::to_string(port_)};
+  // The operator's command token beside the run's outputs (OUT/console.token, 0600; docs/console.md).
+  if (!counters_path_.empty())
+    args.insert(args.end(), {"--token-file", (std::filesystem::path(counters_path_).parent_path() / "console.token").string()});
   if (!security_dir.empty()) args.insert(args.end(), {"--security-dir", security_dir});
   child_ = std::make_unique<ChildProcess>("despin-console", path_, args, counters_path_);
 }

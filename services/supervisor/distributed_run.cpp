@@ -4,6 +4,7 @@
 #include <iostream>
 #include <optional>
 #include <sstream>
+#include <thread>
 
 #include "dds/participant.hpp"
 #include "kit/service_shell.hpp"
@@ -88,6 +89,10 @@ class DistributedRun {
                 << stop_.max_pulses << " pulses at most)" << std::endl;
       collect(progress);
       const double wall_s = seconds_since(t_start_);
+      if (monitor_.operator_state().stopped) {  // the records end at the last state (docs/console.md)
+        std::cerr << "despin run: stopped by the operator (despin-console) at seq " << monitor_.last_seq() << std::endl;
+        monitor_.end_at_last_state();
+      }
       stop_all();
       return result(wall_s);
     } catch (const Interrupted&) {
@@ -232,6 +237,8 @@ class DistributedRun {
     if (console_ && !started_ && !console_->running())
       throw std::runtime_error(console_->description() + " before the run started; the services were stopped");
     for (const std::string& what : services_.take_ended()) {
+      // Its exit may be seen before the operator's STOP that caused it: up to 1 s for that.
+      if (started_ && monitor_.operator_stopped_within(std::chrono::seconds(1))) return;
       if (t_.replace_grace_s <= 0.0 || !started_) {
         throw std::runtime_error(what + (started_ ? " during the run at seq " + std::to_string(monitor_.last_seq())
                                                   : " before it was ready") + "; the other services were stopped");
@@ -258,7 +265,9 @@ class DistributedRun {
     uint64_t reported = 0;
     while (!monitor_.complete()) {
       const uint64_t gen = wakeup_.generation();
-      check_children();
+      monitor_.take_operator();
+      if (!monitor_.operator_state().stopped) check_children();
+      if (monitor_.operator_state().stopped) break;
       monitor_.take_status();
       const bool any = monitor_.take_samples();
       if (progress && monitor_.last_seq() > reported) {
@@ -273,7 +282,7 @@ class DistributedRun {
         throw std::runtime_error(dead_.front() + "; no replacement within " + fmt_s(t_.replace_grace_s) +
                                  "; the other services were stopped");
       }
-      if (quiet > t_.stall_s) {
+      if (quiet > t_.stall_s && !monitor_.operator_state().paused) {
         throw std::runtime_error("no pulse for " + fmt_s(t_.stall_s) + " at seq " +
                                  std::to_string(monitor_.last_seq()) + " (" + monitor_.first_gap() + ")");
       }
@@ -325,6 +334,8 @@ class DistributedRun {
     out.report = to_json(f);
     if (recorder_) out.report["recording"] = recorder_->report();
     if (console_) out.report["console"] = console_->report();
+    const auto& op = monitor_.operator_state();
+    if (op.commands > 0) out.report["operator"] = {{"commands", op.commands}, {"stopped", op.stopped}};
     return out;
   }
 

@@ -1,5 +1,7 @@
 #include "run_monitor.hpp"
 
+#include <thread>
+
 #include "dds/scenario_hash.hpp"
 #include "wire/plant_truth_wire.hpp"
 #include "wire/sample_checks.hpp"
@@ -19,7 +21,7 @@ void grow_to(std::vector<std::optional<T>>& v, uint64_t seq) {
 RunMonitor::RunMonitor(dds::Participant& p, Wakeup& wakeup, const scenario::LoadedScenario& scn,
                        uint64_t max_pulses, topology::RunSet run)
     : scenario_out_(p), control_out_(p), state_in_(p), disturbance_in_(p), aim_in_(p), pulse_in_(p),
-      status_in_(p), wakeup_(wakeup), scn_(scn), run_(run),
+      status_in_(p), operator_in_(p), wakeup_(wakeup), scn_(scn), run_(run),
       join_({.lockstep = scn.proto.run().pacing() == scenario::PACING_LOCKSTEP, .max_seq = max_pulses + 1}),
       truth_join_({.lockstep = true, .max_seq = max_pulses + 1}) {
   target_id_ = scn.proto.target().name().empty() ? scn.proto.name() : scn.proto.target().name();
@@ -31,6 +33,7 @@ RunMonitor::RunMonitor(dds::Participant& p, Wakeup& wakeup, const scenario::Load
   accept_topology_writers(pulse_in_);
   accept_topology_writers(status_in_);
   if (truth_in_) accept_topology_writers(*truth_in_);
+  accept_topology_writers(operator_in_);  // its own commands come back too: skipped below
   const auto notify = [this] { wakeup_.notify(); };
   state_in_.on_data(notify);
   disturbance_in_.on_data(notify);
@@ -38,6 +41,7 @@ RunMonitor::RunMonitor(dds::Participant& p, Wakeup& wakeup, const scenario::Load
   pulse_in_.on_data(notify);
   status_in_.on_data(notify);
   if (truth_in_) truth_in_->on_data(notify);
+  operator_in_.on_data(notify);
 }
 
 void RunMonitor::announce() {
@@ -61,6 +65,34 @@ void RunMonitor::command(despin::RunCommand c) {
 
 bool RunMonitor::wait_for_recorder(std::chrono::milliseconds timeout) {
   return scenario_out_.wait_for_readers(1, timeout) && control_out_.wait_for_readers(1, timeout);
+}
+
+void RunMonitor::take_operator() {
+  const auto check = [&](const despin::RunControl& c) {
+    return check_run_control(c, target_id_, {true, operator_.paused, operator_.fire_held});
+  };
+  while (auto c = take_valid(operator_in_, rejected_, check)) {
+    if (operator_in_.last_writer_name() != "despin-console") continue;  // the supervisor's own
+    ++operator_.commands;
+    switch (c->command()) {
+      case despin::RUN_PAUSE: operator_.paused = true; break;
+      case despin::RUN_RESUME:
+        operator_.paused = false;
+        last_progress_ = Clock::now();  // the stall watch starts again
+        break;
+      case despin::RUN_STOP: operator_.stopped = true; break;
+      case despin::RUN_HOLD_FIRE: operator_.fire_held = true; break;
+      case despin::RUN_RELEASE_FIRE: operator_.fire_held = false; break;
+      case despin::RUN_START: break;
+    }
+  }
+}
+
+bool RunMonitor::operator_stopped_within(std::chrono::milliseconds timeout) {
+  const auto deadline = Clock::now() + timeout;
+  for (take_operator(); !operator_.stopped && Clock::now() < deadline; take_operator())
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  return operator_.stopped;
 }
 
 void RunMonitor::take_status() {

@@ -31,6 +31,7 @@ class RunMonitor {
   dds::Reader<despin::PulseResult> pulse_in_;                // the records' result (open loop)
   dds::Reader<despin::ServiceStatus> status_in_;             // READY, counters, failures
   std::optional<dds::Reader<despin::PlantTruth>> truth_in_;  // closed loop: the records' truth
+  dds::Reader<despin::RunControl> operator_in_;              // the operator console's commands
 
  public:
   RunMonitor(dds::Participant& p, Wakeup& wakeup, const scenario::LoadedScenario& scn, uint64_t max_pulses,
@@ -43,6 +44,15 @@ class RunMonitor {
   bool wait_for_recorder(std::chrono::milliseconds timeout);
 
   void take_status();
+  // The operator's commands through despin-console (docs/console.md): PAUSE suspends the stall
+  // watch, RESUME restarts it, STOP ends the run (what ran is the result).
+  struct OperatorState {
+    bool paused = false, stopped = false, fire_held = false;
+    uint64_t commands = 0;  // accepted
+  };
+  void take_operator();
+  bool operator_stopped_within(std::chrono::milliseconds timeout);
+  const OperatorState& operator_state() const { return operator_; }
   // "" when every service in `names` beats READY (or later) and every supervisor reader has a
   // writer; else what is still missing.
   std::string not_ready(const std::vector<std::string>& names) const;
@@ -96,6 +106,7 @@ class RunMonitor {
   PulseArrivals arrivals_;
   std::map<std::string, despin::ServiceStatus> status_;
   Rejections rejected_{"despin"};
+  OperatorState operator_;
   uint64_t last_seq_ = 0;
   std::chrono::steady_clock::time_point t_start_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point last_progress_ = std::chrono::steady_clock::now();

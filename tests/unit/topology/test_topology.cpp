@@ -67,7 +67,7 @@ TEST(Topology, EveryProfileIsDefinedForWritersAndReadersInBothFastDdsFiles) {
 }
 
 TEST(Topology, EveryTopicHasAWriterAndAReaderAndEveryServiceALaunchRule) {
-  const RunSet all{.closed_loop = true, .recording = true};
+  const RunSet all{.closed_loop = true, .recording = true, .console = true};
   for (const auto& t : despin_topology().topic()) {
     EXPECT_FALSE(writers_of(t.type(), all).empty()) << t.type() << " has no writer";
     EXPECT_FALSE(readers_of(t.type(), all).empty()) << t.type() << " has no reader";
@@ -78,7 +78,8 @@ TEST(Topology, EveryTopicHasAWriterAndAReaderAndEveryServiceALaunchRule) {
   // Who commands the laser and who reports pulses: one writer each in a run.
   EXPECT_EQ(names(writers_of("AimCommand", all)), "despin-optimiser");
   EXPECT_EQ(names(writers_of("PulseResult", all)), "despin-tracer");
-  EXPECT_EQ(names(writers_of("RunControl", all)), "despin");
+  // The run's commands: the supervisor's, and the operator's through the console.
+  EXPECT_EQ(names(writers_of("RunControl", all)), "despin, despin-console");
 }
 
 TEST(Topology, AMalformedTopologyIsRefusedWithTheReason) {

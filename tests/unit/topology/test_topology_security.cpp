@@ -53,7 +53,8 @@ TEST(TopologySecurity, EveryGrantIsExactlyTheTopology) {
 TEST(TopologySecurity, TheLaserCommandPathHasOneWriterPerTopic) {
   const std::map<std::string, std::set<std::string>> only = {
       {"despin_AimCommand", {"despin-optimiser"}},
-      {"despin_RunControl", {"despin"}},
+      {"despin_RunControl", {"despin", "despin-console"}},
+      {"despin_OperatorAction", {"despin-console"}},
       {"despin_ScenarioAnnouncement", {"despin"}},
       {"despin_PulseResult", {"despin-tracer"}},
       {"despin_RotationMeasurement", {"despin-plant", "despin-replay"}},

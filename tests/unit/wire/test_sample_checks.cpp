@@ -135,6 +135,17 @@ TEST(RunControlCheck, StateDecidesWhatIsAllowed) {
   EXPECT_FALSE(check_run_control(c, kTarget, running));
   c.command(despin::RUN_STOP);
   EXPECT_FALSE(check_run_control(c, kTarget, running));
+  const RunControlState held{true, false, true}, held_paused{true, true, true};
+  c.command(despin::RUN_HOLD_FIRE);
+  EXPECT_FALSE(check_run_control(c, kTarget, running));
+  EXPECT_FALSE(check_run_control(c, kTarget, paused));
+  EXPECT_EQ(check_run_control(c, kTarget, held), "not_allowed");
+  EXPECT_FALSE(check_run_control(c, kTarget, ready));  // a late joiner's latched HOLD FIRE
+  c.command(despin::RUN_RELEASE_FIRE);
+  EXPECT_EQ(check_run_control(c, kTarget, running), "not_allowed");
+  EXPECT_FALSE(check_run_control(c, kTarget, held));
+  EXPECT_FALSE(check_run_control(c, kTarget, held_paused));
+  c.command(despin::RUN_STOP);
   c.target_id("other");
   EXPECT_EQ(check_run_control(c, kTarget, running), "wrong_target");
   EXPECT_FALSE(check_run_control(c, "", running));  // before the scenario: any target
