@@ -4,11 +4,12 @@ find_package(CLI11 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 # despin_console_net: the protocol, the page's files and the server, no DDS (unit-tested alone).
-add_library(despin_console_net STATIC foxglove_protocol.cpp history.cpp http_files.cpp ws_server.cpp)
+add_library(despin_console_net STATIC foxglove_protocol.cpp history.cpp http_files.cpp ws_server.cpp
+            command_token.cpp operator_commands.cpp)
 target_include_directories(despin_console_net PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(despin_console_net PUBLIC Boost::headers nlohmann_json::nlohmann_json PRIVATE despin_warnings)
 # despin_console: the DDS side (raw CDR readers of the topology's topics) feeding the server.
-add_library(despin_console STATIC console.cpp mcap_playback.cpp)
+add_library(despin_console STATIC console.cpp mcap_playback.cpp run_commands.cpp)
 target_link_libraries(despin_console PUBLIC despin_console_net despin_cyclone despin_mcap PRIVATE despin_warnings)
 despin_add_program(NAME despin-console SOURCES main.cpp console_cli.cpp
                    LIBS despin_console despin_paths despin_security CLI11::CLI11)

@@ -1,6 +1,7 @@
 #include "console.hpp"
 
 #include <chrono>
+#include <nlohmann/json.hpp>
 
 #include "mcap/despin_schemas.hpp"
 
@@ -16,8 +17,24 @@ Console::Console(ConsoleOptions options) : opt_(std::move(options)) {
     channels_.push_back(std::move(c));
   }
   session_id_ = std::to_string(std::chrono::system_clock::now().time_since_epoch().count());
-  server_ = std::make_unique<WsServer>(opt_.server, ServerHooks{[this] { return greeting(); },
-                                                                [this](std::uint32_t id) { return advertised(id); }});
+  if (opt_.mcap_path.empty()) {
+    if (!opt_.token) throw std::logic_error("despin-console: a live console needs its command token");
+    participant_ = ground::create_participant(opt_.security_dir, "despin-console");
+    try {
+      commands_ = std::make_unique<RunCommands>(participant_, *opt_.token);
+    } catch (...) {
+      dds_delete(participant_);
+      throw;
+    }
+  }
+  try {
+    server_ = std::make_unique<WsServer>(
+        opt_.server, ServerHooks{[this] { return greeting(); }, [this](std::uint32_t id) { return advertised(id); },
+                                 [this](std::string_view a, std::string_view b) { return command(a, b); }});
+  } catch (...) {
+    if (participant_) dds_delete(participant_);
+    throw;
+  }
   if (!opt_.mcap_path.empty()) {
     playback_ = std::make_unique<McapPlayback>(
         opt_.mcap_path, opt_.mcap_rate, [this](const std::string& topic, std::uint64_t log_ns, const std::vector<std::uint8_t>& b) {
@@ -27,7 +44,6 @@ Console::Console(ConsoleOptions options) : opt_(std::move(options)) {
     playback_->start();
     return;
   }
-  participant_ = ground::create_participant(opt_.security_dir, "despin-console");
   try {
     readers_ = std::make_unique<ground::RawSampleReaders>(
         participant_, selected, [this](std::size_t i, std::vector<ground::RawSample>&& b) { on_samples(i, std::move(b)); });
@@ -72,8 +88,23 @@ void Console::forward(Channel& c, std::uint64_t log_time_ns, std::vector<std::ui
   server_->publish(c.info.id, log_time_ns, std::make_shared<const std::vector<std::uint8_t>>(std::move(bytes)));
 }
 
+HttpReply Console::command(std::string_view authorization, std::string_view body) {
+  if (!commands_) return {503, R"({"accepted":false,"reason":"despin-console --mcap serves a recording: there is no run to command"})"};
+  try {
+    return commands_->handle(authorization, body);
+  } catch (const std::exception& e) {  // a DDS write failed: said, the console goes on
+    return {503, nlohmann::json{{"accepted", false}, {"reason", e.what()}}.dump()};
+  }
+}
+
+std::optional<RunCommands::Counters> Console::command_counters() const {
+  if (!commands_) return std::nullopt;
+  return commands_->counters();
+}
+
 void Console::poll() {
-  if (playback_) return;  // a recording: every channel stays advertised, its history is the file's
+  if (playback_) return;
+  commands_->poll();  // a recording: every channel stays advertised, its history is the file's
   server_->history().prune(static_cast<std::uint64_t>(
       std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count()));
   for (std::size_t i = 0; i < channels_.size(); ++i) {

@@ -15,12 +15,14 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "cyclone/raw_sample_readers.hpp"
 #include "foxglove_protocol.hpp"
 #include "mcap_playback.hpp"
+#include "run_commands.hpp"
 #include "ws_server.hpp"
 
 namespace despin::console {
@@ -31,6 +33,7 @@ struct ConsoleOptions {
   std::string security_dir;  // DDS Security as despin-console; "" = none
   std::string mcap_path;     // --mcap: serve this recording instead of the domain (mcap_playback.hpp)
   double mcap_rate = 1.0;    // --rate: playback speed over the recorded pacing (0: as fast as possible)
+  std::optional<CommandToken> token;  // live: the operator's command token (run_commands.hpp)
 };
 
 struct ChannelCounters {
@@ -54,6 +57,8 @@ class Console {
   std::uint16_t port() const { return server_->port(); }
   std::vector<ChannelCounters> counters() const;
   ServerStats server_stats() const { return server_->stats(); }
+  // The operator's commands (live only).
+  std::optional<RunCommands::Counters> command_counters() const;
   void stop();
 
  private:
@@ -70,8 +75,11 @@ class Console {
 
   ConsoleOptions opt_;
   std::vector<std::unique_ptr<Channel>> channels_;   // index = channel id - 1
-  std::unique_ptr<WsServer> server_;                 // before the readers, stopped after them
+  HttpReply command(std::string_view authorization, std::string_view body);
+
   dds_entity_t participant_ = 0;                     // deleted by stop(), after the readers
+  std::unique_ptr<RunCommands> commands_;            // live: before the server, entities owned by participant_
+  std::unique_ptr<WsServer> server_;                 // before the readers, stopped after them
   std::unique_ptr<ground::RawSampleReaders> readers_;   // live: the domain
   std::unique_ptr<McapPlayback> playback_;              // or --mcap: a recording
   std::string session_id_;

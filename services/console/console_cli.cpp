@@ -1,6 +1,7 @@
 // despin-console: the ground station's live feed (docs/console.md).
 //   despin-console [--address 127.0.0.1] [--port 8765] [--topics A,B] [--page-dir DIR]
-//                  [--mcap FILE [--rate R]] [--history S] [--history-mb MB] [--security-dir DIR] [--duration S] [--allow-remote]
+//                  [--mcap FILE [--rate R]] [--history S] [--history-mb MB] [--security-dir DIR] [--duration S]
+//                  [--token-file FILE] [--allow-remote]
 // Stops on SIGINT/SIGTERM (or after --duration) and prints one JSON line of counters.
 #include "console_cli.hpp"
 
@@ -10,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include <csignal>
+#include <cstdlib>
 #include <cstdio>
 #include <ctime>
 #include <iostream>
@@ -26,17 +28,27 @@ std::vector<Mount> page_mounts(const std::string& dir) {
   return {{"/", dir}, {"/npm/", std::filesystem::path(dir) / "node_modules"}};
 }
 
+// $XDG_RUNTIME_DIR (a per-user 0700 folder) when there is one, else the home folder.
+std::string default_token_file() {
+  if (const char* x = std::getenv("XDG_RUNTIME_DIR"); x && *x) return std::string(x) + "/despin-console.token";
+  if (const char* h = std::getenv("HOME"); h && *h) return std::string(h) + "/.despin-console.token";
+  return "despin-console.token";
+}
+
 std::string counters_json(const Console& c) {
   nlohmann::json topics = nlohmann::json::object();
   for (const auto& t : c.counters())
     topics[t.topic] = {{"received", t.received}, {"writers", t.writers}, {"advertised", t.advertised}};
   const ServerStats s = c.server_stats();
-  return nlohmann::json{{"topics", topics},
-                        {"clients", s.clients},
-                        {"frames_sent", s.frames_sent},
-                        {"dropped", s.dropped},
-                        {"http_requests", s.http_requests}}
-      .dump();
+  nlohmann::json j{{"topics", topics},
+                   {"clients", s.clients},
+                   {"frames_sent", s.frames_sent},
+                   {"dropped", s.dropped},
+                   {"http_requests", s.http_requests}};
+  if (const auto k = c.command_counters())
+    j["commands"] = {{"accepted", k->accepted}, {"refused", k->refused}, {"unauthorized", k->unauthorized},
+                     {"malformed", k->malformed}};
+  return j.dump();
 }
 
 }  // namespace
@@ -62,6 +74,10 @@ int console_main(int argc, char** argv) {
   app.add_option("--mcap", o.mcap_path, "serve this recording (despin-recorder MCAP) instead of the live domain");
   app.add_option("--rate", o.mcap_rate, "--mcap: playback speed over the recorded pacing (0: as fast as possible)")
       ->check(CLI::Range(0.0, 1e6));
+  std::string token_file = default_token_file();
+  app.add_option("--token-file", token_file,
+                 "the operator's command token: made (0600) when missing, refused when others may read it")
+      ->default_str(token_file);
   app.add_flag("--allow-remote", allow_remote, "allow an --address outside 127.0.0.0/8 (operators on another host)");
   CLI11_PARSE(app, argc, argv);
 
@@ -78,6 +94,11 @@ int console_main(int argc, char** argv) {
     o.server.mounts = page_mounts(page_dir);
     if (!o.security_dir.empty())
       security::check_identity(security::identity_files(o.security_dir, "despin-console"));
+    if (o.mcap_path.empty()) {
+      o.token = CommandToken::open_or_create(token_file);
+      std::fprintf(stderr, "despin-console: command token in %s (%s, mode 0600; POST /api/command with "
+                   "Authorization: Bearer <token>)\n", token_file.c_str(), o.token->created() ? "made now" : "read");
+    }
     // SIGINT/SIGTERM blocked before any thread exists; the main loop takes them with sigtimedwait.
     sigset_t stop_set;
     sigemptyset(&stop_set);

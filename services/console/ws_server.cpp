@@ -205,6 +205,21 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       return;
     }
     ++server_.http_requests;
+    const std::string_view target(req.target().data(), req.target().size());
+    if (server_.hooks.command && target.substr(0, target.find('?')) == "/api/command") {
+      if (req.method() != http::verb::post) return refuse(http::status::method_not_allowed, "POST only");
+      const auto auth = req[http::field::authorization];
+      const HttpReply r = server_.hooks.command(std::string_view(auth.data(), auth.size()), req.body());
+      auto res = std::make_shared<http::response<http::string_body>>(static_cast<http::status>(r.status), req.version());
+      res->set(http::field::server, "despin-console");
+      res->set(http::field::content_type, "application/json");
+      res->set(http::field::cache_control, "no-store");
+      if (r.status == 401) res->set(http::field::www_authenticate, "Bearer realm=\"despin-console\"");
+      res->keep_alive(req.keep_alive());
+      res->body() = r.json_body + "\n";
+      res->prepare_payload();
+      return send(res, !req.keep_alive());
+    }
     if (req.method() != http::verb::get && req.method() != http::verb::head)
       return refuse(http::status::method_not_allowed, "only GET and HEAD");
     const auto file = resolve_target(server_.opt.mounts, std::string_view(req.target().data(), req.target().size()));

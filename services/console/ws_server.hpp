@@ -8,7 +8,8 @@
 // Refused with a status and a closed connection, the console going on: an HTTP request
 // over the size limits (431/413), a method other than GET/HEAD (405), a path outside the
 // page (404), a WebSocket upgrade without the subprotocol (400), a malformed or oversized
-// WebSocket frame (the connection is closed).
+// WebSocket frame (the connection is closed). POST /api/command goes to ServerHooks::command
+// (401 carries WWW-Authenticate: Bearer); any other method there is 405.
 #pragma once
 
 #include <atomic>
@@ -17,6 +18,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "history.hpp"
@@ -36,11 +38,20 @@ struct ServerOptions {
   std::size_t history_max_bytes = 256u << 20;        // ... within this many bytes over all channels
 };
 
+// The answer to a POST /api/command (the operator's commands, console.cpp).
+struct HttpReply {
+  int status = 200;           // 200, 400, 401, 409, 503
+  std::string json_body;      // application/json
+};
+
 struct ServerHooks {
   // The text messages a new WebSocket client gets first (serverInfo, advertise), on the I/O thread.
   std::function<std::vector<std::string>()> greeting;
   // Whether a channel id is on offer now, for subscribe requests (I/O thread).
   std::function<bool(std::uint32_t)> advertised;
+  // POST /api/command: the Authorization header's value and the body (I/O thread). Unset:
+  // the path is 404.
+  std::function<HttpReply(std::string_view authorization, std::string_view body)> command;
 };
 
 struct ServerStats {

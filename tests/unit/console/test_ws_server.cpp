@@ -39,7 +39,11 @@ class Server : public ::testing::Test {
                          return std::vector<std::string>{server_info_json("despin-console", "1"),
                                                          advertise_json({{1, "despin_A", "cdr", "despin::A", "x", "omgidl"}})};
                        },
-                       [](std::uint32_t id) { return id == 1; }});
+                       [](std::uint32_t id) { return id == 1; },
+                       [this](std::string_view auth, std::string_view body) {
+                         commands_.emplace_back(auth, body);
+                         return HttpReply{auth == "Bearer t" ? 200 : 401, R"({"accepted":true})"};
+                       }});
   }
   void TearDown() override {
     server_.reset();
@@ -78,6 +82,7 @@ class Server : public ::testing::Test {
 
   net::io_context ioc_;
   std::filesystem::path dir_;
+  std::vector<std::pair<std::string, std::string>> commands_;  // (authorization, body) the hook got
   std::unique_ptr<WsServer> server_;
 };
 
@@ -175,6 +180,18 @@ TEST_F(Server, RefusesBadHttpWithAClearStatus) {
   EXPECT_NE(body.find("foxglove.websocket.v1"), std::string::npos);
   auto ws = connect();  // still serving
   EXPECT_EQ(read_json(*ws)["op"], "serverInfo");
+}
+
+TEST_F(Server, CommandsArePostedWithTheirAuthorizationToTheHook) {
+  std::string body;
+  EXPECT_EQ(http_status("POST /api/command HTTP/1.1\r\nHost: x\r\nAuthorization: Bearer t\r\nContent-Length: 2\r\n"
+                        "Connection: close\r\n\r\n{}", &body), 200);
+  EXPECT_EQ(body, "{\"accepted\":true}\n");
+  EXPECT_EQ(http_status("POST /api/command HTTP/1.1\r\nHost: x\r\nContent-Length: 2\r\nConnection: close\r\n\r\n{}"), 401);
+  EXPECT_EQ(http_status("GET /api/command HTTP/1.1\r\nHost: x\r\nAuthorization: Bearer t\r\n\r\n"), 405);
+  ASSERT_EQ(commands_.size(), 2u);  // the GET never reached it
+  EXPECT_EQ(commands_[0], (std::pair<std::string, std::string>{"Bearer t", "{}"}));
+  EXPECT_EQ(commands_[1], (std::pair<std::string, std::string>{"", "{}"}));
 }
 
 TEST_F(Server, ASlowClientsQueueIsBoundedAndDropsAreCounted) {

@@ -1,0 +1,40 @@
+// The operator's commands at the console (docs/console.md, "Commands"), without DDS: the
+// request body, what the console knows of the run from the RunControl samples it sees, and
+// whether the run's state allows a command (else the reason, answered 409 and recorded).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace despin::console {
+
+// idl/despin.idl RunCommand, by value (console.cpp checks them against the idlc enum).
+enum class RunCommandValue : std::uint32_t { Start = 0, Pause = 1, Resume = 2, Stop = 3, HoldFire = 4, ReleaseFire = 5 };
+
+// "PAUSE", "RESUME", "STOP", "HOLD_FIRE", "RELEASE_FIRE" (what an operator may send), or nullopt.
+std::optional<RunCommandValue> operator_command_named(std::string_view name);
+std::string command_name(RunCommandValue c);  // "START", ..., "RELEASE_FIRE"
+
+struct CommandRequest {
+  RunCommandValue command = RunCommandValue::Pause;
+  std::string operator_name;  // 1..64 of [A-Za-z0-9 ._@-]
+};
+// The body of POST /api/command: {"command": "PAUSE", "operator": "alice"}. Throws
+// std::invalid_argument with the field and what is allowed.
+CommandRequest parse_command_request(std::string_view body);
+
+// The run as the console sees it on RunControl (the supervisor's and its own commands).
+struct RunView {
+  std::string target_id;  // the run's target ("": no run seen)
+  bool started = false, paused = false, stopped = false, fire_held = false;
+  // One RunControl sample; `from_supervisor`: its writer is the supervisor (a START of its
+  // begins a new run: stop and hold forgotten).
+  void apply(RunCommandValue c, bool fire_held_after, bool from_supervisor);
+};
+
+// "" when the run's state allows `c`, else the reason ("the run is paused already").
+std::string refusal(const RunView& run, RunCommandValue c);
+
+}  // namespace despin::console
