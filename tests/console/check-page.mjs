@@ -73,7 +73,7 @@ while (!existsSync(doneFile)) {
   await sleep(100);
 }
 await quiet(page);
-await sleep(300);  // one more animation frame for setData
+await sleep(300);  // the charts redraw every 200 ms (plots.js)
 if (pageErrors.length) await fail(`page errors: ${pageErrors.join("; ")}`);
 const drawn = await readPlots(page);
 

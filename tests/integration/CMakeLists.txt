@@ -67,6 +67,8 @@ if(DESPIN_CONSOLE_NODE_TESTS)
   find_program(DESPIN_CHROMIUM chromium PATHS /usr/bin NO_DEFAULT_PATH)
   if(DESPIN_CHROMIUM)
     despin_integration_test(console_page 186 300)
+    # The operator's commands: token, 401, PAUSE/RESUME, HOLD FIRE, STOP (docs/console.md).
+    despin_integration_test(console_commands 200 300)
   else()
     message(STATUS "/usr/bin/chromium missing (deploy/install-deps.sh): integration_console_page not registered")
   endif()

@@ -9,7 +9,7 @@
 source "$(dirname "$0")/lib.sh"
 : "${DESPIN_CONSOLE_NODE:?ctest sets DESPIN_CONSOLE_NODE (node and tests/console/node_modules)}"
 N=40
-"$BIN/despin-console" --port 0 >"$WORK/console.json" 2>"$WORK/console.err" &
+"$BIN/despin-console" --port 0 --token-file "$WORK/console.token" >"$WORK/console.json" 2>"$WORK/console.err" &
 CONSOLE=$!
 PIDS+=("$CONSOLE")
 for _ in $(seq 100); do grep -q "operator page" "$WORK/console.err" && break; sleep 0.1; done

@@ -9,7 +9,7 @@ source "$(dirname "$0")/lib.sh"
 [[ -s "$SRC/services/console/page/vendor/despin-deps.js" ]] || fail "no page bundle: run deploy/install-deps.sh"
 SHOTS="${DESPIN_CONSOLE_SHOTS:-$WORK}"
 N=1500  # long enough to freeze a service in the middle
-"$BIN/despin-console" --port 0 >"$WORK/console.json" 2>"$WORK/console.err" &
+"$BIN/despin-console" --port 0 --token-file "$WORK/console.token" >"$WORK/console.json" 2>"$WORK/console.err" &
 CONSOLE=$!
 PIDS+=("$CONSOLE")
 for _ in $(seq 100); do grep -q "operator page" "$WORK/console.err" && break; sleep 0.1; done

@@ -103,8 +103,14 @@ for await (const msg of reader.readMessages({ validateCrcs: true })) {
   }
   if (typeof value.seq !== "bigint" && typeof value.seq !== "number")
     fail(`${channel.topic}: decoded message has no seq field`);
-  if (typeof value.t_s !== "number" || !Number.isFinite(value.t_s) && !Number.isNaN(value.t_s))
+  // Every sample carries its time: mission time t_s, or (an operator's action at the console,
+  // docs/console.md) the UTC time it was received.
+  if (channel.topic === "despin_OperatorAction") {
+    if (typeof value.time_utc_ns !== "bigint" || value.time_utc_ns === 0n)
+      fail(`${channel.topic}: decoded message has no time_utc_ns`);
+  } else if (typeof value.t_s !== "number" || !Number.isFinite(value.t_s) && !Number.isNaN(value.t_s)) {
     fail(`${channel.topic}: decoded message has no t_s field`);
+  }
   perTopic[channel.topic] = (perTopic[channel.topic] ?? 0n) + 1n;
   perChannel.set(channel.id, (perChannel.get(channel.id) ?? 0n) + 1n);
   total++;

@@ -8,15 +8,16 @@
   const { plots, put } = window.despinPlots;
   const DEG = 180 / Math.PI;
   const WANTED = ["despin_TwinState", "despin_PulseResult", "despin_AimCommand", "despin_ServiceStatus",
-    "despin_ScenarioAnnouncement", "despin_RunControl"];
+    "despin_ScenarioAnnouncement", "despin_RunControl", "despin_OperatorAction"];
   const SERVICE_STATES = ["STARTING", "READY", "RUNNING", "PAUSED", "STOPPING", "FAILED"];
-  const RUN_COMMANDS = ["START", "PAUSE", "RESUME", "STOP"];
+  const RUN_COMMANDS = ["START", "PAUSE", "RESUME", "STOP", "HOLD_FIRE", "RELEASE_FIRE"];
   const $ = (id) => document.getElementById(id);
   const state = {
     connected: false, captureRate_deg_s: NaN, run: "—", services: new Map(), messages: 0,
     lastHeard: new Map(), silent: [],  // service -> page time of its last heartbeat [ms]; services silent now
     received: { state: new Map(), aim: new Map(), pulse: new Map() },  // seq -> receive time [ms]
     cum: { dLz: 0, fired: 0, onTarget: 0, restricted: 0, missed: 0 }, lastPulseSeq: -1,
+    pulsesApplied: 0, fireHeld: false, actions: [],  // OperatorAction samples, in arrival order
   };
   window.despin = state;
 
@@ -28,6 +29,7 @@
     put(plots.omega, seq, [w[0] * DEG, w[1] * DEG, w[2] * DEG]);
     const norm = Math.hypot(w[0], w[1], w[2]) * DEG;
     put(plots.norm, seq, [norm, state.captureRate_deg_s]);
+    state.pulsesApplied = Number(m.pulses_applied);
     $("applied").textContent = String(m.pulses_applied);
     $("rate").textContent = norm.toFixed(3);
     $("capture").textContent = m.capture_reached ? "reached" : "not yet";
@@ -103,9 +105,30 @@
     state.run = what;
     $("run").textContent = what;
   };
-  const onControl = (m) => setRun(RUN_COMMANDS[m.command] ?? String(m.command));
+  // RUN_HOLD_FIRE / RUN_RELEASE_FIRE change the fire state, not the run's.
+  const onControl = (m) => {
+    const name = RUN_COMMANDS[m.command] ?? String(m.command);
+    state.fireHeld = name === "HOLD_FIRE" || (name !== "RELEASE_FIRE" && (m.fire_held || (name !== "START" && state.fireHeld)));
+    $("fire").textContent = state.fireHeld ? "HELD" : "free";
+    $("fire").className = state.fireHeld ? "held" : "";
+    if (name !== "HOLD_FIRE" && name !== "RELEASE_FIRE") setRun(name);
+  };
+  const onAction = (m) => {
+    state.actions.push(m);
+    const tr = document.createElement("tr");
+    const when = new Date(Number(m.time_utc_ns / 1000000n)).toISOString().replace("T", " ").slice(0, 23);
+    const result = m.accepted ? `accepted (RunControl ${m.run_control_seq})` : `refused: ${m.reason}`;
+    for (const v of [when, m.operator_name, RUN_COMMANDS[m.command] ?? String(m.command), result]) {
+      const td = document.createElement("td");
+      td.textContent = String(v);
+      tr.appendChild(td);
+    }
+    if (!m.accepted) tr.className = "alarm";
+    $("action-rows").prepend(tr);
+  };
   const HANDLERS = { despin_TwinState: onState, despin_PulseResult: onPulse, despin_AimCommand: onAim,
-    despin_ServiceStatus: onStatus, despin_ScenarioAnnouncement: onScenario, despin_RunControl: onControl };
+    despin_ServiceStatus: onStatus, despin_ScenarioAnnouncement: onScenario, despin_RunControl: onControl,
+    despin_OperatorAction: onAction };
 
   const connect = () => {
     const url = `${location.protocol === "https:" ? "wss" : "ws"}://${location.host}/`;

@@ -46,14 +46,15 @@ if (!window.uPlot || !window.despinDeps) {
     }
     p.dirty = true;
   };
+  // Five redraws a second: enough for an operator, and a page drawing every animation frame
+  // at hundreds of pulses/s kept the browser's main thread busy (commands and tests waited).
   const redraw = () => {
     for (const p of Object.values(plots)) {
       if (!p.dirty) continue;
       p.chart.setData(p.data);
       p.dirty = false;
     }
-    requestAnimationFrame(redraw);
   };
-  requestAnimationFrame(redraw);
+  setInterval(redraw, 200);
   window.despinPlots = { plots, put };
 })();
