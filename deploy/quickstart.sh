@@ -24,7 +24,8 @@ echo
 echo "== DMSP 5D-2 F11 de-spin, one revolution, distributed (5 processes over DDS, lockstep) =="
 # The operator console (docs/console.md) follows the run live in a browser while it lasts.
 console_port="${DESPIN_CONSOLE_PORT:-8765}"
-echo "operator console: http://127.0.0.1:$console_port/ (Foxglove WebSocket ws://127.0.0.1:$console_port/)"
+echo "operator console: http://127.0.0.1:$console_port/ (Foxglove WebSocket ws://127.0.0.1:$console_port/;"
+echo "  commands with the token in $out/console.token, made 0600 when the run starts)"
 "$bin/despin" run "$scenario" --mode distributed --pacing lockstep --revolutions 1 --out "$out" \
   --console --console-port "$console_port" "$@"
 echo
