@@ -10,7 +10,7 @@
 
 namespace despin::console {
 
-// idl/despin.idl RunCommand, by value (console.cpp checks them against the idlc enum).
+// idl/despin.idl RunCommand, by value (run_commands.cpp checks them against the idlc enum).
 enum class RunCommandValue : std::uint32_t { Start = 0, Pause = 1, Resume = 2, Stop = 3, HoldFire = 4, ReleaseFire = 5 };
 
 // "PAUSE", "RESUME", "STOP", "HOLD_FIRE", "RELEASE_FIRE" (what an operator may send), or nullopt.
