@@ -173,9 +173,11 @@
       </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
+    <!-- Readers keep 16 per target: commands given in quick succession (the operator's
+         RELEASE FIRE then PAUSE, docs/console.md) are all taken, none overwritten. -->
     <data_reader profile_name="despin_command">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>

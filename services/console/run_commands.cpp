@@ -48,6 +48,9 @@ RunCommands::~RunCommands() = default;  // the participant owns (and deletes) th
 
 dds_entity_t RunCommands::make_control_writer() {
   dds_qos_t* q = ground::writer_qos(ground::cyclone_topic("despin_RunControl"));
+  // 16, not the latched 1: a command followed within milliseconds by the next (RELEASE FIRE,
+  // PAUSE) must still reach every reader; a restarted service gets these, all valid in order.
+  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 16);
   const dds_entity_t w = check(dds_create_writer(participant_, control_topic_, q, nullptr), "RunControl writer");
   dds_delete_qos(q);
   check(dds_get_instance_handle(w, &own_writer_), "RunControl writer handle");
