@@ -54,7 +54,7 @@ for _ in $(seq 300); do grep -q "page live" "$WORK/page.err" && break; kill -0 $
 grep -q "page live" "$WORK/page.err" || { cat "$WORK/page.json" "$WORK/page.err" >&2; fail "the page did not go live"; }
 
 run() {  # run NAME: a distributed lockstep run of N pulses with the console attached, commanded by the page script
-  "$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses $N --no-plots --out "$WORK/$1" --mode distributed \
+  "$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses $N --no-plots --out "$WORK/$1" --mode distributed --insecure \
     --pacing lockstep --console-attached >/dev/null 2>"$WORK/$1.err" &
   local pid=$!
   PIDS+=("$pid")
