@@ -1,12 +1,14 @@
 // Guarded assimp import (see assimp_import.hpp).
 #include "geometry/assimp_import.hpp"
 
+#include <assimp/BaseImporter.h>
 #include <assimp/DefaultLogger.hpp>
 #include <assimp/LogStream.hpp>
 
 #include <algorithm>
 #include <cctype>
 #include <mutex>
+#include <set>
 #include <stdexcept>
 #include <vector>
 
@@ -41,6 +43,41 @@ std::mutex& logger_mutex() {
   return m;
 }
 
+std::string lower_extension(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  const size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  std::string ext = path.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+// assimp reads a file with the one reader that claims its extension. Where several claim it
+// (.gltf: the glTF 1 and glTF 2 readers) and none accepts the content, ReadFile goes on to
+// guess the format from the content over every reader it has, and a damaged .gltf that holds
+// "v " or "f " somewhere is then imported as an OBJ (found by fuzz_mesh_gltf: most of its
+// inputs ended in assimp's OBJ reader). A file is read as the format its name says, or refused.
+void require_reader_for_extension(Assimp::Importer& importer, const std::string& path,
+                                  const std::string& who) {
+  const std::string ext = lower_extension(path);
+  if (ext.empty()) return;
+  std::vector<size_t> claimants;
+  for (size_t i = 0; i < importer.GetImporterCount(); ++i) {
+    std::set<std::string> extensions;
+    importer.GetImporter(i)->GetExtensionList(extensions);
+    if (extensions.count(ext) != 0) claimants.push_back(i);
+  }
+  // One reader: ReadFile uses it and does not guess. None: an extension assimp does not know.
+  if (claimants.size() < 2) return;
+  std::string names;
+  for (const size_t i : claimants) {
+    if (importer.GetImporter(i)->CanRead(path, importer.GetIOHandler(), true)) return;
+    names += std::string(names.empty() ? "" : ", ") + importer.GetImporterInfo(i)->mName;
+  }
+  throw std::runtime_error(who + ": cannot parse: not a ." + ext + " file that any of assimp's ." +
+                           ext + " readers accepts (" + names + ")");
+}
+
 }  // namespace
 
 const aiScene* import_scene(Assimp::Importer& importer, const std::string& path, unsigned flags,
@@ -52,6 +89,12 @@ const aiScene* import_scene(Assimp::Importer& importer, const std::string& path,
   CollectingStream stream;
   const unsigned severity = Assimp::Logger::Warn | Assimp::Logger::Err;
   Assimp::DefaultLogger::get()->attachStream(&stream, severity);
+  try {
+    require_reader_for_extension(importer, path, who);
+  } catch (...) {
+    Assimp::DefaultLogger::get()->detachStream(&stream, severity);
+    throw;
+  }
   const aiScene* scene = importer.ReadFile(path, flags);
   Assimp::DefaultLogger::get()->detachStream(&stream, severity);  // ownership stays here
 

@@ -81,6 +81,13 @@ TEST(MeshLoader, UnparseableFileCarriesAssimpsReason) {
   expect_refused(data("garbage.gltf"), {"garbage.gltf", "cannot parse: "});
 }
 
+TEST(MeshLoader, GltfIsNeverReadAsAnotherFormat) {
+  // OBJ text in a .gltf file: assimp 5.2 used to guess OBJ from the content and load it.
+  expect_refused(data("obj_text_named.gltf"),
+                 {"obj_text_named.gltf", "cannot parse: not a .gltf file that any of assimp's .gltf "
+                                         "readers accepts (glTF Importer, glTF2 Importer)"});
+}
+
 TEST(MeshLoader, NonFiniteVertexIsNamed) {
   expect_refused(data("nan_vertex.obj"), {"nan_vertex.obj", "vertex", "not finite", "nan"});
 }
