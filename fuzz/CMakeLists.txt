@@ -1,7 +1,8 @@
 # libFuzzer targets (issue 14). Built only with -DDESPIN_BUILD_FUZZERS=ON and clang, in a build
 # directory of their own whose CMAKE_CXX_FLAGS instrument every library with ASan + UBSan
-# (fuzz/build.sh configures it for bench/fuzz and fuzz/ci.sh; see fuzz/README.md). Each target reads the same
-# input a user or a peer could hand the program and must never crash, hang or leak.
+# (fuzz/build.sh configures it for bench/fuzz and fuzz/ci.sh; see fuzz/README.md). Each target
+# reads the same input a user or a peer could hand the program and must never crash, hang or
+# leak.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "DESPIN_BUILD_FUZZERS needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
 endif()
