@@ -278,6 +278,11 @@ class PlyCheck {
       if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f)
         fail("body", "control byte " + hex(c) + " at offset " + std::to_string(at) +
                          " (an ASCII body is numbers separated by spaces, tabs and line ends)");
+      // assimp ends a line at a lone CR, our line reader does not (found by fuzzing: "0 1 \r 0"
+      // as a vertex shifted every later item and aborted assimp's post-processing).
+      if (c == '\r' && (at + 1 == data_.size() || data_[at + 1] != '\n'))
+        fail("body", "carriage return at offset " + std::to_string(at) +
+                         " not followed by a line feed (a line ends with LF or CR LF)");
     }
     // assimp reads one item per line: a value left over on a line is dropped and the next
     // line read as the next item, so a face line can become a face of 0 indices that aborts

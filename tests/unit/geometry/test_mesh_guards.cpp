@@ -155,6 +155,14 @@ TEST_F(PlyFiles, ControlBytesInTextRefused) {
                                "separated by spaces, tabs and line ends)");
 }
 
+// Found by fuzz/fuzz_mesh_ply (session 4): assimp ended the line "0 1 \r 0" at the CR, our
+// check did not; every later item shifted and assimp's TriangulateProcess aborted.
+TEST_F(PlyFiles, LoneCarriageReturnRefused) {
+  const std::string p = data("fuzz_ply_lone_cr.ply");
+  EXPECT_EQ(refusal(p), "mesh '" + p + "': PLY body: carriage return at offset 237 not followed by "
+                        "a line feed (a line ends with LF or CR LF)");
+}
+
 // Found by fuzz/fuzz_mesh_ply: assimp reads one item per line, so a vertex line with a fourth
 // value made the next line a face of 0 indices, which aborted assimp's post-processing.
 TEST_F(PlyFiles, AsciiItemIsExactlyOneLine) {
