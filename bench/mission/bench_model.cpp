@@ -34,11 +34,12 @@ void BM_ModelVsExact(benchmark::State& state) {
                                                    {"laser.ray_sampling", "RAY_SAMPLING_EQUAL_ENERGY"},
                                                    {"laser.rays_per_pulse", "8000"}});
   const mission::TargetModel model(scn);
-  // One real slice (its size does not change the lookup's cost), used for every roll.
+  // One real cell (its size does not change the lookup's cost), used for every roll and elevation.
   optimise::AimOptimiser opt(model.scene(), scn.materials, model.tracer(), mission::optimiser_config(scn));
   const forecast::ResponseGrid slice = forecast::build_response_grid(
       opt, {&model.tracer(), scn.laser_position_N_m, scn.initial_state.omega_BN_B}, {128, 1, 0.0, 0.0});
-  forecast::RollModel roll(0.5 * M_PI / 180.0, scn.laser_position_N_m, [&](int, double) { return slice; });
+  forecast::RollModel roll(0.5 * M_PI / 180.0, 0.25 * M_PI / 180.0, scn.laser_position_N_m,
+                          [&](int, int, double, double) { return slice; });
   mission::ModelPulseSource model_source(roll, scn);
   mission::ExactPulseSource exact_source(scn, model, 1);
   const int n_exact = 380, n_model = 380 * 1000;

@@ -90,7 +90,7 @@ int run_capture(const scenario::LoadedScenario& scn, const CaptureArgs& a) {
     mo.cache_dir = a.no_model_cache ? "" : (a.model_cache.empty() ? mission::default_response_cache_dir() : a.model_cache);
     auto bar = std::make_shared<std::optional<EtaBar>>();
     mo.progress = [bar](uint64_t d, uint64_t t) {
-      if (d == 1) bar->emplace("response model slice");
+      if (d == 1) bar->emplace("response model cell");
       if (*bar) (*bar)->show(static_cast<double>(d) / t, std::to_string(d) + "/" + std::to_string(t) + " nodes");
       if (d == t && *bar) (*bar)->done();
     };
@@ -119,9 +119,9 @@ int run_capture(const scenario::LoadedScenario& scn, const CaptureArgs& a) {
       windows.push_back(mission::run_exact_window(scn, model, *rm->model, s,
                                                   {a.window_samples, scn.proto.run().seed()}));
       const auto& w = windows.back();
-      std::fprintf(stderr, "\rdespin run: exact window at day %.2f (%.2f deg/s, %d x %llu pulses): "
+      std::fprintf(stderr, "\rdespin run: exact window at day %.2f (%.2f deg/s, elevation %.2f deg, roll %.2f deg, %d x %llu pulses): "
                    "model axial error %+.3f %%, exact phase spread %.2f %%\n", w.start_t_s / 86400.0,
-                   w.rate_deg_s, w.phases, static_cast<unsigned long long>(w.pulses_per_phase),
+                   w.rate_deg_s, w.view_elevation_deg, w.roll_deg, w.phases, static_cast<unsigned long long>(w.pulses_per_phase),
                    100.0 * w.axial_error, 100.0 * w.phase_spread);
     };
   }
@@ -147,20 +147,18 @@ int run_capture(const scenario::LoadedScenario& scn, const CaptureArgs& a) {
                 {"ray_sampling", scenario::RaySampling_Name(scn.proto.laser().ray_sampling())},
                 {"rays_per_pulse", scn.proto.laser().rays_per_pulse()}};
   if (rm) {
-    const auto& s = mo.spec;
     const auto& st = *rm->stats;
     const auto& m = *rm->model;
     constexpr double kDeg = 180.0 / M_PI;
     j["model"] = {{"cache_dir", rm->cache_dir}, {"key", rm->key.scenario_hash},
-                  {"code_version", rm->key.code_version}, {"azimuth_nodes", s.azimuth_nodes},
-                  {"elevation_nodes", s.elevation_nodes},
-                  {"elevation_band_deg", {s.elevation_min_rad * kDeg, s.elevation_max_rad * kDeg}},
-                  {"roll_step_deg", m.roll_step_rad() * kDeg}, {"slices", m.slices()},
-                  {"slices_loaded", st.loaded}, {"slices_built", st.built},
-                  {"slices_rebuilt_stale", st.rebuilt_stale}, {"slices_rebuilt_corrupt", st.rebuilt_corrupt},
+                  {"code_version", rm->key.code_version}, {"azimuth_nodes", mo.azimuth_nodes},
+                  {"roll_step_deg", m.roll_step_rad() * kDeg},
+                  {"elevation_step_deg", m.elevation_step_rad() * kDeg}, {"cells", m.cells()},
+                  {"cells_loaded", st.loaded}, {"cells_built", st.built},
+                  {"cells_rebuilt_stale", st.rebuilt_stale}, {"cells_rebuilt_corrupt", st.rebuilt_corrupt},
                   {"build_wall_s", st.build_wall_s},
                   {"roll_range_deg", {m.roll_min_rad() * kDeg, m.roll_max_rad() * kDeg}},
-                  {"view_elevation_max_deg", m.view_elevation_max_rad() * kDeg}};
+                  {"view_elevation_range_deg", {m.view_elevation_min_rad() * kDeg, m.view_elevation_max_rad() * kDeg}}};
     j["forecast_error"] = mission::forecast_error_json(windows);
   } else {
     j["forecast_error"] = nullptr;  // --exact: every pulse is exact

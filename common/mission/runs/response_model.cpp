@@ -24,10 +24,9 @@ std::string file_bytes(const std::string& path) {
 }
 
 std::string shape_text(const ResponseModelOptions& o) {
-  const auto& s = o.spec;
   char b[200];
-  std::snprintf(b, sizeof b, "grid %d %d %.17g %.17g roll_step %.17g", s.azimuth_nodes, s.elevation_nodes,
-                s.elevation_min_rad, s.elevation_max_rad, o.roll_step_rad);
+  std::snprintf(b, sizeof b, "azimuth %d roll_step %.17g elevation_step %.17g", o.azimuth_nodes,
+                o.roll_step_rad, o.elevation_step_rad);
   return b;
 }
 
@@ -59,12 +58,18 @@ forecast::CacheKey response_cache_key(const scenario::LoadedScenario& scn, const
   return {scenario::fnv1a_64_hex(text), forecast::response_code_version()};
 }
 
-std::string response_slice_path(const scenario::LoadedScenario& scn, const ResponseModelOptions& o, int k) {
+forecast::ResponseGridSpec response_cell_spec(const ResponseModelOptions& o, int j) {
+  const double el = j * o.elevation_step_rad;
+  return {o.azimuth_nodes, 1, el, el};
+}
+
+std::string response_cell_path(const scenario::LoadedScenario& scn, const ResponseModelOptions& o, int k, int j) {
   std::string name = scn.proto.name().empty() ? "scenario" : scn.proto.name();
   for (char& c : name) {
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
   }
-  return o.cache_dir + "/" + name + "-" + response_cache_key(scn, o).scenario_hash + "-roll" + std::to_string(k) + ".grid";
+  return o.cache_dir + "/" + name + "-" + response_cache_key(scn, o).scenario_hash + "-roll" + std::to_string(k) + "-el" +
+         std::to_string(j) + ".grid";
 }
 
 ResponseModel open_response_model(const scenario::LoadedScenario& scn, const TargetModel& model,
@@ -76,16 +81,18 @@ ResponseModel open_response_model(const scenario::LoadedScenario& scn, const Tar
                                                            optimiser_config(scn));
   auto stats = m.stats;
   const forecast::CacheKey key = m.key;
-  auto make = [&scn, &model, o, optimiser, stats, key](int k, double roll_rad) {
+  auto make = [&scn, &model, o, optimiser, stats, key](int k, int j, double roll_rad, double el_rad) {
     auto note = [&](const std::string& s) {
       if (o.note) o.note(s);
     };
-    const std::string path = o.cache_dir.empty() ? "" : response_slice_path(scn, o, k);
-    const forecast::CacheKey slice_key{key.scenario_hash + "-roll" + std::to_string(k), key.code_version};
+    const std::string path = o.cache_dir.empty() ? "" : response_cell_path(scn, o, k, j);
+    const forecast::CacheKey cell_key{key.scenario_hash + "-roll" + std::to_string(k) + "-el" + std::to_string(j),
+                                       key.code_version};
+    const forecast::ResponseGridSpec spec = response_cell_spec(o, j);
     int* count = &stats->built;
     if (!path.empty()) {
-      forecast::CacheRead read = forecast::read_response_cache(path, slice_key);
-      if (read.status == forecast::CacheStatus::kLoaded && same_spec(read.grid->spec(), o.spec)) {
+      forecast::CacheRead read = forecast::read_response_cache(path, cell_key);
+      if (read.status == forecast::CacheStatus::kLoaded && same_spec(read.grid->spec(), spec)) {
         ++stats->loaded;
         return std::move(*read.grid);
       }
@@ -94,26 +101,26 @@ ResponseModel open_response_model(const scenario::LoadedScenario& scn, const Tar
       if (read.status != forecast::CacheStatus::kMissing) note(read.message + "; rebuilding");
     }
     char what[160];
-    std::snprintf(what, sizeof what, "response model: building the slice at roll %+.1f deg (%d nodes)",
-                  roll_rad * 180.0 / M_PI, o.spec.azimuth_nodes * o.spec.elevation_nodes);
+    std::snprintf(what, sizeof what, "response model: building the cell at roll %+.2f deg, elevation %+.2f deg (%d nodes)",
+                  roll_rad * 180.0 / M_PI, el_rad * 180.0 / M_PI, o.azimuth_nodes);
     note(what);
     const auto t0 = std::chrono::steady_clock::now();
     forecast::BuildContext ctx{&model.tracer(), scn.laser_position_N_m, scn.initial_state.omega_BN_B, roll_rad};
-    forecast::ResponseGrid grid = forecast::build_response_grid(*optimiser, ctx, o.spec, o.progress);
+    forecast::ResponseGrid grid = forecast::build_response_grid(*optimiser, ctx, spec, o.progress);
     stats->build_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++*count;
     if (!path.empty()) {
       std::error_code ec;
       std::filesystem::create_directories(o.cache_dir, ec);
       try {
-        forecast::write_response_cache(path, slice_key, grid);
+        forecast::write_response_cache(path, cell_key, grid);
       } catch (const std::exception& e) {
-        note(std::string(e.what()) + " (the run goes on without caching this slice)");
+        note(std::string(e.what()) + " (the run goes on without caching this cell)");
       }
     }
     return grid;
   };
-  m.model = std::make_unique<forecast::RollModel>(o.roll_step_rad, scn.laser_position_N_m, make);
+  m.model = std::make_unique<forecast::RollModel>(o.roll_step_rad, o.elevation_step_rad, scn.laser_position_N_m, make);
   return m;
 }
 

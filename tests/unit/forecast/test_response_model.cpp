@@ -1,4 +1,4 @@
-// A scenario's response model (runs/response_model.hpp): each roll slice built once and cached,
+// A scenario's response model (runs/response_model.hpp): each cell built once and cached,
 // reused, rebuilt when the cache is stale (another code version) or damaged, and keyed only by
 // what the grid depends on (not the run block, not the initial spin for a merit without body
 // rates).
@@ -19,7 +19,7 @@ const std::string kDmsp = std::string(DESPIN_SOURCE_DIR) + "/deploy/scenarios/dm
 mission::ResponseModelOptions small(const std::string& dir, std::vector<std::string>* notes) {
   mission::ResponseModelOptions o;
   o.cache_dir = dir;
-  o.spec = {16, 1, 0.0, 0.0};
+  o.azimuth_nodes = 16;
   o.note = [notes](const std::string& s) { notes->push_back(s); };
   return o;
 }
@@ -34,17 +34,17 @@ TEST(ResponseModel, BuiltOnceThenLoadedStaleAndCorruptCachesAreRebuilt) {
   std::vector<std::string> notes;
   const auto o = small(dir, &notes);
 
-  // Slice 2 (roll +2°): built, then written.
+  // Cell (2, 1) (roll +1°, elevation +0.25°): built, then written.
   struct Got {
     forecast::ResponseGrid grid;
     mission::ResponseModelStats stats;
   };
   auto get = [&] {
     mission::ResponseModel m = mission::open_response_model(scn, model, o);
-    forecast::ResponseGrid g = m.model->slice(2);
+    forecast::ResponseGrid g = m.model->cell(2, 1);
     return Got{g, *m.stats};
   };
-  const std::string path = mission::response_slice_path(scn, o, 2);
+  const std::string path = mission::response_cell_path(scn, o, 2, 1);
   const Got built = get();
   EXPECT_EQ(built.stats.built, 1);
   ASSERT_TRUE(std::filesystem::exists(path));
@@ -56,17 +56,21 @@ TEST(ResponseModel, BuiltOnceThenLoadedStaleAndCorruptCachesAreRebuilt) {
   for (int i = 0; i < 16; ++i) {
     EXPECT_EQ(loaded.grid.node(i, 0).delta_L_B_kgm2_s, built.grid.node(i, 0).delta_L_B_kgm2_s);
   }
-  // The roll is part of the pose: slice 2 is not slice 0.
+  EXPECT_DOUBLE_EQ(built.grid.spec().elevation_min_rad, 0.25 * M_PI / 180.0);
+  // Roll and elevation are part of the pose: cell (2, 1) is neither (0, 1) nor (2, 0).
   mission::ResponseModel m0 = mission::open_response_model(scn, model, o);
-  double differ = 0.0;
+  double differ_roll = 0.0, differ_el = 0.0;
   for (int i = 0; i < 16; ++i) {
-    differ = std::max(differ, (m0.model->slice(0).node(i, 0).delta_L_B_kgm2_s - built.grid.node(i, 0).delta_L_B_kgm2_s).norm());
+    const Vec3 b = built.grid.node(i, 0).delta_L_B_kgm2_s;
+    differ_roll = std::max(differ_roll, (m0.model->cell(0, 1).node(i, 0).delta_L_B_kgm2_s - b).norm());
+    differ_el = std::max(differ_el, (m0.model->cell(2, 0).node(i, 0).delta_L_B_kgm2_s - b).norm());
   }
-  EXPECT_GT(differ, 0.0);
+  EXPECT_GT(differ_roll, 0.0);
+  EXPECT_GT(differ_el, 0.0);
 
   // Another code version wrote the file: stale, rebuilt, never used.
-  forecast::ResponseGrid other(o.spec);
-  forecast::write_response_cache(path, {mission::response_cache_key(scn, o).scenario_hash + "-roll2", "model1-another"},
+  forecast::ResponseGrid other(mission::response_cell_spec(o, 1));
+  forecast::write_response_cache(path, {mission::response_cache_key(scn, o).scenario_hash + "-roll2-el1", "model1-another"},
                                  other);
   notes.clear();
   const Got stale = get();
@@ -94,7 +98,7 @@ TEST(ResponseModel, BuiltOnceThenLoadedStaleAndCorruptCachesAreRebuilt) {
 
 TEST(ResponseModel, KeyedByWhatTheGridDependsOn) {
   mission::ResponseModelOptions spec;
-  spec.spec = {16, 1, 0.0, 0.0};
+  spec.azimuth_nodes = 16;
   const auto base = scenario::load_scenario(kDmsp);
   const auto key = mission::response_cache_key(base, spec).scenario_hash;
   // The run block and (for FOM_2, which reads no body rates) the initial spin: same grid.
@@ -108,10 +112,13 @@ TEST(ResponseModel, KeyedByWhatTheGridDependsOn) {
   EXPECT_NE(mission::response_cache_key(scenario::load_scenario(kDmsp, {{"optimiser.candidates", "4"}}), spec)
                 .scenario_hash, key);
   mission::ResponseModelOptions other = spec;
-  other.spec.azimuth_nodes = 17;
+  other.azimuth_nodes = 17;
   EXPECT_NE(mission::response_cache_key(base, other).scenario_hash, key);
   other = spec;
   other.roll_step_rad *= 2.0;
+  EXPECT_NE(mission::response_cache_key(base, other).scenario_hash, key);
+  other = spec;
+  other.elevation_step_rad *= 2.0;
   EXPECT_NE(mission::response_cache_key(base, other).scenario_hash, key);
   // A merit that reads the body rates depends on the spin.
   const auto w = {scenario::Override{"optimiser.merit_expression", "1e-3*Lz*wz"}};
