@@ -19,9 +19,10 @@ std::pair<int, double> lattice(double x) {
 
 }  // namespace
 
-RollModel::RollModel(double roll_step_rad, double elevation_step_rad, Vec3 laser_position_N_m, CellMaker make_cell)
+RollModel::RollModel(double roll_step_rad, double elevation_step_rad, Vec3 laser_position_N_m, CellMaker make_cell,
+                     bool interpolate)
     : step_(roll_step_rad), el_step_(elevation_step_rad), laser_N_(std::move(laser_position_N_m)),
-      make_(std::move(make_cell)) {
+      make_(std::move(make_cell)), interpolate_(interpolate) {
   if (!(step_ > 0.0) || step_ > units::kPi) throw std::invalid_argument("RollModel: roll step must be in (0, pi]");
   if (!(el_step_ > 0.0) || el_step_ > 0.5 * units::kPi) {
     throw std::invalid_argument("RollModel: elevation step must be in (0, pi/2]");
@@ -71,6 +72,9 @@ PulseResponse RollModel::at(const Quat& q_BN) {
   roll_max_ = std::max(roll_max_, roll);
   el_min_ = std::min(el_min_, el);
   el_max_ = std::max(el_max_, el);
+  if (!interpolate_) {
+    return cell(static_cast<int>(std::lround(roll / step_)), static_cast<int>(std::lround(el / el_step_))).at(view_B);
+  }
   const auto [k0, fr] = lattice(roll / step_);
   const auto [j0, fe] = lattice(el / el_step_);
   // Cells at a zero weight are not needed (and not built).

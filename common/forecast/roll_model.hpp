@@ -23,7 +23,9 @@ class RollModel {
   // (k in (−n/2, n/2], n = round(2π / roll_step_rad)) and view elevation j · elevation_step_rad;
   // called once per cell, in the order pulses need them.
   using CellMaker = std::function<ResponseGrid(int k, int j, double roll_rad, double elevation_rad)>;
-  RollModel(double roll_step_rad, double elevation_step_rad, Vec3 laser_position_N_m, CellMaker make_cell);
+  // interpolate: bilinear between the four cells around the attitude; else the nearest cell.
+  RollModel(double roll_step_rad, double elevation_step_rad, Vec3 laser_position_N_m, CellMaker make_cell,
+            bool interpolate = true);
   // One grid for every roll and elevation (a model that ignores both, e.g. in tests).
   static RollModel uniform(ResponseGrid grid, Vec3 laser_position_N_m);
 
@@ -45,6 +47,7 @@ class RollModel {
   CellMaker make_;
   std::map<std::pair<int, int>, ResponseGrid> cells_;
   bool uniform_ = false;
+  bool interpolate_ = true;
   double roll_min_ = 0.0, roll_max_ = 0.0, el_min_ = 0.0, el_max_ = 0.0;
   bool seen_ = false;
 };

@@ -25,8 +25,8 @@ std::string file_bytes(const std::string& path) {
 
 std::string shape_text(const ResponseModelOptions& o) {
   char b[200];
-  std::snprintf(b, sizeof b, "azimuth %d roll_step %.17g elevation_step %.17g", o.azimuth_nodes,
-                o.roll_step_rad, o.elevation_step_rad);
+  std::snprintf(b, sizeof b, "azimuth %d roll_step %.17g elevation_step %.17g%s", o.azimuth_nodes,
+                o.roll_step_rad, o.elevation_step_rad, o.interpolate ? "" : " nearest");
   return b;
 }
 
@@ -120,7 +120,8 @@ ResponseModel open_response_model(const scenario::LoadedScenario& scn, const Tar
     }
     return grid;
   };
-  m.model = std::make_unique<forecast::RollModel>(o.roll_step_rad, o.elevation_step_rad, scn.laser_position_N_m, make);
+  m.model = std::make_unique<forecast::RollModel>(o.roll_step_rad, o.elevation_step_rad, scn.laser_position_N_m, make,
+                                                   o.interpolate);
   return m;
 }
 

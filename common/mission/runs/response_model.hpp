@@ -24,11 +24,14 @@ namespace despin::mission {
 struct ResponseModelOptions {
   std::string cache_dir;  // empty: no cache (build every slice)
   // 1021 azimuth nodes (0.35°, incommensurate with common pulse counts per revolution);
-  // cells every 0.5° of roll (1° left 2.5 % between slices on DMSP) and every 0.25° of view
-  // elevation (docs/forecast.md, "The view elevation").
+  // cells every 0.05° of roll and of view elevation, the nearest one used: on DMSP bilinear
+  // between 0.5° × 0.25° cells was −2 % off mid-cell, between 0.1° cells −0.75 %, the
+  // nearest 0.05° cell +0.005 % (docs/forecast.md, "Cell steps"), and it needs one cell per
+  // attitude instead of four.
   int azimuth_nodes = 1021;
-  double roll_step_rad = 0.5 * M_PI / 180.0;
-  double elevation_step_rad = 0.25 * M_PI / 180.0;
+  double roll_step_rad = 0.05 * M_PI / 180.0;
+  double elevation_step_rad = 0.05 * M_PI / 180.0;
+  bool interpolate = false;  // bilinear between the four cells around; false: the nearest cell
   std::function<void(uint64_t done, uint64_t total)> progress;  // while a cell builds
   std::function<void(const std::string&)> note;                 // cache messages for the user
 };
