@@ -20,6 +20,7 @@ const dds_topic_descriptor_t* descriptor_of(std::string_view type) {
       {"AimCommand", &despin_AimCommand_desc},
       {"PulseResult", &despin_PulseResult_desc},
       {"PlantTruth", &despin_PlantTruth_desc},
+      {"MissionForecast", &despin_MissionForecast_desc},
       {"MeritMap", &despin_MeritMap_desc},
       {"RotationMeasurement", &despin_RotationMeasurement_desc},
       {"ServiceStatus", &despin_ServiceStatus_desc},

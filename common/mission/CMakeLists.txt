@@ -9,7 +9,7 @@ find_package(nlohmann_json REQUIRED)
 
 add_library(despin_mission_cores STATIC
   cores/twin_core.cpp cores/jitter_core.cpp cores/plant_core.cpp cores/target_model.cpp
-  cores/beam_steering.cpp cores/firing_chain.cpp cores/core_configs.cpp)
+  cores/beam_steering.cpp cores/firing_chain.cpp cores/core_configs.cpp cores/mission_forecaster.cpp)
 target_include_directories(despin_mission_cores PUBLIC ${DESPIN_SOURCE_DIR}/common)
 target_link_libraries(despin_mission_cores
   PUBLIC despin_physics despin_geometry despin_trace despin_optimise despin_scenario

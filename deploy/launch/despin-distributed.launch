@@ -8,7 +8,7 @@
 #       writes ScenarioAnnouncement, RunControl
 #       reads  TwinState, PointingDisturbance, AimCommand, PulseResult, PlantTruth, ServiceStatus
 #   despin-twin [onboard, always]
-#       writes TwinState, ServiceStatus
+#       writes TwinState, MissionForecast, ServiceStatus
 #       reads  PulseResult, RotationMeasurement, ServiceStatus, ScenarioAnnouncement, RunControl
 #   despin-jitter [onboard, always]
 #       writes PointingDisturbance, ServiceStatus

@@ -66,10 +66,10 @@ void add_report_command(CLI::App& app, std::function<int()>& run) {
         }
         std::filesystem::create_directories(a->out);
         ground::write_recorded_report(m, in, a->out);
-        std::printf("%s: %zu pulses of %s (%llu TwinState, %llu AimCommand, %llu PulseResult) -> %s/summary.json\n",
+        std::printf("%s: %zu pulses of %s (%llu TwinState, %llu AimCommand, %llu PulseResult, %zu MissionForecast) -> %s/summary.json\n",
                     a->file.c_str(), m.records.size(), m.target_id.c_str(),
                     static_cast<unsigned long long>(m.twin_states), static_cast<unsigned long long>(m.aim_commands),
-                    static_cast<unsigned long long>(m.pulse_results), a->out.c_str());
+                    static_cast<unsigned long long>(m.pulse_results), m.forecasts.size(), a->out.c_str());
         if (m.truncated)
           std::fprintf(stderr, "despin report: %s has no end-of-run state (cut short): the report ends at seq %zu\n",
                        a->file.c_str(), m.records.size());

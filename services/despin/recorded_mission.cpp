@@ -4,6 +4,7 @@
 
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 
 #include "despin.h"              // Fast DDS (fastddsgen) types: CDR decoding
@@ -58,6 +59,13 @@ RecordedMission mission_from_recording(const mcap::Reader& rec, const std::strin
       if (!out.target_id.empty() && p.target_id() != out.target_id) return;
       ++out.pulse_results;
       join.add_result(p.seq(), services::from_wire(p), p.held());
+    } else if (c.topic == dds_topic("MissionForecast")) {
+      auto f = decode<despin::MissionForecast, despin::MissionForecastPubSubType>(m, c.topic);
+      if (!out.target_id.empty() && f.target_id() != out.target_id) return;
+      out.forecasts.push_back({f.seq(), f.t_s(), f.valid(), f.captured(), f.capture_time_s(), f.capture_time_sigma_s(),
+                               f.time_to_capture_s(), f.energy_to_capture_J(), f.despin_rate_kgm2_s2(),
+                               f.coupling_scale(), f.coupling_scale_sigma(), f.model_error(), f.L_kgm2_s(),
+                               f.capture_L_kgm2_s(), f.accepted_measurements()});
     } else if (c.topic == dds_topic("ScenarioAnnouncement")) {
       auto a = decode<despin::ScenarioAnnouncement, despin::ScenarioAnnouncementPubSubType>(m, c.topic);
       if (out.target_id.empty() || a.target_id() == out.target_id) out.scenario_text = a.scenario_text();
@@ -86,6 +94,24 @@ void write_recorded_report(const RecordedMission& m, mission::SummaryInputs in, 
   mission::write_pulses_csv(m.records, out_dir + "/pulses.csv");
   mission::write_summary_json(mission::to_json(mission::summarise(m.records, in)), out_dir + "/summary.json");
   mission::write_mission_plots(m.records, out_dir);
+  if (!m.forecasts.empty()) write_forecast_csv(m.forecasts, out_dir + "/forecast.csv");
+}
+
+void write_forecast_csv(const std::vector<ForecastRow>& rows, const std::string& path) {
+  std::ofstream f(path + ".tmp");
+  f << "seq,t_s,valid,captured,capture_time_s,capture_time_sigma_s,time_to_capture_s,energy_to_capture_J,"
+       "despin_rate_kgm2_s2,coupling_scale,coupling_scale_sigma,model_error,L_kgm2_s,capture_L_kgm2_s,"
+       "accepted_measurements\n";
+  f.precision(17);
+  for (const ForecastRow& r : rows) {
+    f << r.seq << ',' << r.t_s << ',' << r.valid << ',' << r.captured << ',' << r.capture_time_s << ','
+      << r.capture_time_sigma_s << ',' << r.time_to_capture_s << ',' << r.energy_to_capture_J << ','
+      << r.despin_rate_kgm2_s2 << ',' << r.coupling_scale << ',' << r.coupling_scale_sigma << ',' << r.model_error
+      << ',' << r.L_kgm2_s << ',' << r.capture_L_kgm2_s << ',' << r.accepted_measurements << '\n';
+  }
+  f.close();
+  if (!f) throw std::runtime_error("report: cannot write " + path);
+  std::filesystem::rename(path + ".tmp", path);
 }
 
 }  // namespace despin::ground

@@ -31,6 +31,10 @@ void TwinService::add_flags(CLI::App& app, Options& options) {
   app.add_option("--checkpoint", options.checkpoint_path,
                  "file of the last applied state (written before every TwinState); a twin started "
                  "with the file of its run resumes from it (docs/faults.md)");
+  app.add_option("--forecast-interval", options.forecast_interval_s,
+                 "mission seconds between MissionForecast samples (one is also published after each "
+                 "state with accepted resynchronisation measurements; docs/forecast.md)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--resend-after", options.resend_after_s,
                  "lockstep: republish TwinState k when PulseResult k is this many seconds late")
       ->check(CLI::PositiveNumber);
@@ -42,9 +46,10 @@ using Clock = std::chrono::steady_clock;
 
 TwinService::TwinService(dds::Participant& participant, ServiceShell& shell,
                          const scenario::LoadedScenario& scn, TwinOptions options)
-    : state_out_(participant), pulse_in_(participant), peers_in_(participant),
+    : state_out_(participant), forecast_out_(participant), pulse_in_(participant), peers_in_(participant),
       shell_(shell), options_(options), model_(scn), core_(mission::twin_config(scn, model_)),
-      stop_(mission::stop_rule(scn)), scenario_hash_(scn.hash), peer_names_(shell.heartbeat_peers()) {
+      stop_(mission::stop_rule(scn)), forecaster_({stop_.capture_rate_rad_s, scn.rep_rate_hz}),
+      scenario_hash_(scn.hash), peer_names_(shell.heartbeat_peers()) {
   counters_.rejected.set_who(kName);
   shell_.accept_topology_writers(pulse_in_);  // the tracer's PulseResults only
   pulse_in_.on_data([this] { shell_.wakeup().notify(); });
@@ -138,18 +143,57 @@ void TwinService::publish_state(bool repeat) {
   counters_.last_seq = s.seq;
   counters_.t_s = s.t_s;
   last_publish_ = Clock::now();
+  if (!repeat) publish_forecast(s);
+}
+
+void TwinService::publish_forecast(const mission::TwinState& s) {
+  double k = 1.0, sigma_k = 0.0;
+  uint64_t accepted = 0;
+  if (estimator_) {
+    const mission::EstimateFigures e = mission::estimate_figures(estimator_->estimate());
+    k = e.coupling_scale;
+    sigma_k = e.coupling_scale_sigma;
+    accepted = estimator_->counters().accepted;
+  }
+  const bool due = last_forecast_t_s_ < 0.0 || s.t_s - last_forecast_t_s_ >= options_.forecast_interval_s ||
+                   accepted > forecast_accepted_ || end_of_run_;
+  if (!due) return;
+  last_forecast_t_s_ = s.t_s;
+  forecast_accepted_ = accepted;
+  const mission::MissionForecastFigures f = forecaster_.forecast(s, k, sigma_k);
+  despin::MissionForecast w;
+  w.seq(f.seq);
+  w.t_s(f.t_s);
+  w.target_id(shell_.target_id());
+  w.valid(f.valid);
+  w.captured(f.captured);
+  w.capture_time_s(f.capture_time_s);
+  w.capture_time_sigma_s(f.capture_time_sigma_s);
+  w.time_to_capture_s(f.time_to_capture_s);
+  w.energy_to_capture_J(f.energy_to_capture_J);
+  w.despin_rate_kgm2_s2(f.despin_rate_kgm2_s2);
+  w.coupling_scale(f.coupling_scale);
+  w.coupling_scale_sigma(f.coupling_scale_sigma);
+  w.model_error(f.model_error);
+  w.L_kgm2_s(f.L_kgm2_s);
+  w.capture_L_kgm2_s(f.capture_L_kgm2_s);
+  w.accepted_measurements(static_cast<uint32_t>(accepted));
+  forecast_out_.write(w);
 }
 
 void TwinService::apply(const despin::PulseResult* r) {
   if (r != nullptr && !r->held()) {
     const auto& d = r->delta_L_N_kgm2_s();
+    forecaster_.add_pulse(current(), Vec3(d[0], d[1], d[2]), r->energy_fired_J());
     // With an estimator the tracer's ΔL (traced on the twin's state) is the prediction it
     // scales by k̂.
     if (estimator_) estimator_->step(Vec3(d[0], d[1], d[2]));
     else core_.step(Vec3(d[0], d[1], d[2]));
   } else if (estimator_) {
+    forecaster_.add_pulse(current(), Vec3::Zero(), 0.0);
     estimator_->step(Vec3::Zero());
   } else {
+    forecaster_.add_pulse(current(), Vec3::Zero(), 0.0);
     core_.step(Vec3::Zero());
   }
   if (r != nullptr) ++pulses_applied_;
@@ -290,6 +334,7 @@ int TwinService::run() {
   }
   shell_.beat(despin::SERVICE_STOPPING, counters_, {}, true);
   state_out_.wait_for_acknowledgments(std::chrono::seconds(5));
+  forecast_out_.wait_for_acknowledgments(std::chrono::seconds(5));
   return 0;
 }
 

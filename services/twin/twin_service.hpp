@@ -11,6 +11,7 @@
 #include "dds/reader.hpp"
 #include "dds/writer.hpp"
 #include "mission/cores/core_configs.hpp"
+#include "mission/cores/mission_forecaster.hpp"
 #include "mission/cores/target_model.hpp"
 #include "mission/cores/twin_core.hpp"
 #include "mission/estimation/twin_estimator.hpp"
@@ -23,10 +24,12 @@ struct TwinOptions {
   double peer_timeout_s = 3.0;  // heartbeat age after which a peer counts as vanished
   double resend_after_s = 2.0;  // lockstep: republish TwinState k when PulseResult k is this late
   std::string checkpoint_path;  // last applied state, resumed from after a restart ("" = none)
+  double forecast_interval_s = 10.0;  // mission seconds between MissionForecasts (and after accepted measurements)
 };
 
 class TwinService {
   dds::Writer<despin::TwinState> state_out_;       // TwinState k: the state just before pulse k
+  dds::Writer<despin::MissionForecast> forecast_out_;  // low rate and after accepted measurements
   dds::Reader<despin::PulseResult> pulse_in_;      // PulseResult k from the tracer: the ΔL to apply
   dds::Reader<despin::ServiceStatus> peers_in_;    // peers' heartbeats: a vanished service is reported
   // Resync (scenario resync.policy != none, docs/resync.md): measured rotation states (despin-plant,
@@ -54,6 +57,7 @@ class TwinService {
   despin::ServiceState service_state() const;
   void resume_from_checkpoint();  // --checkpoint of this run: continue where the last twin stopped
   void write_checkpoint() const;
+  void publish_forecast(const mission::TwinState& s);  // when due (forecast_interval_s, accepted measurements)
 
   ServiceShell& shell_;
   TwinOptions options_;
@@ -61,6 +65,9 @@ class TwinService {
   mission::TwinCore core_;
   std::optional<mission::TwinEstimator> estimator_;  // resync policy != none
   mission::StopRule stop_;
+  mission::MissionForecaster forecaster_;
+  double last_forecast_t_s_ = -1.0;
+  uint64_t forecast_accepted_ = 0;  // estimator's accepted measurements at the last forecast
   std::string scenario_hash_;
   Pacing pacing_ = Pacing::kLockstep;
   double period_s_ = 0.02;  // wall-clock pulse period (1 / (f_rep · scale)) in realtime

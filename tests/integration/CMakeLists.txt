@@ -40,6 +40,8 @@ despin_integration_test(failures 174 180)
 # Ground segment (Cyclone DDS recorder/replay, MCAP) tests.
 add_subdirectory(mcap)
 despin_integration_test(closed_loop 196 300)
+# The twin's MissionForecast recorded and converging with k̂ (closed loop, ≈ 30 s).
+despin_integration_test(forecast 201 300)
 # despin run --until-capture: cache, exact window, Ctrl-C, damaged cache (in process, ≈ 1 min).
 despin_integration_test(capture 198 300)
 despin_integration_test(install 197 300)

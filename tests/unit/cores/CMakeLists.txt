@@ -1,1 +1,1 @@
-despin_add_test(NAME test_mission_cores SOURCES test_cores.cpp test_catalogue_targets.cpp LIBS despin_mission_cores)
+despin_add_test(NAME test_mission_cores SOURCES test_cores.cpp test_catalogue_targets.cpp test_mission_forecaster.cpp LIBS despin_mission_cores)
