@@ -8,14 +8,14 @@ DESPIN="$BIN/despin"
 CACHE="$WORK/cache"
 json() { python3 -c "import json,sys; j=json.load(open('$1')); print(eval(sys.argv[1]))" "$2"; }
 
-# 1. One hour of the de-spin: slices built, one exact window, rows per revolution.
+# 1. One hour of the de-spin: cells built, one exact window, rows per revolution.
 "$DESPIN" run "$SCENARIO" --until-capture --set run.max_duration_s=3600 --exact-windows 1 \
   --model-cache "$CACHE" --out "$WORK/a" >"$WORK/a.out" 2>"$WORK/a.err" || fail "first run: $(cat "$WORK/a.err")"
 S="$WORK/a/summary.json"
 [[ "$(json "$S" "j['stop_reason']")" == mission_time_limit ]] || fail "stop reason $(json "$S" "j['stop_reason']")"
 [[ "$(json "$S" "j['complete'] and not j['captured'] and j['despin_time_days'] is None")" == True ]] || fail "flags"
 [[ "$(json "$S" "j['forecast_error']['count']")" == 1 ]] || fail "no exact window"
-[[ "$(json "$S" "j['model']['slices_built'] >= 1 and j['model']['slices_loaded'] == 0")" == True ]] || fail "model not built"
+[[ "$(json "$S" "j['model']['cells_built'] >= 1 and j['model']['cells_loaded'] == 0")" == True ]] || fail "model not built"
 [[ "$(json "$S" "abs(j['forecast_error']['windows'][0]['axial_error']) < 0.01")" == True ]] || fail "model error"
 rows=$(($(wc -l <"$WORK/a/pulses.csv") - 1))
 [[ "$rows" == "$(json "$S" "j['revolutions']")" ]] || fail "$rows rows for $(json "$S" "j['revolutions']") revolutions"
@@ -33,7 +33,7 @@ wait "$pid" || rc=$?
 [[ $rc == 130 ]] || fail "Ctrl-C: exit $rc, $(cat "$WORK/b.err")"
 S="$WORK/b/summary.json"
 [[ "$(json "$S" "(j['complete'], j['stop_reason'])")" == "(False, 'interrupted')" ]] || fail "not marked incomplete"
-[[ "$(json "$S" "j['model']['slices_loaded'] >= 1 and j['model']['slices_built'] == 0")" == True ]] || fail "cache not used"
+[[ "$(json "$S" "j['model']['cells_loaded'] >= 1 and j['model']['cells_built'] == 0")" == True ]] || fail "cache not used"
 [[ "$(json "$S" "j['pulses'] > 0")" == True ]] || fail "nothing ran"
 [[ -s "$WORK/b/pulses.csv" && ! -e "$WORK/b/pulses.csv.partial" ]] || fail "pulses.csv of what ran"
 
@@ -43,5 +43,5 @@ printf 'garbage' | dd of="$f" bs=1 seek=300 conv=notrunc status=none
 "$DESPIN" run "$SCENARIO" --until-capture --set run.max_duration_s=60 --exact-windows 0 \
   --model-cache "$CACHE" --out "$WORK/c" >"$WORK/c.out" 2>"$WORK/c.err" || fail "damaged cache: $(cat "$WORK/c.err")"
 grep -q "response cache $f: checksum mismatch (damaged file); rebuilding" "$WORK/c.err" || fail "no message: $(cat "$WORK/c.err")"
-[[ "$(json "$WORK/c/summary.json" "j['model']['slices_rebuilt_corrupt']")" == 1 ]] || fail "not rebuilt"
+[[ "$(json "$WORK/c/summary.json" "j['model']['cells_rebuilt_corrupt']")" == 1 ]] || fail "not rebuilt"
 echo "capture: OK"
