@@ -24,14 +24,15 @@ namespace despin::mission {
 struct ResponseModelOptions {
   std::string cache_dir;  // empty: no cache (build every slice)
   // 1021 azimuth nodes (0.35°, incommensurate with common pulse counts per revolution);
-  // cells every 0.05° of roll and of view elevation, the nearest one used: on DMSP bilinear
-  // between 0.5° × 0.25° cells was −2 % off mid-cell, between 0.1° cells −0.75 %, the
-  // nearest 0.05° cell +0.005 % (docs/forecast.md, "Cell steps"), and it needs one cell per
-  // attitude instead of four.
+  // bilinear between cells every 0.5° of roll and 0.25° of view elevation. Mid-cell on DMSP
+  // that reads −2 % low; the nearest cell of a 0.05° lattice (roll_step = elevation_step =
+  // 0.05°, interpolate = false) reads +0.005 % at the same state, but near capture a nutating
+  // DMSP sweeps ±1.5° of roll and elevation each revolution, thousands of such cells
+  // (docs/forecast.md, "Cell steps").
   int azimuth_nodes = 1021;
-  double roll_step_rad = 0.05 * M_PI / 180.0;
-  double elevation_step_rad = 0.05 * M_PI / 180.0;
-  bool interpolate = false;  // bilinear between the four cells around; false: the nearest cell
+  double roll_step_rad = 0.5 * M_PI / 180.0;
+  double elevation_step_rad = 0.25 * M_PI / 180.0;
+  bool interpolate = true;  // bilinear between the four cells around; false: the nearest cell
   std::function<void(uint64_t done, uint64_t total)> progress;  // while a cell builds
   std::function<void(const std::string&)> note;                 // cache messages for the user
 };
