@@ -37,14 +37,16 @@ bool dispatch(const mcap::Channel& c, const mcap::Message& m, const std::string&
 
 void for_each_recorded_sample(const mcap::Reader& rec, const RecordedSampleHandlers& on) {
   const std::string state = dds_topic("TwinState"), aim = dds_topic("AimCommand"), result = dds_topic("PulseResult"),
-                    truth = dds_topic("PlantTruth"), scenario = dds_topic("ScenarioAnnouncement");
+                    truth = dds_topic("PlantTruth"), scenario = dds_topic("ScenarioAnnouncement"),
+                    forecast = dds_topic("MissionForecast");
   rec.for_each_message([&](const mcap::Channel& c, const mcap::Message& m) {
     if (c.message_encoding != "cdr") return;
     dispatch<despin::TwinState, despin::TwinStatePubSubType>(c, m, state, on.state) ||
         dispatch<despin::AimCommand, despin::AimCommandPubSubType>(c, m, aim, on.aim) ||
         dispatch<despin::PulseResult, despin::PulseResultPubSubType>(c, m, result, on.result) ||
         dispatch<despin::PlantTruth, despin::PlantTruthPubSubType>(c, m, truth, on.truth) ||
-        dispatch<despin::ScenarioAnnouncement, despin::ScenarioAnnouncementPubSubType>(c, m, scenario, on.scenario);
+        dispatch<despin::ScenarioAnnouncement, despin::ScenarioAnnouncementPubSubType>(c, m, scenario, on.scenario) ||
+        dispatch<despin::MissionForecast, despin::MissionForecastPubSubType>(c, m, forecast, on.forecast);
   });
 }
 

@@ -19,9 +19,10 @@ struct RecordedSampleHandlers {
   std::function<void(const despin::PulseResult&)> result;
   std::function<void(const despin::PlantTruth&)> truth;
   std::function<void(const despin::ScenarioAnnouncement&)> scenario;
+  std::function<void(const despin::MissionForecast&)> forecast;
 };
 
-// Calls the handler of each message of the five topics, in file order. Throws
+// Calls the handler of each message of the six topics, in file order. Throws
 // std::runtime_error naming the topic and message sequence when a payload does not decode.
 void for_each_recorded_sample(const mcap::Reader& recording, const RecordedSampleHandlers& on);
 
