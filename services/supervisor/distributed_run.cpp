@@ -95,7 +95,10 @@ class DistributedRun {
         monitor_.end_at_last_state();
       }
       stop_all();
-      if (!monitor_.complete()) monitor_.complete_from_recording(recorder_->files());
+      // A stopped run ends at its last state by design; a run that ended with a gap (its
+      // supervisor frozen, docs/faults.md) takes the missing samples from the recording.
+      if (!monitor_.operator_state().stopped && !monitor_.complete())
+        monitor_.complete_from_recording(recorder_->files());
       return result(wall_s);
     } catch (const Interrupted&) {
       stop_all();
