@@ -9,7 +9,7 @@
 source "$(dirname "$0")/lib.sh"
 SCN="$SRC/deploy/scenarios/dmsp-closed-loop.pbtxt"
 N=1000
-"$BIN/despin" run "$SCN" --pulses $N --out "$WORK/run" --mode distributed --pacing lockstep --no-plots \
+"$BIN/despin" run "$SCN" --pulses $N --out "$WORK/run" --mode distributed --insecure --pacing lockstep --no-plots \
   >"$WORK/run.out" 2>"$WORK/run.err" || { cat "$WORK/run.err" >&2; fail "distributed closed-loop run failed"; }
 [[ -s "$WORK/run/run.mcap" ]] || fail "no run.mcap"
 written=$(json "$WORK/run/summary.json" "j['distributed']['recording']['counters']['topics'].get('despin_MissionForecast', {}).get('written', 0)")

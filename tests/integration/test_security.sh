@@ -133,12 +133,22 @@ echo "bad identities refused at start"
   { cat "$WORK/closed.err" >&2; fail "secure closed-loop run failed"; }
 M="$(count "$WORK/closed" despin_RotationMeasurement)"
 [[ $M -gt 0 ]] || fail "the secure closed-loop recording has no RotationMeasurement"
-"$BIN/security_injector" --listen "$M" 60 --security-dir "$PKI" --identity despin-twin >"$WORK/listen.json" 2>&1 &
+"$BIN/security_injector" --listen "$M" 90 --security-dir "$PKI" --identity despin-twin >"$WORK/listen.json" 2>&1 &
 PIDS+=($!); listener=$!
-"$BIN/despin-replay" "$WORK/closed/run.mcap" --live --security-dir "$PKI" --topics despin_RotationMeasurement \
-  --as-fast-as-possible --wait-readers 1 --wait-timeout 30 >"$WORK/replay.json" 2>"$WORK/replay.err" ||
-  { cat "$WORK/replay.err" >&2; fail "secure replay of RotationMeasurement failed"; }
-wait_pid $listener 70
+# The Cyclone -> Fast DDS secure match sometimes never completes (docs/security.md, "a second
+# trap"; seen here 1 in ~10 runs): a fresh participant re-handshakes, as the supervisor does for
+# its recorder. A replay that matched no reader published nothing, so it is simply started
+# again, at most 3 times; anything else is a failure at once.
+for attempt in 1 2 3; do
+  rc=0
+  "$BIN/despin-replay" "$WORK/closed/run.mcap" --live --security-dir "$PKI" --topics despin_RotationMeasurement \
+    --as-fast-as-possible --wait-readers 1 --wait-timeout 15 >"$WORK/replay.json" 2>"$WORK/replay.err" || rc=$?
+  [[ $rc -ne 0 ]] || break
+  grep -q "despin_RotationMeasurement: 0 readers matched after" "$WORK/replay.err" && [[ $attempt -lt 3 ]] ||
+    { cat "$WORK/replay.err" >&2; fail "secure replay of RotationMeasurement failed (attempt $attempt)"; }
+  echo "secure replay: no reader matched in 15 s (attempt $attempt of 3); starting it again"
+done
+wait_pid $listener 100
 [[ "$(tail -1 "$WORK/listen.json")" == "{\"received\":$M}" ]] ||
   fail "Fast DDS reader got $(tail -1 "$WORK/listen.json") of $M replayed RotationMeasurements"
 rc=0
