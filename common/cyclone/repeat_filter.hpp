@@ -1,7 +1,8 @@
-// RepeatFilter: recognises a sample delivered a second time. Cyclone DDS re-sends a
-// transient-local writer's history when it matches that writer anew (seen under load with DDS
-// Security); the repeat has the same writer, source timestamp and bytes as the original. The
-// filter remembers a hash of that triple for the last `window` samples of one topic.
+// RepeatFilter: recognises a sample delivered a second time (a transient-local history sent
+// again on a new match): the same writer, source timestamp and bytes as the original. A sample
+// its writer wrote again (the twin's republished TwinState, docs/mcap.md) has a new source
+// timestamp and is not a repeat here. The filter remembers a hash of the triple for the last
+// `window` samples of one topic.
 #pragma once
 
 #include <cstddef>

@@ -66,18 +66,21 @@ grep -q "DDS Security on (identities, permissions and governance from $PKI)" "$W
   fail "the default run is not secure with the default PKI: $(cat "$WORK/secure.err")"
 ! grep -q "INSECURE" "$WORK/secure.err" || fail "a secure run says INSECURE: $(cat "$WORK/secure.err")"
 cmp "$WORK/plain/pulses.csv" "$WORK/secure/pulses.csv" || fail "secure pulses.csv differs from the plain run's"
-[[ "$(count "$WORK/secure" despin_TwinState)" == $((N + 1)) ]] || fail "secure TwinState recorded $(count "$WORK/secure" despin_TwinState)"
-[[ "$(count "$WORK/secure" despin_AimCommand)" == $N ]] || fail "secure AimCommand recorded $(count "$WORK/secure" despin_AimCommand)"
-[[ "$(count "$WORK/secure" despin_PulseResult)" == $N ]] || fail "secure PulseResult recorded $(count "$WORK/secure" despin_PulseResult)"
+# At least every sample of the run: the twin republishes TwinState k when a reader matches
+# late (services/twin/README.md), which a secure match sometimes is, and the optimiser and
+# jitter answer the repeat; `despin report` below shows every pulse is there exactly.
+[[ "$(count "$WORK/secure" despin_TwinState)" -ge $((N + 1)) ]] || fail "secure TwinState recorded $(count "$WORK/secure" despin_TwinState)"
+[[ "$(count "$WORK/secure" despin_AimCommand)" -ge $N ]] || fail "secure AimCommand recorded $(count "$WORK/secure" despin_AimCommand)"
+[[ "$(count "$WORK/secure" despin_PulseResult)" -ge $N ]] || fail "secure PulseResult recorded $(count "$WORK/secure" despin_PulseResult)"
 [[ "$(json "$WORK/secure/summary.json" "j['distributed']['recording']['counters']['dropped']")" == 0 ]] ||
   fail "the secure recorder dropped samples"
 # 7. The secure recording decoded by the independent Node reader: every message, every pulse.
 if [[ -n "${DESPIN_NODE_CHECK:-}" ]]; then
-  # Every topic as many messages as the plain run recorded, except two that depend on when
-  # the recorder joined (a secure one joins after the services' first heartbeats and the
-  # first of the supervisor's two announcements): ServiceStatus and ScenarioAnnouncement, of
-  # which at least one each.
-  mapfile -t expect < <(json "$WORK/plain/summary.json" "'\\n'.join(f'--expect {t}={c[\"written\"]}' for t, c in
+  # Every topic at least as many messages as the plain run recorded (the pulse cycle may hold
+  # a republished state and its answers, see above), except two that depend on when the
+  # recorder joined (a secure one joins after the services' first heartbeats and the first of
+  # the supervisor's two announcements): ServiceStatus and ScenarioAnnouncement, at least one.
+  mapfile -t expect < <(json "$WORK/plain/summary.json" "'\\n'.join(f'--min {t}={c[\"written\"]}' for t, c in
     j['distributed']['recording']['counters']['topics'].items()
     if t not in ('despin_ServiceStatus', 'despin_ScenarioAnnouncement'))" | tr ' ' '\n')
   $DESPIN_NODE_CHECK "$WORK/secure/run.mcap" "${expect[@]}" --min despin_ServiceStatus=1 \
