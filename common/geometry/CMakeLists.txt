@@ -17,11 +17,13 @@ add_library(despin_mesh_loader STATIC
   assimp_import.cpp
   mesh_winding.cpp
   ply_header_check.cpp
+  gltf_check.cpp
+  gltf_source.cpp
 )
 target_include_directories(despin_mesh_loader PUBLIC ${DESPIN_SOURCE_DIR}/common)
 target_link_libraries(despin_mesh_loader
   PUBLIC despin_physics Eigen3::Eigen
-  PRIVATE ${_despin_assimp} despin_warnings)
+  PRIVATE ${_despin_assimp} nlohmann_json::nlohmann_json despin_warnings)
 
 add_library(despin_geometry STATIC
   mass_properties.cpp

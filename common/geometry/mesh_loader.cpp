@@ -4,6 +4,7 @@
 #include "geometry/format_point.hpp"
 
 #include "geometry/assimp_import.hpp"
+#include "geometry/gltf_check.hpp"
 #include "geometry/mesh_winding.hpp"
 #include "geometry/ply_header_check.hpp"
 
@@ -64,6 +65,8 @@ TargetMesh load_target_mesh(const std::string& path, const physics::MaterialLibr
 
   // assimp's PLY reader hangs or aborts on some malformed files: check them ourselves first.
   if (looks_like_ply(path)) check_ply_file(path);
+  // assimp's glTF 2 reader trusts the file (a null read, a 64 GiB allocation): check it first.
+  if (is_gltf_path(path)) check_gltf_file(path, who);
 
   // Triangulate splits polygons; JoinIdenticalVertices gives shared indices. Deliberately NOT
   // FindDegenerates / FindInvalidData / GenNormals: those would drop or alter exactly the faces

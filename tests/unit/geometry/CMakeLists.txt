@@ -3,6 +3,7 @@ despin_add_test(NAME test_geometry
     test_mass_properties.cpp
     test_mesh_loader.cpp
     test_mesh_guards.cpp
+    test_gltf_check.cpp
     test_embree_scene.cpp
     test_mesh_report.cpp
     test_target_models.cpp

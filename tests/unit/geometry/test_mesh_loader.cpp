@@ -82,10 +82,11 @@ TEST(MeshLoader, UnparseableFileCarriesAssimpsReason) {
 }
 
 TEST(MeshLoader, GltfIsNeverReadAsAnotherFormat) {
-  // OBJ text in a .gltf file: assimp 5.2 used to guess OBJ from the content and load it.
+  // OBJ text in a .gltf file: assimp 5.2 used to guess OBJ from the content and load it. The
+  // glTF check (gltf_check.hpp) now refuses it before assimp sees it.
   expect_refused(data("obj_text_named.gltf"),
-                 {"obj_text_named.gltf", "cannot parse: not a .gltf file that any of assimp's .gltf "
-                                         "readers accepts (glTF Importer, glTF2 Importer)"});
+                 {"obj_text_named.gltf", "cannot parse: not glTF JSON: parse error at line 1, "
+                                         "column 1: syntax error while parsing value"});
 }
 
 TEST(MeshLoader, NonFiniteVertexIsNamed) {
