@@ -15,6 +15,8 @@ add_library(despin_mesh_loader STATIC
   target_mesh.cpp
   mesh_loader.cpp
   assimp_import.cpp
+  assimp_mesh_source.cpp
+  obj_reader.cpp
   mesh_winding.cpp
   ply_header_check.cpp
   gltf_check.cpp

@@ -3,15 +3,10 @@
 #include "geometry/mesh_loader.hpp"
 #include "geometry/format_point.hpp"
 
-#include "geometry/assimp_import.hpp"
+#include "geometry/mesh_source.hpp"
 #include "geometry/gltf_check.hpp"
 #include "geometry/mesh_winding.hpp"
 #include "geometry/ply_header_check.hpp"
-
-#include <assimp/Importer.hpp>
-#include <assimp/material.h>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
 
 #include <array>
 #include <cmath>
@@ -24,27 +19,18 @@ namespace despin::geometry {
 
 namespace {
 
+std::string lower_extension(const std::string& path) {
+  const size_t dot = path.find_last_of("./");
+  if (dot == std::string::npos || path[dot] == '/') return "";
+  std::string ext = path.substr(dot);
+  for (char& c : ext) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+  return ext;
+}
+
 std::string join(const std::vector<std::string>& names) {
   std::string out;
   for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
   return out;
-}
-
-Mat3 linear_part(const aiMatrix4x4& m) {
-  Mat3 r;
-  r << m.a1, m.a2, m.a3, m.b1, m.b2, m.b3, m.c1, m.c2, m.c3;
-  return r;
-}
-
-Vec3 translation_part(const aiMatrix4x4& m) { return Vec3(m.a4, m.b4, m.c4); }
-
-// Flattens the node hierarchy: each mesh instance with its accumulated transform.
-void collect_instances(const aiNode* node, const aiMatrix4x4& parent,
-                       std::vector<std::pair<unsigned, aiMatrix4x4>>& out) {
-  const aiMatrix4x4 world = parent * node->mTransformation;
-  for (unsigned i = 0; i < node->mNumMeshes; ++i) out.emplace_back(node->mMeshes[i], world);
-  for (unsigned i = 0; i < node->mNumChildren; ++i)
-    collect_instances(node->mChildren[i], world, out);
 }
 
 }  // namespace
@@ -68,14 +54,14 @@ TargetMesh load_target_mesh(const std::string& path, const physics::MaterialLibr
   // assimp's glTF 2 reader trusts the file (a null read, a 64 GiB allocation): check it first.
   if (is_gltf_path(path)) check_gltf_file(path, who);
 
-  // Triangulate splits polygons; JoinIdenticalVertices gives shared indices. Deliberately NOT
-  // FindDegenerates / FindInvalidData / GenNormals: those would drop or alter exactly the faces
-  // and values our own checks must see.
-  const ImportedScene scene(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices, who);
+  const std::vector<SourceSubMesh> sources =
+      lower_extension(path) == ".obj" ? read_obj(path, who) : read_with_assimp(path, who);
+  return build_target_mesh(sources, path, library, options);
+}
 
-  std::vector<std::pair<unsigned, aiMatrix4x4>> instances;
-  collect_instances(scene->mRootNode, aiMatrix4x4(), instances);
-
+TargetMesh build_target_mesh(const std::vector<SourceSubMesh>& sources, const std::string& path,
+                             const physics::MaterialLibrary& library, const MeshLoadOptions& options) {
+  const std::string who = "mesh '" + path + "'";
   TargetMesh mesh;
   mesh.source_path = path;
   for (int i = 0; i < library.size(); ++i) mesh.material_names.push_back(library.by_index(i).name);
@@ -85,25 +71,16 @@ TargetMesh load_target_mesh(const std::string& path, const physics::MaterialLibr
   size_t degenerate = 0;
   std::string first_degenerate;
 
-  for (const auto& [mesh_index, transform] : instances) {
-    const aiMesh* am = scene->mMeshes[mesh_index];
-    const std::string sub = am->mName.length > 0 ? am->mName.C_Str() : std::to_string(mesh_index);
-    const Mat3 L = linear_part(transform);
-    const Vec3 T = translation_part(transform);
+  for (const SourceSubMesh& am : sources) {
+    const std::string& sub = am.name;
+    const Mat3& L = am.linear;
+    const Vec3& T = am.translation;
     const bool mirrored = L.determinant() < 0.0;  // a mirroring transform flips the winding
 
     // Material of this sub-mesh: the file's name, else default_material.
-    std::string file_material;
-    if (am->mMaterialIndex < scene->mNumMaterials) {
-      aiString name;
-      if (scene->mMaterials[am->mMaterialIndex]->Get(AI_MATKEY_NAME, name) == AI_SUCCESS)
-        file_material = name.C_Str();
-    }
-    if (file_material == AI_DEFAULT_MATERIAL_NAME) file_material.clear();  // assimp's filler
+    const std::string& file_material = am.material;
     int material_index = -1;
-    bool has_triangles = false;
-    for (unsigned f = 0; f < am->mNumFaces; ++f) has_triangles |= am->mFaces[f].mNumIndices == 3;
-    if (!has_triangles) continue;  // points and lines are not surfaces
+    if (am.triangles.empty()) continue;  // points and lines are not surfaces
     {
       std::string lib_name = file_material;
       if (file_material.empty()) {
@@ -130,29 +107,27 @@ TargetMesh load_target_mesh(const std::string& path, const physics::MaterialLibr
       material_index = it->second;
     }
 
-    std::vector<int> local_to_global(am->mNumVertices);
-    for (unsigned v = 0; v < am->mNumVertices; ++v) {
-      const aiVector3D& p = am->mVertices[v];
-      const Vec3 x = options.scale * (L * Vec3(p.x, p.y, p.z) + T);
+    std::vector<int> local_to_global(am.positions.size());
+    for (size_t v = 0; v < am.positions.size(); ++v) {
+      const Vec3& p = am.positions[v];
+      const Vec3 x = options.scale * (L * p + T);
       if (!x.allFinite())
         throw std::runtime_error(who + ": vertex " + std::to_string(v) + " of sub-mesh '" + sub +
                                  "' (0-based, after joining identical vertices) is not finite: " +
-                                 format_point(Vec3(p.x, p.y, p.z)) + " in file units");
+                                 format_point(p) + " in file units");
       const auto [it, inserted] = weld.try_emplace({x.x(), x.y(), x.z()},
                                                    static_cast<int>(mesh.vertices_m.size()));
       if (inserted) mesh.vertices_m.push_back(x);
       local_to_global[v] = it->second;
     }
-    for (unsigned f = 0; f < am->mNumFaces; ++f) {
-      const aiFace& face = am->mFaces[f];
-      if (face.mNumIndices != 3) continue;  // points/lines left by Triangulate
+    for (size_t f = 0; f < am.triangles.size(); ++f) {
+      const std::array<unsigned, 3>& face = am.triangles[f];
       for (unsigned k = 0; k < 3; ++k)
-        if (face.mIndices[k] >= am->mNumVertices)
+        if (face[k] >= am.positions.size())
           throw std::runtime_error(who + ": face " + std::to_string(f) + " of sub-mesh '" + sub +
-                                   "' has vertex index " + std::to_string(face.mIndices[k]) +
-                                   ", out of range [0, " + std::to_string(am->mNumVertices) + ")");
-      Eigen::Vector3i t(local_to_global[face.mIndices[0]], local_to_global[face.mIndices[1]],
-                        local_to_global[face.mIndices[2]]);
+                                   "' has vertex index " + std::to_string(face[k]) +
+                                   ", out of range [0, " + std::to_string(am.positions.size()) + ")");
+      Eigen::Vector3i t(local_to_global[face[0]], local_to_global[face[1]], local_to_global[face[2]]);
       if (mirrored) std::swap(t[1], t[2]);
       mesh.triangles.push_back(t);
       mesh.face_material.push_back(material_index);

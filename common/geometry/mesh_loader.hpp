@@ -1,9 +1,10 @@
-// Loads OBJ+MTL, STL, PLY and glTF 2.0 with assimp and resolves face materials.
+// Loads OBJ (tinyobjloader), STL, PLY and glTF 2.0 (assimp) and resolves face materials.
 #pragma once
 
 #include <map>
 #include <string>
 
+#include "geometry/mesh_source.hpp"
 #include "geometry/target_mesh.hpp"
 #include "physics/material.hpp"
 
@@ -21,5 +22,11 @@ struct MeshLoadOptions {
 // (names the mesh, the material and the known names), no irradiable face.
 TargetMesh load_target_mesh(const std::string& path, const physics::MaterialLibrary& library,
                             const MeshLoadOptions& options = {});
+
+// The part of load_target_mesh after the reader: materials resolved, vertices welded by exact
+// position across sub-meshes, non-finite vertices, bad indices, degenerate faces, winding and
+// irradiability checked (the same checks for every reader). `path` names the file in messages.
+TargetMesh build_target_mesh(const std::vector<SourceSubMesh>& sources, const std::string& path,
+                             const physics::MaterialLibrary& library, const MeshLoadOptions& options);
 
 }  // namespace despin::geometry

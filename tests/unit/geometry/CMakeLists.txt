@@ -4,6 +4,7 @@ despin_add_test(NAME test_geometry
     test_mesh_loader.cpp
     test_mesh_guards.cpp
     test_gltf_check.cpp
+    test_obj_reader.cpp
     test_embree_scene.cpp
     test_mesh_report.cpp
     test_target_models.cpp
