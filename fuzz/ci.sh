@@ -4,10 +4,9 @@
 # out-of-memory or leak; the input is left in build-fuzz/artifacts/.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-# Targets with an open finding (fuzz/README.md, inputs in fuzz/open/) are left out until it is
-# fixed, so that CI stays a check of what is fixed: fuzz_mesh_gltf (two crashes inside assimp's
-# glTF 2 reader, found in session 4). DESPIN_FUZZ_CI_SKIP="" runs every target.
-skip=" ${DESPIN_FUZZ_CI_SKIP-fuzz_mesh_gltf} "
+# Targets with an open finding (fuzz/README.md) can be left out with DESPIN_FUZZ_CI_SKIP="t1 t2"
+# until it is fixed, so that CI stays a check of what is fixed; none is left out now.
+skip=" ${DESPIN_FUZZ_CI_SKIP-} "
 targets=()
 for t in fuzz_scenario_text fuzz_mesh_obj fuzz_mesh_stl fuzz_mesh_ply fuzz_mesh_gltf \
          fuzz_merit_expression fuzz_mcap_reader fuzz_mcap_recover fuzz_dds_samples; do

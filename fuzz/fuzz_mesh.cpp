@@ -1,8 +1,7 @@
-// Fuzzes the mesh loader for one format (kFuzzMeshExtension, defined per target): our PLY
-// check, assimp, the index, material, degenerate and winding checks. Any input must end in a
-// TargetMesh or one std::runtime_error / std::invalid_argument; assimp must not hang or crash.
-#include <sanitizer/allocator_interface.h>
-#include <sys/mman.h>
+// Fuzzes the mesh loader for one format (kFuzzMeshExtension, defined per target): our PLY and
+// glTF checks, assimp or our OBJ reader, the index, material, degenerate and winding checks.
+// Any input must end in a TargetMesh or one std::runtime_error / std::invalid_argument;
+// neither hangs nor crashes.
 #include <unistd.h>
 
 #include <cstddef>
@@ -47,28 +46,7 @@ const std::string& scratch_path() {
   return s.path;
 }
 
-// assimp 5.2's OBJ reader allocates and fills a 16 MiB line buffer (IOStreamBuffer's default
-// cache) for every file, even a 20-byte one. Under ASan a block that large is a fresh mmap
-// each time, so every import took 4096 page faults, which cost more than everything else in
-// this VM. The allocation hook below asks the kernel to back such blocks with 2 MiB pages
-// (madvise MADV_HUGEPAGE, honoured with transparent_hugepage=madvise): 8 faults instead of
-// 4096. It changes only the kernel's page size under blocks of 8 MiB or more: ASan's shadow,
-// redzones, quarantine and every check stay as they are.
-void advise_huge_pages(const volatile void* p, size_t size) {
-  constexpr uintptr_t kHuge = uintptr_t{2} << 20;
-  if (size < (size_t{8} << 20)) return;
-  const uintptr_t begin = (reinterpret_cast<uintptr_t>(p) + kHuge - 1) & ~(kHuge - 1);
-  const uintptr_t end = (reinterpret_cast<uintptr_t>(p) + size) & ~(kHuge - 1);
-  if (end > begin) (void)::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-}
-void ignore_free(const volatile void*) {}
-
 }  // namespace
-
-extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  (void)__sanitizer_install_malloc_and_free_hooks(advise_huge_pages, ignore_free);
-  return 0;
-}
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size > (1u << 20)) return 0;
