@@ -1,4 +1,4 @@
-// Mesh loading with assimp: triangles in the file's winding, vertices welded by exact
+// Mesh loading (assimp, or despin's OBJ reader): triangles in the file's winding, vertices welded by exact
 // position across the file's sub-meshes (OBJ splits per material), materials resolved by name.
 #include "geometry/mesh_loader.hpp"
 #include "geometry/format_point.hpp"

@@ -1,4 +1,5 @@
-// Loads OBJ (tinyobjloader), STL, PLY and glTF 2.0 (assimp) and resolves face materials.
+// Loads OBJ (despin's reader, obj_reader.cpp), STL, PLY and glTF 2.0 (assimp) and resolves
+// face materials.
 #pragma once
 
 #include <map>

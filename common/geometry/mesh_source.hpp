@@ -1,6 +1,6 @@
 // What a mesh file reader hands to load_target_mesh: sub-meshes with the file's material
 // name, their placement and their triangles, before any welding or checking. Two readers
-// produce it: assimp (STL, PLY, glTF) and tinyobjloader (OBJ, see obj_reader.cpp).
+// produce it: assimp (STL, PLY, glTF) and despin's OBJ reader (obj_reader.cpp).
 #pragma once
 
 #include <array>
@@ -24,8 +24,8 @@ struct SourceSubMesh {
 // std::runtime_error "<who>: ..." (see assimp_import.hpp).
 std::vector<SourceSubMesh> read_with_assimp(const std::string& path, const std::string& who);
 
-// OBJ with tinyobjloader: one sub-mesh per run of faces under one `usemtl` (and `o`/`g`).
-// Throws std::runtime_error "<who>: OBJ ...".
+// OBJ, strict, numbers by assimp's fast_atoreal_move: one sub-mesh per run of faces under
+// one `usemtl` (and `o`/`g`). Throws std::runtime_error "<who>: OBJ ...".
 std::vector<SourceSubMesh> read_obj(const std::string& path, const std::string& who);
 
 }  // namespace despin::geometry
