@@ -12,6 +12,16 @@ std::string library(const char* name, const char* init, const char* finalize) {
   return std::string("<Library path=\"") + kPluginDir + "/libdds_security_" + name + ".so\" initFunction=\"" +
          init + "\" finalizeFunction=\"" + finalize + "\"/>";
 }
+// The pre-emptive ACKNACK that Cyclone sends a newly matched writer, 10 ms after matching by
+// default, must never share a datagram with the handshake's final message. Cyclone matches a
+// Fast DDS peer's volatile-secure writer as soon as it has the handshake reply, so that
+// ACKNACK is protected with keys the peer only derives from the final message; Fast DDS 2.9
+// drops the rest of a datagram at the first submessage it cannot decode, the final with it,
+// then resends its reply forever, which Cyclone 0.10 (handshake done and deleted) ignores: the
+// pair never matches. Under load the final leaves ~10 ms after the match, right when the
+// ACKNACK is due (docs/security.md, "The lost final handshake message"). 1 s later, it goes
+// alone; both vendors' writers announce themselves with heartbeats anyway.
+const std::string kHandshakeSafeAcks = "<Internal><PreEmptiveAckDelay>1 s</PreEmptiveAckDelay></Internal>";
 }  // namespace
 
 std::string security_config_xml(const security::IdentityFiles& f) {
@@ -25,7 +35,7 @@ std::string security_config_xml(const security::IdentityFiles& f) {
          "<Governance>file:" + f.governance + "</Governance>"
          "<Permissions>file:" + f.permissions + "</Permissions></AccessControl>"
          "<Cryptographic>" + library("crypto", "init_crypto", "finalize_crypto") + "</Cryptographic>"
-         "</Security></Domain></CycloneDDS>";
+         "</Security>" + kHandshakeSafeAcks + "</Domain></CycloneDDS>";
 }
 
 void enable_security(const std::string& security_dir, const std::string& process) {
