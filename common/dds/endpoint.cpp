@@ -15,6 +15,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/rtps/common/InstanceHandle.h>
 
 namespace despin::dds::detail {
 
@@ -38,12 +39,24 @@ struct WriterBase::Listener : fdds::DataWriterListener {
   mutable std::mutex mutex;
   mutable std::condition_variable matched_cv;
   WriterStatus status;
+  // The GUID prefix of each reader matched now (Fast DDS 2.9 has no get_matched_subscriptions).
+  std::vector<GuidPrefix> matched_prefixes;
 
   void on_publication_matched(fdds::DataWriter*,
                               const fdds::PublicationMatchedStatus& s) override {
     {
       std::lock_guard<std::mutex> lock(mutex);
       status.matched_readers = s.current_count;
+      eprosima::fastrtps::rtps::GUID_t reader;
+      eprosima::fastrtps::rtps::iHandle2GUID(reader, s.last_subscription_handle);
+      GuidPrefix prefix{};
+      std::memcpy(prefix.data(), reader.guidPrefix.value, prefix.size());
+      if (s.current_count_change > 0) {
+        matched_prefixes.push_back(prefix);
+      } else if (s.current_count_change < 0) {
+        const auto it = std::find(matched_prefixes.begin(), matched_prefixes.end(), prefix);
+        if (it != matched_prefixes.end()) matched_prefixes.erase(it);
+      }
     }
     matched_cv.notify_all();
   }
@@ -103,6 +116,17 @@ bool WriterBase::wait_for_readers(int n, std::chrono::nanoseconds timeout) const
 
 bool WriterBase::wait_for_acknowledgments(std::chrono::nanoseconds timeout) const {
   return writer_->wait_for_acknowledgments(to_duration(timeout)) == ReturnCode_t::RETCODE_OK;
+}
+
+std::vector<std::string> WriterBase::matched_reader_names() const {
+  std::vector<GuidPrefix> prefixes;
+  {
+    std::lock_guard<std::mutex> lock(listener_->mutex);
+    prefixes = listener_->matched_prefixes;
+  }
+  std::vector<std::string> names;
+  for (const auto& p : prefixes) names.push_back(core_->peers.name(p));
+  return names;
 }
 
 WriterStatus WriterBase::status() const {

@@ -38,6 +38,9 @@ class WriterBase {
   bool wait_for_readers(int n, std::chrono::nanoseconds timeout) const;
   // Waits until every matched reliable reader acknowledged every sample; false on timeout.
   bool wait_for_acknowledgments(std::chrono::nanoseconds timeout) const;
+  // The participant names of the readers matched now (one entry per reader; "" when its
+  // participant's name is not known yet).
+  std::vector<std::string> matched_reader_names() const;
   WriterStatus status() const;
   const std::string& topic_name() const { return topic_name_; }
   eprosima::fastdds::dds::DataWriter& native() const { return *writer_; }

@@ -27,6 +27,7 @@ class Writer {
   bool wait_for_acknowledgments(std::chrono::nanoseconds timeout) const {
     return base_.wait_for_acknowledgments(timeout);
   }
+  std::vector<std::string> matched_reader_names() const { return base_.matched_reader_names(); }
   WriterStatus status() const { return base_.status(); }
   const std::string& topic_name() const { return base_.topic_name(); }
   eprosima::fastdds::dds::DataWriter& native() const { return base_.native(); }

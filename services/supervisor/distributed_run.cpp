@@ -159,11 +159,10 @@ class DistributedRun {
   }
 
   // Secure runs start the (Cyclone DDS) recorder after every service has authenticated with
-  // the supervisor: when a Fast DDS 2.9 participant authenticates with a Cyclone 0.10 one
-  // while it is still authenticating with other Fast DDS peers, the pair sometimes finishes
-  // the handshake but never matches its secure builtin endpoints (docs/security.md). The
-  // recorder still gets the latched scenario and run state, and the run starts only once the
-  // services have matched it.
+  // the supervisor: fewer handshakes at once. A defence kept from before the cause of the
+  // cross-vendor match race was found and fixed (docs/security.md, "The lost final handshake
+  // message"). The recorder still gets the latched scenario and run state (the supervisor waits
+  // for its readers), and the run starts only once the services have matched it.
   bool recorder_joins_last() const { return recorder_ && !options_.security_dir.empty(); }
 
   void wait_for_heartbeats() {
@@ -193,9 +192,9 @@ class DistributedRun {
     }
   }
 
-  // Even so, a secure pair sometimes stays unmatched (docs/security.md: ~1 of 4 secure recorded
-  // runs): not ready 10 s after the recorder joined, a new recorder authenticates afresh with
-  // the idle services. Before START (nothing lost); at most kRecorderAttempts, said every time.
+  // Should a secure pair still stay unmatched (the lost final handshake message of
+  // docs/security.md, fixed; not seen since): not ready 10 s after the recorder joined, a new
+  // recorder authenticates afresh with the idle services. Before START (nothing lost); at most kRecorderAttempts, said every time.
   static constexpr int kRecorderAttempts = 3;
   bool recorder_stuck() const {
     return recorder_joins_last() && recorder_attempts_ < kRecorderAttempts &&

@@ -2,6 +2,8 @@
 
 #include <fastdds/dds/publisher/DataWriter.hpp>
 
+#include <algorithm>
+
 #include <iomanip>
 #include <iostream>
 #include <thread>
@@ -58,19 +60,47 @@ void RunMonitor::announce() {
   a.target_id(target_id_);
   a.scenario_text(text);
   a.scenario_hash(dds::scenario_hash(text));
+  // The second announcement (for the recorder) replaces the first only once every matched
+  // reader has it, as for commands below.
+  if (announced_) scenario_out_.wait_for_acknowledgments(std::chrono::seconds(3));
   scenario_out_.write(a);
+  announced_ = true;
 }
 
 void RunMonitor::command(despin::RunCommand c) {
+  // The writer keeps the last command only (a late joiner gets the run's state): before it
+  // replaces one, every matched reader has acknowledged it, so none misses a command that a
+  // slow secure match delayed (START overwritten by STOP before the recorder had it,
+  // docs/security.md). Bounded: a reader whose process died must not hold the run.
+  // STOP, the last one, is waited for after it is written (the recorder stops next).
+  constexpr auto kAckWait = std::chrono::seconds(3);
+  if (command_seq_ > 0) control_out_.wait_for_acknowledgments(kAckWait);
   despin::RunControl rc;
   rc.seq(++command_seq_);
   rc.target_id(target_id_);
   rc.command(c);
   control_out_.write(rc);
+  if (c == despin::RUN_STOP) control_out_.wait_for_acknowledgments(kAckWait);
 }
 
+namespace {
+template <class W>
+bool matched_by(const W& w, const std::string& name) {
+  const auto names = w.matched_reader_names();
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+}  // namespace
+
 bool RunMonitor::wait_for_recorder(std::chrono::milliseconds timeout) {
-  return scenario_out_.wait_for_readers(1, timeout) && control_out_.wait_for_readers(1, timeout);
+  // The recorder's own readers, not just any: in a secure run the services' readers are matched
+  // long before (the recorder joins last), and the first START went out before the recorder
+  // had matched this writer.
+  const auto until = Clock::now() + timeout;
+  while (!(matched_by(scenario_out_, "despin-recorder") && matched_by(control_out_, "despin-recorder"))) {
+    if (Clock::now() >= until || wakeup_.stop_requested()) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return true;
 }
 
 namespace {

@@ -117,6 +117,7 @@ class RunMonitor {
   topology::RunSet run_;
   std::string target_id_;
   uint64_t command_seq_ = 0;
+  bool announced_ = false;
   mission::PulseJoiner join_;        // the twin's pulses
   mission::PulseJoiner truth_join_;  // closed loop: the truth's pulses
   struct TwinSide {                  // closed loop: what a resync row needs of TwinState k
