@@ -65,6 +65,9 @@ DESPIN_PKI_DIR="$PKI" run "$WORK/secure" || { cat "$WORK/secure.err" >&2; fail "
 grep -q "DDS Security on (identities, permissions and governance from $PKI)" "$WORK/secure.err" ||
   fail "the default run is not secure with the default PKI: $(cat "$WORK/secure.err")"
 ! grep -q "INSECURE" "$WORK/secure.err" || fail "a secure run says INSECURE: $(cat "$WORK/secure.err")"
+# The supervisor's recorder restart (a guard for a secure match that never completes) must not
+# have been needed: the lost final handshake message is fixed (docs/security.md).
+! grep -q "restarting the recorder" "$WORK/secure.err" || fail "a secure recorder had to be restarted: $(cat "$WORK/secure.err")"
 cmp "$WORK/plain/pulses.csv" "$WORK/secure/pulses.csv" || fail "secure pulses.csv differs from the plain run's"
 # At least every sample of the run: the twin republishes TwinState k when a reader matches
 # late (services/twin/README.md), which a secure match sometimes is, and the optimiser and
@@ -77,17 +80,14 @@ cmp "$WORK/plain/pulses.csv" "$WORK/secure/pulses.csv" || fail "secure pulses.cs
 # 7. The secure recording decoded by the independent Node reader: every message, every pulse.
 if [[ -n "${DESPIN_NODE_CHECK:-}" ]]; then
   # Every topic at least as many messages as the plain run recorded (the pulse cycle may hold
-  # a republished state and its answers, see above), except two that depend on when the
-  # recorder joined (a secure one joins after the services' first heartbeats and the first of
-  # the supervisor's two announcements): ServiceStatus and ScenarioAnnouncement, at least one.
-  # RunControl is not counted: in 1 of ~6 fresh-clone runs the supervisor's latched RunControl
-  # writer never matched the secure recorder (the cross-vendor match race, docs/security.md),
-  # which is open; the pulse cycle below is complete whatever it does.
+  # a republished state and its answers, see above), RunControl START and STOP and both
+  # ScenarioAnnouncements included (the supervisor waits for the recorder's own readers and
+  # for each latched sample's acknowledgment before replacing it, docs/security.md), except
+  # ServiceStatus: a secure recorder joins after the services' first heartbeats, at least one.
   mapfile -t expect < <(json "$WORK/plain/summary.json" "'\\n'.join(f'--min {t}={c[\"written\"]}' for t, c in
-    j['distributed']['recording']['counters']['topics'].items()
-    if t not in ('despin_ServiceStatus', 'despin_ScenarioAnnouncement', 'despin_RunControl'))" | tr ' ' '\n')
-  $DESPIN_NODE_CHECK "$WORK/secure/run.mcap" "${expect[@]}" --min despin_ServiceStatus=1 \
-    --min despin_ScenarioAnnouncement=1 >"$WORK/node.json" ||
+    j['distributed']['recording']['counters']['topics'].items() if t != 'despin_ServiceStatus')" | tr ' ' '\n')
+  [[ " ${expect[*]} " == *" despin_RunControl=2 "* ]] || fail "the plain recording has no START and STOP: ${expect[*]}"
+  $DESPIN_NODE_CHECK "$WORK/secure/run.mcap" "${expect[@]}" --min despin_ServiceStatus=1 >"$WORK/node.json" ||
     fail "the Node reader refused the secure run.mcap (plain run: ${expect[*]})"
   # Complete enough to stand alone: its own ScenarioAnnouncement rebuilds the run bit for bit.
   "$BIN/despin" report "$WORK/secure/run.mcap" --out "$WORK/secure-report" >/dev/null 2>"$WORK/report.err" ||
@@ -141,19 +141,11 @@ M="$(count "$WORK/closed" despin_RotationMeasurement)"
 [[ $M -gt 0 ]] || fail "the secure closed-loop recording has no RotationMeasurement"
 "$BIN/security_injector" --listen "$M" 90 --security-dir "$PKI" --identity despin-twin >"$WORK/listen.json" 2>&1 &
 PIDS+=($!); listener=$!
-# The Cyclone -> Fast DDS secure match sometimes never completes (docs/security.md, "a second
-# trap"; seen here 1 in ~10 runs): a fresh participant re-handshakes, as the supervisor does for
-# its recorder. A replay that matched no reader published nothing, so it is simply started
-# again, at most 3 times; anything else is a failure at once.
-for attempt in 1 2 3; do
-  rc=0
-  "$BIN/despin-replay" "$WORK/closed/run.mcap" --live --security-dir "$PKI" --topics despin_RotationMeasurement \
-    --as-fast-as-possible --wait-readers 1 --wait-timeout 15 >"$WORK/replay.json" 2>"$WORK/replay.err" || rc=$?
-  [[ $rc -ne 0 ]] || break
-  grep -q "despin_RotationMeasurement: 0 readers matched after" "$WORK/replay.err" && [[ $attempt -lt 3 ]] ||
-    { cat "$WORK/replay.err" >&2; fail "secure replay of RotationMeasurement failed (attempt $attempt)"; }
-  echo "secure replay: no reader matched in 15 s (attempt $attempt of 3); starting it again"
-done
+# One attempt: the Cyclone -> Fast DDS match that used to stay half-done (the lost final
+# handshake message, docs/security.md) must not happen.
+"$BIN/despin-replay" "$WORK/closed/run.mcap" --live --security-dir "$PKI" --topics despin_RotationMeasurement \
+  --as-fast-as-possible --wait-readers 1 --wait-timeout 30 >"$WORK/replay.json" 2>"$WORK/replay.err" ||
+  { cat "$WORK/replay.err" >&2; fail "secure replay of RotationMeasurement failed"; }
 wait_pid $listener 100
 [[ "$(tail -1 "$WORK/listen.json")" == "{\"received\":$M}" ]] ||
   fail "Fast DDS reader got $(tail -1 "$WORK/listen.json") of $M replayed RotationMeasurements"
