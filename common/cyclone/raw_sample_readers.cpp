@@ -33,7 +33,6 @@ RawSampleReaders::RawSampleReaders(dds_entity_t participant, std::vector<const C
   }
   for (std::size_t i = 0; i < readers_.size(); ++i)
     check(dds_waitset_attach(waitset_, readers_[i], static_cast<dds_attach_t>(i + 1)), "dds_waitset_attach");
-  recent_.resize(readers_.size(), RepeatFilter(4096));  // reader_qos(): 4096 deep
 }
 
 
@@ -71,11 +70,7 @@ void RawSampleReaders::take_from(std::size_t i) {
         RawSample s{t, info[k].source_timestamp > 0 ? static_cast<std::uint64_t>(info[k].source_timestamp) : t,
                     std::vector<std::uint8_t>(size)};
         ddsi_serdata_to_ser(buf[k], 0, size, s.data.data());
-        const std::string_view bytes(reinterpret_cast<const char*>(s.data.data()), s.data.size());
-        if (recent_[i].repeat(info[k].publication_handle, info[k].source_timestamp, bytes))
-          ++duplicates_;
-        else
-          batch.push_back(std::move(s));
+        batch.push_back(std::move(s));
       }
       ddsi_serdata_unref(buf[k]);
     }

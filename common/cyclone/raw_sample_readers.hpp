@@ -8,9 +8,6 @@
 // hands each batch to the handler, on that thread, in the order DDS delivered it per topic.
 // log_time = receive time, publish_time = the sample's source timestamp (ns since the Unix
 // epoch). Readers use reader_qos() (reliable, deep history, transient-local).
-//
-// A sample delivered twice is handed over once (cyclone/repeat_filter.hpp, a window of the
-// readers' history depth per topic); repeats are dropped and counted (duplicates()).
 #pragma once
 
 #include <atomic>
@@ -20,7 +17,6 @@
 #include <vector>
 
 #include "cyclone/cyclone_topics.hpp"
-#include "cyclone/repeat_filter.hpp"
 
 namespace despin::ground {
 
@@ -49,9 +45,6 @@ class RawSampleReaders {
   const std::vector<const CycloneTopic*>& topics() const { return topics_; }
   // Writers currently matched by the reader of topic i (0 on error).
   int matched_writers(std::size_t i) const;
-  // Repeated deliveries dropped so far, all topics.
-  std::uint64_t duplicates() const { return duplicates_.load(); }
-
 
  private:
   void take_loop();
@@ -62,8 +55,6 @@ class RawSampleReaders {
   std::vector<dds_entity_t> readers_;   // deleted with the participant
   dds_entity_t waitset_ = 0;
   dds_entity_t guard_ = 0;
-  std::vector<RepeatFilter> recent_;    // per reader, used on the taking thread only
-  std::atomic<std::uint64_t> duplicates_{0};
   std::atomic<bool> stop_{false};
   std::thread taker_;
 };

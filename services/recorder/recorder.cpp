@@ -123,8 +123,6 @@ std::uint64_t Recorder::dropped() const {
   return n;
 }
 
-std::uint64_t Recorder::repeats_dropped() const { return readers_ ? readers_->duplicates() : 0; }
-
 std::string Recorder::error() const {
   std::lock_guard lock(mu_);
   return error_;

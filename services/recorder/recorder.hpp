@@ -56,8 +56,6 @@ class Recorder {
 
   std::map<std::string, TopicCounters> counters() const;
   std::uint64_t dropped() const;
-  // Repeated deliveries of one sample, recorded once (cyclone/raw_sample_readers.hpp).
-  std::uint64_t repeats_dropped() const;
   // The last error of the writer thread ("" when none): the sink failed (disk full...).
   std::string error() const;
 

@@ -97,8 +97,7 @@ int despin::ground::recorder_main(int argc, char** argv) {
       first = false;
       drops += c.dropped;
     }
-    json += "},\"dropped\":" + std::to_string(drops) +
-            ",\"repeats_dropped\":" + std::to_string(recorder.repeats_dropped()) + "}";
+    json += "},\"dropped\":" + std::to_string(drops) + "}";
     std::cout << json << std::endl;
     if (drops) std::fprintf(stderr, "despin-recorder: %llu samples dropped (write queue full)\n", (unsigned long long)drops);
     return 0;
