@@ -242,6 +242,21 @@ bool ReaderBase::wait_for_writers(int n, std::chrono::nanoseconds timeout) const
       lock, timeout, [&] { return listener_->status.matched_writers >= n; });
 }
 
+std::vector<std::string> ReaderBase::matched_writer_names() const {
+  std::vector<GuidPrefix> prefixes;
+  {
+    std::lock_guard<std::mutex> lock(listener_->mutex);
+    for (const auto& g : listener_->matched) {
+      GuidPrefix p{};
+      std::memcpy(p.data(), g.guidPrefix.value, p.size());
+      prefixes.push_back(p);
+    }
+  }
+  std::vector<std::string> names;
+  for (const auto& p : prefixes) names.push_back(core_->peers.name(p));
+  return names;
+}
+
 ReaderStatus ReaderBase::status() const {
   std::lock_guard<std::mutex> lock(listener_->mutex);
   return listener_->status;

@@ -66,6 +66,8 @@ class ReaderBase {
   // are skipped. Throws DdsError when Fast DDS fails.
   bool take_raw(void* sample, std::chrono::nanoseconds timeout);
   bool wait_for_writers(int n, std::chrono::nanoseconds timeout) const;
+  // The participant names of the writers matched now (one entry per writer; "" when unknown).
+  std::vector<std::string> matched_writer_names() const;
   ReaderStatus status() const;
   // Called from a Fast DDS thread whenever data arrives (e.g. to wake a loop waiting on
   // several readers). Keep it short; it must not call back into this reader's take.

@@ -38,6 +38,7 @@ class Reader {
   bool wait_for_writers(int n, std::chrono::nanoseconds timeout) const {
     return base_.wait_for_writers(n, timeout);
   }
+  std::vector<std::string> matched_writer_names() const { return base_.matched_writer_names(); }
   ReaderStatus status() const { return base_.status(); }
   void on_data(std::function<void()> callback) { base_.on_data(std::move(callback)); }
   // Accept only the first live writer of each participant named in `names` (the topology's

@@ -183,12 +183,19 @@ std::string RunMonitor::not_ready(const std::vector<std::string>& names) const {
     }
   }
   if (!waiting.empty()) return waiting;
-  const auto unmatched = [](const char* type, int have) { return have >= 1 ? std::string() : std::string(type) + " writer"; };
-  for (const std::string& m : {unmatched("TwinState", state_in_.status().matched_writers),
-                               unmatched("PointingDisturbance", disturbance_in_.status().matched_writers),
-                               unmatched("AimCommand", aim_in_.status().matched_writers),
-                               unmatched("PulseResult", pulse_in_.status().matched_writers),
-                               truth_in_ ? unmatched("PlantTruth", truth_in_->status().matched_writers) : ""}) {
+  // A writer of the topic's publisher in the topology, by name: on a plain domain another
+  // participant's writer (an injector's) would otherwise count, and this volatile reader could
+  // match the real one after its first sample (docs/security.md).
+  const auto unmatched = [](const char* type, const std::vector<std::string>& have) {
+    for (const std::string& p : topology_publishers(type))
+      if (std::find(have.begin(), have.end(), p) != have.end()) return std::string();
+    return std::string(type) + " writer";
+  };
+  for (const std::string& m : {unmatched("TwinState", state_in_.matched_writer_names()),
+                               unmatched("PointingDisturbance", disturbance_in_.matched_writer_names()),
+                               unmatched("AimCommand", aim_in_.matched_writer_names()),
+                               unmatched("PulseResult", pulse_in_.matched_writer_names()),
+                               truth_in_ ? unmatched("PlantTruth", truth_in_->matched_writer_names()) : ""}) {
     if (!m.empty()) return "supervisor reader without a " + m;
   }
   return {};
