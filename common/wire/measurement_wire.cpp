@@ -47,3 +47,19 @@ mission::RotationMeasurement from_wire(const despin::RotationMeasurement& w) {
 }
 
 }  // namespace despin::services
+
+namespace despin::services {
+
+despin::RotationMeasurement delivery_marker(uint64_t seq, double t_s, const std::string& target_id) {
+  mission::RotationMeasurement m;  // measures nothing
+  m.seq = seq;
+  m.t_s = t_s;
+  m.source = kDeliveryMarkerSource;
+  return to_wire(m, target_id);
+}
+
+bool is_delivery_marker(const despin::RotationMeasurement& w) {
+  return w.source() == kDeliveryMarkerSource && !w.has_omega() && !w.has_attitude() && !w.has_period();
+}
+
+}  // namespace despin::services

@@ -143,7 +143,9 @@ int run_mission(const RunArgs& args, CLI::App* cmd) {
     // Where despin-twin keeps its last applied state for a restart (docs/faults.md): fresh
     // for every run, removed after a good one.
     options.twin_checkpoint = out_dir + "/twin.checkpoint";
+    options.plant_journal = out_dir + "/plant.journal";
     std::filesystem::remove(options.twin_checkpoint);
+    std::filesystem::remove(options.plant_journal);
     if (a->insecure) {
       std::cerr << "despin run: INSECURE: DDS Security is off (--insecure, for development only: any participant "
                    "on the domain may command the laser; docs/security.md)" << std::endl;
@@ -156,6 +158,7 @@ int run_mission(const RunArgs& args, CLI::App* cmd) {
       result = std::move(d.run);
       distributed_report = std::move(d.report);
       std::filesystem::remove(options.twin_checkpoint);
+      std::filesystem::remove(options.plant_journal);
     } catch (services::RunFailed& f) {
       // Outputs of what ran, marked incomplete; the error is raised after they are written.
       failure = f.what();

@@ -14,6 +14,7 @@
 #include "mission/runs/closed_loop_run.hpp"
 #include "wire/plant_truth_wire.hpp"
 #include "wire/wire_convert.hpp"
+#include "plant_journal.hpp"
 
 namespace despin::services {
 
@@ -37,6 +38,9 @@ void PlantService::add_flags(CLI::App& app, Options& options) {
   app.add_flag("--no-sensors", options.no_sensors, "publish only the --feed file, no sensor samples");
   app.add_option("--report", options.report,
                  "write a JSON comparing the twin's last state with the truth at the end of the run");
+  app.add_option("--journal", options.journal,
+                 "durable state: every fired pulse is appended here; a plant started with the journal of "
+                 "its run resumes where the last one stopped (docs/faults.md)");
   app.require_subcommand(0, 1);
   auto* loop = app.add_subcommand("closed-loop", "run the closed loop in one process and write its outputs");
   loop->add_option("--scenario", options.closed_loop.scenario, "scenario file (.pbtxt) with a resync block")->required();
@@ -53,7 +57,7 @@ std::optional<int> PlantService::run_subcommand(const Options& options) {
 PlantService::PlantService(dds::Participant& participant, ServiceShell& shell,
                            const scenario::LoadedScenario& scn, PlantOptions options)
     : aim_in_(participant), disturbance_in_(participant), twin_in_(participant),
-      measurement_out_(participant), truth_out_(participant), shell_(shell), options_(std::move(options)), model_(scn),
+      measurement_out_(participant), truth_out_(participant), shell_(shell), options_(std::move(options)), scenario_hash_(scn.hash), model_(scn),
       plant_([&] {
         auto c = mission::plant_config(scn, model_, scn.proto.run().seed());
         if (options_.no_sensors) c.rate.rate_hz = c.attitude.rate_hz = c.spin_period.rate_hz = 0.0;
@@ -95,7 +99,7 @@ void PlantService::take_inputs() {
   }
 }
 
-void PlantService::measure() {
+void PlantService::measure(bool replay) {
   const mission::TwinState truth = plant_.state();
   truth_[truth.seq] = truth;
   while (truth_.size() > 4096) truth_.erase(truth_.begin());
@@ -103,13 +107,44 @@ void PlantService::measure() {
   auto due = plant_.deliver(truth.t_s);
   while (next_file_ < file_.size() && file_[next_file_].arrival_s <= truth.t_s + 1e-9)
     due.push_back(file_[next_file_++].m);
-  for (const auto& m : due) {
-    measurement_out_.write(to_wire(m, shell_.target_id()));
-    ++counters_.samples_out;
-    ++published_;
-  }
+  last_delivery_.clear();
+  for (const auto& m : due) last_delivery_.push_back(to_wire(m, shell_.target_id()));
+  published_ += due.size();
+  last_delivery_.push_back(delivery_marker(truth.seq, truth.t_s, shell_.target_id()));
   counters_.last_seq = truth.seq;
   counters_.t_s = truth.t_s;
+  if (replay) return;
+  for (const auto& m : last_delivery_) measurement_out_.write(m);
+  counters_.samples_out += due.size();
+}
+
+void PlantService::publish_last_delivery() {
+  if (last_truth_) truth_out_.write(*last_truth_);  // the supervisor ignores a repeat
+  for (const auto& m : last_delivery_) measurement_out_.write(m);  // the twin too
+}
+
+void PlantService::resume_from_journal() {
+  journal_.emplace(options_.journal, std::string(kName) + " " + shell_.target_id() + " " + scenario_hash_);
+  if (journal_->other_run())
+    std::cerr << shell_.name() << ": " << options_.journal << " belonged to another run; starting afresh" << std::endl;
+  measure(true);  // the state before pulse 0
+  const double k = plant_.config().coupling_scale;
+  size_t n = 1;
+  for (const std::string& line : journal_->entries()) {
+    const PlantJournalEntry e = from_journal_line(line, ++n);
+    const mission::TwinState truth = plant_.state();
+    if (e.seq != truth.seq)
+      throw std::runtime_error(options_.journal + ": line " + std::to_string(n) + ": pulse " + std::to_string(e.seq) +
+                               " where the plant is at " + std::to_string(truth.seq));
+    const std::optional<trace::PulseOutput> real =
+        e.traced ? std::optional(mission::scaled_by_coupling(*e.traced, k)) : std::nullopt;
+    last_truth_ = to_wire(truth, k, real ? &*real : nullptr, false, shell_.target_id());
+    plant_.step(e.traced ? e.traced->delta_L_N_kgm2_s : Vec3::Zero());
+    measure(true);
+  }
+  if (!journal_->entries().empty())
+    std::cerr << shell_.name() << ": resuming from " << options_.journal << " at seq " << plant_.state().seq << " ("
+              << journal_->entries().size() << " pulses fired)" << std::endl;
 }
 
 void PlantService::advance() {
@@ -120,10 +155,13 @@ void PlantService::advance() {
     if (a == aims_.end() || d == disturbances_.end()) return;
     // The onboard chain's commanded aim and disturbance, fired on the true attitude.
     const auto out = firing_.fire(truth, from_wire(a->second), from_wire(d->second));
+    // On disk before anyone can see the pulse: a restarted plant steps through it.
+    if (journal_) journal_->append({to_journal_line({truth.seq, out})});
     const double k = plant_.config().coupling_scale;
     const std::optional<trace::PulseOutput> real =
         out ? std::optional(mission::scaled_by_coupling(*out, k)) : std::nullopt;
-    truth_out_.write(to_wire(truth, k, real ? &*real : nullptr, false, shell_.target_id()));
+    last_truth_ = to_wire(truth, k, real ? &*real : nullptr, false, shell_.target_id());
+    truth_out_.write(*last_truth_);
     plant_.step(out ? out->delta_L_N_kgm2_s : Vec3::Zero());
     aims_.erase(aims_.begin(), std::next(a));
     disturbances_.erase(disturbances_.begin(), std::next(d));
@@ -170,10 +208,20 @@ int PlantService::run() {
     return 0;
   }
   if (!shell_.wait_for_start(counters_)) return 0;
-  measure();  // the state before pulse 0
+  last_measurement_readers_ = measurement_out_.status().matched_readers;
+  if (options_.journal.empty()) {
+    measure();  // the state before pulse 0
+  } else {
+    resume_from_journal();
+    publish_last_delivery();
+  }
   while (!shell_.stopping()) {
     const uint64_t gen = shell_.wakeup().generation();
     shell_.poll_control();
+    // A reader that matched late (a restarted twin) missed the volatile delivery it waits for.
+    const int readers = measurement_out_.status().matched_readers;
+    if (readers > last_measurement_readers_) publish_last_delivery();
+    last_measurement_readers_ = readers;
     take_inputs();
     advance();
     publish_end_truth();

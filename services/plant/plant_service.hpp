@@ -19,6 +19,7 @@
 #include "mission/cores/target_model.hpp"
 #include "closed_loop_command.hpp"
 #include "kit/service_shell.hpp"
+#include "kit/state_journal.hpp"
 
 namespace despin::services {
 
@@ -26,6 +27,7 @@ struct PlantOptions {
   std::string feed_csv;  // also publish this measurement file (at its arrival times)
   bool no_sensors = false;  // publish only the file
   std::string report;    // at the end: JSON comparing the twin's last state with the truth
+  std::string journal;   // durable state: every fired pulse, replayed by a restarted plant (docs/faults.md)
   ClosedLoopOptions closed_loop;              // `despin-plant closed-loop ...`
   CLI::App* closed_loop_command = nullptr;    // set by add_flags
 };
@@ -52,12 +54,18 @@ class PlantService {
  private:
   void take_inputs();
   void advance();   // fires every pulse whose aim and disturbance are here, in seq order
-  void measure();   // samples the sensors at the current pulse instant and publishes what is due
+  // Samples the sensors at the current pulse instant and publishes what is due, then the
+  // delivery marker of the instant (docs/faults.md: a lockstep twin waits for it); `replay`:
+  // only keeps it as the last delivery.
+  void measure(bool replay = false);
+  void publish_last_delivery();  // again: for a reader that matched late (a restarted twin)
+  void resume_from_journal();    // --journal of this run: step through what the dead plant fired
   void write_report() const;
   void publish_end_truth();  // the true state after the last pulse, once the twin's run ended
 
   ServiceShell& shell_;
   PlantOptions options_;
+  std::string scenario_hash_;  // the journal's run
   mission::TargetModel model_;
   mission::PlantCore plant_;
   mission::FiringChain firing_;
@@ -71,6 +79,10 @@ class PlantService {
   bool have_twin_ = false;
   uint64_t published_ = 0;
   bool end_truth_published_ = false;
+  std::optional<StateJournal> journal_;
+  std::vector<despin::RotationMeasurement> last_delivery_;  // with its marker last
+  std::optional<despin::PlantTruth> last_truth_;
+  int last_measurement_readers_ = 0;
 };
 
 }  // namespace despin::services

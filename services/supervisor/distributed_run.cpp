@@ -151,11 +151,16 @@ class DistributedRun {
     return args;
   }
 
-  // The twin checkpoints its state where the supervisor says (open loop only: docs/faults.md),
-  // so that a twin killed and started again with the same flag resumes from it.
+  // The twin (and in a closed loop the plant) keep their durable state where the supervisor
+  // says, so that one killed and started again with the same flag resumes from it
+  // (docs/faults.md). A closed loop resumes exactly only in lockstep.
   std::map<std::string, std::vector<std::string>> per_service_args() const {
-    if (options_.twin_checkpoint.empty() || run_.closed_loop) return {};
-    return {{"despin-twin", {"--checkpoint", options_.twin_checkpoint}}};
+    std::map<std::string, std::vector<std::string>> args;
+    if (run_.closed_loop && !lockstep()) return args;
+    if (!options_.twin_checkpoint.empty()) args["despin-twin"] = {"--checkpoint", options_.twin_checkpoint};
+    if (run_.closed_loop && !options_.plant_journal.empty())
+      args["despin-plant"] = {"--journal", options_.plant_journal};
+    return args;
   }
 
   // Secure runs start the (Cyclone DDS) recorder after every service has authenticated with

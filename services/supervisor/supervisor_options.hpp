@@ -32,7 +32,11 @@ struct DistributedOptions {
   bool console_attached = false;    // a despin-console started by hand takes part (--console-attached)
   int console_port = 8765;
   std::string console_counters_path;  // the started console's exit line (OUT/console.json)
-  std::string twin_checkpoint;      // if set (open loop): despin-twin --checkpoint, removed after a good run
+  // Durable state for restarts (docs/faults.md), removed after a good run: despin-twin
+  // --checkpoint (open loop: its last state; closed lockstep loop: its journal) and
+  // despin-plant --journal (closed lockstep loop).
+  std::string twin_checkpoint;
+  std::string plant_journal;
   SupervisorTimeouts timeouts;
 };
 

@@ -1,5 +1,6 @@
 #include "twin_service.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <thread>
@@ -58,9 +59,6 @@ TwinService::TwinService(dds::Participant& participant, ServiceShell& shell,
     estimator_.emplace(mission::estimator_config(scn, model_));
     measurements_in_.emplace(participant);
     measurements_in_->on_data([this] { shell_.wakeup().notify(); });
-    if (!options_.checkpoint_path.empty())
-      throw std::invalid_argument("--checkpoint: a closed-loop twin (resync policy != none) has estimator "
-                                  "state that is not checkpointed (docs/faults.md)");
   }
   const auto pacing = scn.proto.run().pacing();
   if (pacing != scenario::PACING_LOCKSTEP) {
@@ -69,6 +67,11 @@ TwinService::TwinService(dds::Participant& participant, ServiceShell& shell,
     if (!(scale > 0.0)) throw std::invalid_argument("run.time_scale must be > 0");
     period_s_ = 1.0 / (scn.rep_rate_hz * scale);
   }
+  if (estimator_ && !options_.checkpoint_path.empty() && pacing_ != Pacing::kLockstep)
+    throw std::invalid_argument("--checkpoint: a closed-loop twin (resync policy != none) resumes only in "
+                                "lockstep pacing, where its journal replays exactly (docs/faults.md)");
+  gated_ = estimator_ && pacing_ == Pacing::kLockstep &&
+           std::find(peer_names_.begin(), peer_names_.end(), "despin-plant") != peer_names_.end();
 }
 
 despin::ServiceState TwinService::service_state() const {
@@ -78,21 +81,6 @@ despin::ServiceState TwinService::service_state() const {
 
 mission::TwinState TwinService::current() const {
   return estimator_ ? estimator_->twin_state() : core_.state();
-}
-
-void TwinService::take_measurements() {
-  if (!measurements_in_) return;
-  std::vector<mission::RotationMeasurement> batch;
-  for (const auto& m : measurements_in_->take_all()) {
-    if (const Rejection why = check_measurement(m, shell_.target_id())) {
-      counters_.rejected.add(*why, "RotationMeasurement", m.seq(), "from " + m.source());
-      continue;
-    }
-    ++counters_.samples_in;
-    batch.push_back(from_wire(m));
-  }
-  measurements_since_state_ += static_cast<uint32_t>(batch.size());
-  if (!batch.empty()) estimator_->add(batch);  // late ones are applied at their stamps
 }
 
 void TwinService::write_checkpoint() const {
@@ -116,9 +104,17 @@ void TwinService::resume_from_checkpoint() {
 }
 
 void TwinService::publish_state(bool repeat) {
+  if (repeat) {  // the last state again, as it was (its hold flag as now)
+    if (counters_.samples_out == 0) return;
+    last_state_.hold(shell_.paused());
+    state_out_.write(last_state_);
+    last_publish_ = Clock::now();
+    return;
+  }
   const mission::TwinState s = current();
-  // The state is applied once it is on disk, before anyone can act on it.
-  if (!repeat && !options_.checkpoint_path.empty()) write_checkpoint();
+  // The state is applied once it is on disk, before anyone can act on it (closed loop: the
+  // journal, publish_next_state).
+  if (!estimator_ && !options_.checkpoint_path.empty()) write_checkpoint();
   despin::TwinState w = to_wire(s, shell_.target_id());
   if (estimator_) {
     const mission::EstimateFigures e = mission::estimate_figures(estimator_->estimate());
@@ -138,7 +134,8 @@ void TwinService::publish_state(bool repeat) {
   w.rotational_energy_J(0.5 * s.omega_BN_B_rad_s.dot(core_.config().inertia_B_kgm2 * s.omega_BN_B_rad_s));
   w.capture_reached(s.omega_BN_B_rad_s.norm() < stop_.capture_rate_rad_s);
   w.end_of_run(end_of_run_);
-  state_out_.write(w);
+  last_state_ = w;
+  if (!replaying_) state_out_.write(w);
   ++counters_.samples_out;
   counters_.last_seq = s.seq;
   counters_.t_s = s.t_s;
@@ -178,10 +175,11 @@ void TwinService::publish_forecast(const mission::TwinState& s) {
   w.L_kgm2_s(f.L_kgm2_s);
   w.capture_L_kgm2_s(f.capture_L_kgm2_s);
   w.accepted_measurements(static_cast<uint32_t>(accepted));
-  forecast_out_.write(w);
+  if (!replaying_) forecast_out_.write(w);
 }
 
 void TwinService::apply(const despin::PulseResult* r) {
+  if (journal_ && !replaying_) journal_applied(r);  // on disk before it is applied
   if (r != nullptr && !r->held()) {
     const auto& d = r->delta_L_N_kgm2_s();
     forecaster_.add_pulse(current(), Vec3(d[0], d[1], d[2]), r->energy_fired_J());
@@ -272,8 +270,12 @@ int TwinService::run() {
   last_state_readers_ = state_out_.status().matched_readers;
   last_alive_tracers_ = pulse_in_.status().alive_writers;
 
-  if (!options_.checkpoint_path.empty()) resume_from_checkpoint();
-  publish_state(false);
+  if (estimator_ && !options_.checkpoint_path.empty()) {
+    resume_from_journal();  // publishes or waits, as the dead twin would have
+  } else {
+    if (!options_.checkpoint_path.empty()) resume_from_checkpoint();
+    state_pending_ = !publish_next_state();
+  }
   auto slot_end = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                      std::chrono::duration<double>(period_s_));
   std::optional<despin::PulseResult> result;  // PulseResult of the current seq, when arrived
@@ -302,10 +304,14 @@ int TwinService::run() {
       continue;
     }
     if (pacing_ == Pacing::kLockstep) {
-      if (result) {
+      if (state_pending_ && publish_next_state()) {
+        state_pending_ = false;
+        continue;
+      }
+      if (!state_pending_ && result) {
         apply(&*result);
         result.reset();
-        publish_state(false);
+        state_pending_ = !publish_next_state();
         continue;
       }
       if (now - last_publish_ > std::chrono::duration<double>(options_.resend_after_s)) {

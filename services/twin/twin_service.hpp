@@ -3,6 +3,8 @@
 
 #include <map>
 #include <optional>
+#include <set>
+#include <tuple>
 #include <string>
 #include <vector>
 
@@ -16,7 +18,9 @@
 #include "mission/cores/twin_core.hpp"
 #include "mission/estimation/twin_estimator.hpp"
 #include "kit/service_shell.hpp"
+#include "kit/state_journal.hpp"
 #include "twin_checkpoint.hpp"
+#include "twin_journal.hpp"
 
 namespace despin::services {
 
@@ -50,6 +54,13 @@ class TwinService {
   enum class Pacing { kLockstep, kRealtime };
   void publish_state(bool repeat);
   void apply(const despin::PulseResult* result);  // nullptr: missed / held, zero ΔL
+  // Closed loop (twin_closed_loop.cpp). A lockstep twin beside despin-plant publishes TwinState
+  // k only once the plant's delivery marker of pulse k's instant is here, with exactly that
+  // delivery as one estimator batch (as the in-process loop): the run is bit-identical.
+  // TwinState k (k = the current seq), if it may be published now: true when it was.
+  bool publish_next_state();
+  void resume_from_journal();  // --checkpoint of a closed-loop run: replay what the dead twin applied
+  void journal_applied(const despin::PulseResult* result);
   void housekeeping();
   void check_peers();
   mission::TwinState current() const;  // the twin core's state, or the estimator's
@@ -86,6 +97,17 @@ class TwinService {
   uint32_t measurements_since_state_ = 0, last_measurements_ = 0;
   std::chrono::steady_clock::time_point last_publish_{};
   std::chrono::steady_clock::time_point last_peer_check_{};  // a long gap: the twin itself stalled
+  despin::TwinState last_state_;  // the last TwinState published (a repeat writes it again)
+  bool gated_ = false;
+  bool state_pending_ = false;    // gated: the state after the last pulse waits for the delivery
+  std::optional<uint64_t> delivered_through_;  // the plant's last delivery marker
+  std::vector<mission::RotationMeasurement> batch_;  // gated: the delivery not yet applied
+  // Measurements already taken, (t_s, source, seq): a plant that republishes its last delivery
+  // (a reader matched late, it was restarted) is not applied twice. Older than the estimator's
+  // history are forgotten (they are too old to apply anyway).
+  std::set<std::tuple<double, std::string, uint64_t>> seen_;
+  std::optional<StateJournal> journal_;  // closed loop + --checkpoint
+  bool replaying_ = false;               // the journal's entries: nothing is written
 };
 
 }  // namespace despin::services

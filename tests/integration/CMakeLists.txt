@@ -87,3 +87,6 @@ despin_integration_test(validation 199 300)
 despin_integration_test(process_faults 170 600)
 # kill -STOP 5 s of every service in turn and of the supervisor, in one lockstep run (docs/faults.md).
 despin_integration_test(process_freezes 203 240)
+# kill -9 and restart of despin-plant and of the closed-loop twin, the plant frozen 5 s: the
+# closed lockstep loop resumes from their journals, byte-identical (docs/faults.md).
+despin_integration_test(closed_loop_restart 189 240)
