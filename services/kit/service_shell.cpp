@@ -1,5 +1,7 @@
 #include "kit/service_shell.hpp"
 
+#include <sys/mman.h>
+
 #include <sched.h>
 #include <unistd.h>
 
@@ -79,6 +81,14 @@ void set_rt_priority(int priority, const std::string& name) {
   if (sched_setscheduler(0, SCHED_FIFO, &p) != 0) {
     std::cerr << name << ": --rt-priority " << priority << " not applied (" << std::strerror(errno)
               << "); running with normal scheduling" << std::endl;
+    return;
+  }
+  // Every thread made from here on (DDS receive and event threads, TBB workers) inherits the
+  // policy. Memory is locked as it is touched (MCL_ONFAULT: no pre-faulting of reserved
+  // address space), so a page a real-time thread uses is never reclaimed and faulted back
+  // from disk under other processes' memory pressure.
+  if (mlockall(MCL_CURRENT | MCL_FUTURE | MCL_ONFAULT) != 0) {
+    std::cerr << name << ": memory not locked (" << std::strerror(errno) << "); running unlocked" << std::endl;
   }
 }
 

@@ -14,9 +14,9 @@
 #include "host_placement.hpp"
 #include "process_group.hpp"
 #include "console_process.hpp"
-#include "recorder_process.hpp"
-#include "recorder_restart.hpp"
+#include "operator_stop.hpp"
 #include "run_monitor.hpp"
+#include "run_recording.hpp"
 
 namespace despin::services {
 
@@ -49,17 +49,14 @@ class DistributedRun {
                  const mission::StopRule& stop, const DistributedOptions& options, const HostPlacement& hosts)
       : participant_(p), wakeup_(wakeup), scn_(scn), stop_(stop), options_(options), t_(options.timeouts),
         run_(run_set(scn, options)), dir_(service_dir(options.service_dir)), hosts_(hosts),
-        services_(dir_, services_for(scn)), monitor_(p, wakeup, scn, stop.max_pulses, run_) {
-    if (run_.recording) {
-      recorder_.emplace(dir_, options.record_path);
-      recorder_->set_launcher(launcher());
-    }
+        services_(dir_, services_for(scn)), monitor_(p, wakeup, scn, stop.max_pulses, run_),
+        recording_(dir_, options.record_path, options.security_dir, t_.discovery_s, t_.recorder_stop_s, launcher()) {
     if (options.console) console_.emplace(dir_, options.console_port, options.console_counters_path);
   }
 
   DistributedResult run(const mission::ProgressFn& progress) {
     try {
-      if (recorder_joins_last()) {
+      if (recording_.joins_last()) {
         monitor_.announce();
         services_.start(service_args(), per_service_args(), launcher());
         wait_for_heartbeats();
@@ -74,14 +71,14 @@ class DistributedRun {
       if (hosts_.active()) {
         std::vector<std::string> placed{"despin"};
         placed.insert(placed.end(), services_.names().begin(), services_.names().end());
-        if (recorder_) placed.push_back("despin-recorder");
+        if (recording_.on()) placed.push_back("despin-recorder");
         std::cerr << "despin run: hosts " << hosts_.describe(placed) << std::endl;
       }
       if (!options_.pid_file.empty()) services_.write_pid_file(options_.pid_file);
       wait_until_ready();
       // Once more for the recorder (belt and braces since the transient-local fix of
       // docs/mcap.md); the services read only the first.
-      if (recorder_) monitor_.announce();
+      if (recording_.on()) monitor_.announce();
       monitor_.command(despin::RUN_START);
       monitor_.start_clock();
       t_start_ = Clock::now();
@@ -90,15 +87,9 @@ class DistributedRun {
                 << stop_.max_pulses << " pulses at most)" << std::endl;
       collect(progress);
       const double wall_s = seconds_since(t_start_);
-      if (monitor_.operator_state().stopped) {  // the records end at the last state (docs/console.md)
-        std::cerr << "despin run: stopped by the operator (despin-console) at seq " << monitor_.last_seq() << std::endl;
-        monitor_.end_at_last_state();
-      }
+      end_at_operator_stop(monitor_);
       stop_all();
-      // A stopped run ends at its last state by design; a run that ended with a gap (its
-      // supervisor frozen, docs/faults.md) takes the missing samples from the recording.
-      if (!monitor_.operator_state().stopped && !monitor_.complete())
-        monitor_.complete_from_recording(recorder_->files());
+      complete_unless_stopped(monitor_, recording_);
       return result(wall_s);
     } catch (const Interrupted&) {
       stop_all();
@@ -153,23 +144,17 @@ class DistributedRun {
 
   // The twin (and in a closed loop the plant) keep their durable state where the supervisor
   // says, so that one killed and started again with the same flag resumes from it
-  // (docs/faults.md). A closed loop resumes exactly only in lockstep.
+  // (docs/faults.md). Lockstep only: a restart resumes exactly only there, and in real time a
+  // file written and renamed before every state put the twin's slot at the mercy of the disk
+  // (docs/hil.md, 100 Hz).
   std::map<std::string, std::vector<std::string>> per_service_args() const {
     std::map<std::string, std::vector<std::string>> args;
-    if (run_.closed_loop && !lockstep()) return args;
+    if (!lockstep()) return args;
     if (!options_.twin_checkpoint.empty()) args["despin-twin"] = {"--checkpoint", options_.twin_checkpoint};
     if (run_.closed_loop && !options_.plant_journal.empty())
       args["despin-plant"] = {"--journal", options_.plant_journal};
     return args;
   }
-
-  // Secure runs start the (Cyclone DDS) recorder after every service has authenticated with
-  // the supervisor: when a Fast DDS 2.9 participant authenticates with a Cyclone 0.10 one
-  // while it is still authenticating with other Fast DDS peers, the pair sometimes finishes
-  // the handshake but never matches its secure builtin endpoints (docs/security.md). The
-  // recorder still gets the latched scenario and run state, and the run starts only once the
-  // services have matched it.
-  bool recorder_joins_last() const { return recorder_ && !options_.security_dir.empty(); }
 
   void wait_for_heartbeats() {
     wait_for("no heartbeat after", [&] {
@@ -198,22 +183,6 @@ class DistributedRun {
     }
   }
 
-  // Even so, a secure pair sometimes stays unmatched (docs/security.md: ~1 of 4 secure recorded
-  // runs): not ready 10 s after the recorder joined, a new recorder authenticates afresh with
-  // the idle services. Before START (nothing lost); at most kRecorderAttempts, said every time.
-  static constexpr int kRecorderAttempts = 3;
-  bool recorder_stuck() const {
-    return recorder_joins_last() && recorder_attempts_ < kRecorderAttempts &&
-           Clock::now() - recorder_started_at_ > std::chrono::seconds(10);
-  }
-  void restart_recorder(const std::string& waiting) {
-    std::cerr << "despin run: secure services not ready 10 s after despin-recorder joined (" << waiting
-              << "); restarting the recorder (attempt " << recorder_attempts_ + 1 << " of " << kRecorderAttempts
-              << ", docs/security.md)" << std::endl;
-    recorder_->stop(t_.recorder_stop_s);
-    start_recorder();
-  }
-
   // The operator console listens before the services start; they wait for its readers.
   void start_console() {
     if (!console_) return;
@@ -223,37 +192,21 @@ class DistributedRun {
               << options_.console_port << "/)" << std::endl;
   }
 
-  void start_recorder() {
-    if (!recorder_) return;
-    recorder_->start(participant_.domain_id(), options_.security_dir);
-    recorder_started_ = true;
-    recorder_started_at_ = Clock::now();
-    ++recorder_attempts_;
-    // The recorder listens before the scenario is announced and the run starts.
-    if (!monitor_.wait_for_recorder(std::chrono::milliseconds(static_cast<int64_t>(t_.discovery_s * 1000)))) {
-      throw std::runtime_error("despin-recorder did not subscribe within " + fmt_s(t_.discovery_s) +
-                               (recorder_->running() ? "" : " (" + recorder_->description() + ")"));
-    }
-  }
+  void start_recorder() { recording_.start(monitor_, participant_.domain_id()); }
 
   // A child that ended: an error naming it, unless a replacement may come (a recorder is
-  // replaced by the supervisor itself, recorder_restart.hpp).
+  // replaced by the supervisor itself, run_recording.hpp).
   void check_children() {
     if (wakeup_.stop_requested())
       throw Interrupted("interrupted at seq " + std::to_string(monitor_.last_seq()) + "; services stopped");
-    if (recorder_ && recorder_started_ && !recorder_->running()) {
-      if (!started_ || recorder_->files().size() > kRecorderRestarts)
-        throw std::runtime_error(recorder_->description() + "; the services were stopped");
-      replace_dead_recorder(*recorder_, monitor_, participant_.domain_id(), options_.security_dir, lockstep(),
-                            t_.discovery_s);
-    }
+    recording_.check(monitor_, participant_.domain_id(), started_, lockstep());
     // Before the start the services wait for the console's readers; after it, a console
     // that dies costs the operator the view, not the run.
     if (console_ && console_started_ && !started_ && !console_->running())
       throw std::runtime_error(console_->description() + " before the run started; the services were stopped");
     for (const std::string& what : services_.take_ended()) {
       // Its exit may be seen before the operator's STOP that caused it: up to 1 s for that.
-      if (started_ && monitor_.operator_stopped_within(std::chrono::seconds(1))) return;
+      if (started_ && exit_from_operator_stop(monitor_)) return;
       if (t_.replace_grace_s <= 0.0 || !started_) {
         throw std::runtime_error(what + (started_ ? " during the run at seq " + std::to_string(monitor_.last_seq())
                                                   : " before it was ready") + "; the other services were stopped");
@@ -267,7 +220,7 @@ class DistributedRun {
   void wait_until_ready() {
     wait_for("services not ready after", [&] {
       const std::string waiting = monitor_.not_ready(services_.names());
-      if (!waiting.empty() && recorder_stuck()) restart_recorder(waiting);
+      recording_.restart_if_stuck(monitor_, participant_.domain_id(), waiting);
       return waiting.empty() ? waiting : ": " + waiting;
     });
   }
@@ -295,7 +248,7 @@ class DistributedRun {
       }
       if (monitor_.end_seen() && !end_seen) end_seen = Clock::now();
       if (end_seen && seconds_since(*end_seen) > (lockstep() ? t_.end_wait_lockstep_s : t_.end_wait_realtime_s)) {
-        if (recorder_) return;  // the rest from the recording once it is closed (RunMonitor)
+        if (recording_.on()) return;  // the rest from the recording once it is closed (RunMonitor)
         throw std::runtime_error("pulse-cycle samples lost: " + monitor_.first_gap());
       }
       const double quiet = seconds_since(monitor_.last_progress());
@@ -323,10 +276,7 @@ class DistributedRun {
         if (started_) std::cerr << "despin run: " << what << " while stopping" << std::endl;
       monitor_.take_status();  // the services' last heartbeats (final counters)
     }
-    if (recorder_) {
-      recorder_->stop(t_.recorder_stop_s);
-      recorder_->recover_cut_files();
-    }
+    recording_.stop();
     if (console_) console_->stop(t_.stop_s);
   }
 
@@ -351,7 +301,7 @@ class DistributedRun {
     f.latency = stage_latencies(monitor_.arrivals(), f.pulses);
     monitor_.add_service_figures(f);
     out.report = to_json(f);
-    if (recorder_) out.report["recording"] = recorder_->report();
+    if (recording_.on()) out.report["recording"] = recording_.report();
     if (console_) out.report["console"] = console_->report();
     const auto& op = monitor_.operator_state();
     if (op.commands > 0) out.report["operator"] = {{"commands", op.commands}, {"stopped", op.stopped}};
@@ -369,14 +319,11 @@ class DistributedRun {
   const HostPlacement& hosts_;
   ProcessGroup services_;
   RunMonitor monitor_;
-  std::optional<RecorderProcess> recorder_;
+  RunRecording recording_;
   std::optional<ConsoleProcess> console_;
   std::vector<std::string> dead_;
   bool started_ = false;
-  bool recorder_started_ = false;
   bool console_started_ = false;  // a secure run starts it after the services' first heartbeats
-  int recorder_attempts_ = 0;
-  Clock::time_point recorder_started_at_ = Clock::now();
   Clock::time_point t_start_ = Clock::now();
 };
 

@@ -66,6 +66,7 @@ TwinService::TwinService(dds::Participant& participant, ServiceShell& shell,
     const double scale = pacing == scenario::PACING_SCALED ? scn.proto.run().time_scale() : 1.0;
     if (!(scale > 0.0)) throw std::invalid_argument("run.time_scale must be > 0");
     period_s_ = 1.0 / (scn.rep_rate_hz * scale);
+    slot_misses_ = SlotMisses(period_s_);
   }
   if (estimator_ && !options_.checkpoint_path.empty() && pacing_ != Pacing::kLockstep)
     throw std::invalid_argument("--checkpoint: a closed-loop twin (resync policy != none) resumes only in "
@@ -323,9 +324,11 @@ int TwinService::run() {
     // Real time: pulse k's slot ends at slot_end; whatever arrived by then is applied.
     if (now >= slot_end) {
       if (!result) ++counters_.deadline_misses;
+      slot_misses_.slot_checked(k, std::chrono::duration<double>(now - slot_end).count(), !result);
       apply(result ? &*result : nullptr);
       result.reset();
       publish_state(false);
+      slot_misses_.state_published(k + 1, std::chrono::duration<double>(Clock::now() - slot_end).count());
       slot_end += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period_s_));
       continue;
     }
@@ -338,6 +341,7 @@ int TwinService::run() {
               << " rejected (gate), " << c.late << " late, " << c.too_old << " too old; k = "
               << e.coupling_scale << " +- " << std::sqrt(e.P(6, 6)) << " at seq " << e.seq << std::endl;
   }
+  if (const std::string m = slot_misses_.summary(); !m.empty()) std::cerr << shell_.name() << ": " << m << std::endl;
   shell_.beat(despin::SERVICE_STOPPING, counters_, {}, true);
   state_out_.wait_for_acknowledgments(std::chrono::seconds(5));
   forecast_out_.wait_for_acknowledgments(std::chrono::seconds(5));

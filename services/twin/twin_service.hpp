@@ -20,6 +20,7 @@
 #include "kit/service_shell.hpp"
 #include "kit/state_journal.hpp"
 #include "twin_checkpoint.hpp"
+#include "slot_misses.hpp"
 #include "twin_journal.hpp"
 
 namespace despin::services {
@@ -108,6 +109,7 @@ class TwinService {
   std::set<std::tuple<double, std::string, uint64_t>> seen_;
   std::optional<StateJournal> journal_;  // closed loop + --checkpoint
   bool replaying_ = false;               // the journal's entries: nothing is written
+  SlotMisses slot_misses_{0.02};         // real time: why each slot was missed
 };
 
 }  // namespace despin::services

@@ -1,0 +1,64 @@
+// The recording of a distributed run (docs/mcap.md, docs/faults.md): despin-recorder started
+// before the services (after them on a secure domain), restarted before START when a secure
+// match stays stuck, and replaced on the next file when it dies during the run.
+//
+// Replacement ("recorder killed"): run.mcap, then run.2.mcap, ... A lockstep run is paused
+// (RunControl PAUSE) until the new recorder has subscribed, so that it gets from the writers'
+// history (the last 1024 samples per topic) everything the dead one had not flushed; a
+// real-time run goes on (1024 samples are 10 s at 100 Hz). The cut file is recovered in place
+// when the run ends (RecorderProcess::recover_cut_files); `despin report A.mcap B.mcap` joins
+// the files.
+#pragma once
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "recorder_process.hpp"
+#include "run_monitor.hpp"
+
+namespace despin::services {
+
+inline constexpr size_t kRecorderRestarts = 3;  // recorder deaths a run survives
+
+class RunRecording {
+ public:
+  // `record_path` empty: no recording (every call is a no-op).
+  RunRecording(const std::string& dir, const std::string& record_path, const std::string& security_dir,
+               double discovery_s, double stop_s, Launcher launch);
+  bool on() const { return recorder_.has_value(); }
+  // Secure runs start the (Cyclone DDS) recorder after every service has authenticated with
+  // the supervisor: when a Fast DDS 2.9 participant authenticates with a Cyclone 0.10 one
+  // while it is still authenticating with other Fast DDS peers, the pair sometimes finishes
+  // the handshake but never matches its secure builtin endpoints (docs/security.md). The
+  // recorder still gets the latched scenario and run state, and the run starts only once the
+  // services have matched it.
+  bool joins_last() const { return on() && !security_dir_.empty(); }
+  // Starts it and waits until it has subscribed the latched topics (throws after discovery_s).
+  void start(RunMonitor& monitor, int domain_id);
+  // Before START, on a secure domain: not ready 10 s after the recorder joined, a new recorder
+  // authenticates afresh (at most kStartAttempts, said every time). `waiting`: what is missing.
+  void restart_if_stuck(RunMonitor& monitor, int domain_id, const std::string& waiting);
+  // A recorder that ended: before START an error; during the run it is replaced (at most
+  // kRecorderRestarts times, then an error).
+  void check(RunMonitor& monitor, int domain_id, bool run_started, bool lockstep);
+  // Stops it (SIGINT, SIGKILL after stop_s) and rebuilds the files a death left cut.
+  void stop();
+  const std::vector<std::string>& files() const;
+  nlohmann::json report() const { return recorder_->report(); }
+
+ private:
+  static constexpr int kStartAttempts = 3;
+  void replace_dead(RunMonitor& monitor, int domain_id, bool lockstep);
+
+  std::optional<RecorderProcess> recorder_;
+  std::string security_dir_;
+  double discovery_s_, stop_s_;
+  bool started_ = false;
+  int attempts_ = 0;
+  std::chrono::steady_clock::time_point started_at_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace despin::services
