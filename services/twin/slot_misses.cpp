@@ -2,6 +2,7 @@
 
 #include <sys/resource.h>
 
+#include <ctime>
 #include <cstdio>
 
 namespace despin::services {
@@ -11,6 +12,11 @@ long involuntary_switches() {
   rusage u{};
   getrusage(RUSAGE_THREAD, &u);
   return u.ru_nivcsw;
+}
+double thread_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 }  // namespace
 
@@ -22,7 +28,13 @@ void SlotMisses::state_published(uint64_t seq, double late_s) {
 void SlotMisses::slot_checked(uint64_t seq, double late_s, bool missed) {
   const long switches = involuntary_switches();
   const bool preempted = switches_at_check_ >= 0 && switches > switches_at_check_;
+  const double cpu_s = thread_cpu_s();
+  const auto now = std::chrono::steady_clock::now();
+  const double cpu_used_ms = (cpu_s - cpu_at_check_s_) * 1e3;
+  const double since_ms = std::chrono::duration<double, std::milli>(now - at_check_).count();
   switches_at_check_ = switches;
+  cpu_at_check_s_ = cpu_s;
+  at_check_ = now;
   if (!missed) return;
   const char* why;
   if (late_s > half_slot_s_) {
@@ -40,10 +52,12 @@ void SlotMisses::slot_checked(uint64_t seq, double late_s, bool missed) {
     worst_seq_ = seq;
   }
   if (first_.size() < 10) {
-    char b[160];
-    std::snprintf(b, sizeof b, "seq %llu %s: slot checked %.2f ms late, state out %.2f ms into its slot",
+    char b[224];
+    std::snprintf(b, sizeof b,
+                  "seq %llu %s: slot checked %.2f ms late, state out %.2f ms into its slot, twin on CPU %.2f ms "
+                  "of the %.2f ms since its previous check",
                   static_cast<unsigned long long>(seq), why, late_s * 1e3,
-                  state_seq_ == seq ? state_late_s_ * 1e3 : -1.0);
+                  state_seq_ == seq ? state_late_s_ * 1e3 : -1.0, cpu_used_ms, since_ms);
     first_.push_back(b);
   }
 }

@@ -4,7 +4,9 @@
 //   twin late    the twin's own slot check ran more than half a slot late: it was not on a
 //                CPU — "preempted" when its thread was switched out involuntarily meanwhile
 //                (another task of the same or higher priority), else "not woken" (its wakeup
-//                waited: a non-preemptible kernel path, a blocking call);
+//                waited: a non-preemptible kernel path, a blocking call); the line of each
+//                miss also says how much CPU the twin's thread used since its previous check
+//                (busy on its own work, or off the CPU);
 //   state late   TwinState k went out more than half a slot after the slot began (the twin
 //                catching up after a stall, or its publication itself slow);
 //   answer late  the state was on time: jitter, optimiser or tracer did not answer in the slot.
@@ -33,6 +35,8 @@ class SlotMisses {
   uint64_t state_seq_ = 0;
   double state_late_s_ = 0.0;
   long switches_at_check_ = -1;  // the thread's involuntary context switches at the last check
+  double cpu_at_check_s_ = 0.0;   // the thread's CPU time at the last check
+  std::chrono::steady_clock::time_point at_check_{};
   uint64_t twin_preempted_ = 0, twin_not_woken_ = 0, state_late_ = 0, answer_late_ = 0;
   double worst_check_late_s_ = 0.0;
   uint64_t worst_seq_ = 0;

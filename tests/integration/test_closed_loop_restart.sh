@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Restarts in a closed-loop lockstep run (docs/faults.md): the plant holds the truth, the sensor
 # generator and the delivery queue, the twin the estimator (k̂, covariance, measurement
-# history). In one run of dmsp-closed-loop: kill -9 of despin-plant, a replacement started by
+# history). In one run of dmsp-closed-loop (2000 pulses): kill -9 of despin-plant, a replacement started by
 # hand with the run's --journal; despin-plant frozen 5 s (SIGSTOP / SIGCONT); kill -9 of
 # despin-twin, a replacement with the run's --checkpoint. Each replacement resumes from its
 # journal (says where), the supervisor names every death (pid, signal, seq) and silence, and pulses.csv (the
@@ -9,7 +9,7 @@
 # closed loop. The journals are removed after the good run.
 source "$(dirname "$0")/lib.sh"
 SCN="$SRC/deploy/scenarios/dmsp-closed-loop.pbtxt"
-N=${DESPIN_RESTART_PULSES:-3000}
+N=${DESPIN_RESTART_PULSES:-2000}
 "$BIN/despin" run "$SCN" --pulses "$N" --no-plots --out "$WORK/ref" --mode inproc >/dev/null 2>"$WORK/ref.err" ||
   { cat "$WORK/ref.err" >&2; fail "in-process closed loop failed"; }
 

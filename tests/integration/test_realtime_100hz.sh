@@ -27,6 +27,8 @@ if [[ $SPLIT == 1 ]]; then
     echo "$h: $(ip netns exec "$ns" cat /proc/net/snmp | udp_drops /dev/stdin)"
   done
 fi
+# Why each slot was missed, by the twin (docs/hil.md): the late stage of every miss.
+sed -n '/despin-twin: [0-9]* deadline misses/,/^[^ ]/p' "$WORK/rt.log" | grep -v '^despin-[a-z]*: [^0-9]' || true
 misses=$(json "$S" 'j["distributed"]["deadline_misses"]')
 p99=$(json "$S" 'j["distributed"]["latency_ms"]["state_to_result"]["p99_ms"]')
 wall=$(json "$S" 'j["distributed"]["wall_time_s"]')
