@@ -61,7 +61,8 @@ despin_integration_test(realtime_100hz 187 150 RUN_SERIAL TRUE)
 # The split 100 Hz run (test_hosts_realtime_100hz.sh, by hand or bench BM_Realtime100Hz/1) is
 # not registered: in 2 of about 9 runs the ground host's tracer discovered none of the onboard
 # Fast DDS participants within 60 s (docs/hil.md, open). A test that fails for a cause not yet
-# found is a bug to fix, not a check to keep in the suite.
+# found is a bug to fix, not a check to keep in the suite. (Session 5: 27 of 27 full runs
+# passed since the descriptor-inheritance fix, at load up to 28; cause still not shown.)
 # The operator console (docs/console.md): its Foxglove WebSocket feed equals the recording.
 if(DESPIN_CONSOLE_NODE_TESTS)
   despin_integration_test(console_feed 185 300)
@@ -87,3 +88,6 @@ despin_integration_test(validation 199 300)
 despin_integration_test(process_faults 170 600)
 # kill -STOP 5 s of every service in turn and of the supervisor, in one lockstep run (docs/faults.md).
 despin_integration_test(process_freezes 203 240)
+# kill -9 and restart of despin-plant and of the closed-loop twin, the plant frozen 5 s: the
+# closed lockstep loop resumes from their journals, byte-identical (docs/faults.md).
+despin_integration_test(closed_loop_restart 189 240)
