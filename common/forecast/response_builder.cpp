@@ -1,7 +1,12 @@
 #include "forecast/response_builder.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
+#include <mutex>
 #include <stdexcept>
+#include <thread>
 
 namespace despin::forecast {
 
@@ -51,35 +56,73 @@ double roll_about_line_of_sight(const Quat& q_BN, const Vec3& laser_position_N_m
   return std::remainder(2.0 * std::atan2(d.vec().dot(los_N), d.w()), 2.0 * units::kPi);
 }
 
+namespace {
+
+// Node (i, j) of `grid`: the optimiser's aim at the node's pose and the pulse it fires.
+void fill_node(optimise::AimOptimiser& optimiser, const BuildContext& ctx, ResponseGrid& grid, int i, int j,
+               uint64_t seq) {
+  const Quat q_BN = pose_for_view(grid.view_B(i, j), ctx.laser_position_N_m, ctx.roll_rad);
+  const optimise::AimDecision aim = optimiser.step({seq, q_BN, ctx.omega_BN_B_rad_s, ctx.laser_position_N_m});
+  PulseResponse& r = grid.node(i, j);
+  if (aim.hold_fire) return;
+  trace::PulseInput in;
+  in.q_BN = q_BN;
+  in.laser_position_N_m = ctx.laser_position_N_m;
+  in.aim_dir_N = aim.aim_dir_N;
+  const trace::PulseOutput out = ctx.tracer->fire(in);
+  r.delta_L_B_kgm2_s = out.delta_L_B_kgm2_s;
+  r.delta_p_B_Ns = out.delta_p_B_Ns;
+  r.energy_on_target_J = out.energy_on_target_J;
+  r.energy_restricted_J = out.energy_restricted_J;
+  r.fired = 1.0;
+}
+
+}  // namespace
+
 ResponseGrid build_response_grid(optimise::AimOptimiser& optimiser, const BuildContext& ctx,
                                  const ResponseGridSpec& spec, const BuildProgress& progress) {
+  return build_response_grid(std::vector<optimise::AimOptimiser*>{&optimiser}, ctx, spec, progress);
+}
+
+ResponseGrid build_response_grid(const std::vector<optimise::AimOptimiser*>& optimisers, const BuildContext& ctx,
+                                 const ResponseGridSpec& spec, const BuildProgress& progress) {
   if (ctx.tracer == nullptr) throw std::invalid_argument("forecast: build_response_grid needs a tracer");
+  if (optimisers.empty() || std::find(optimisers.begin(), optimisers.end(), nullptr) != optimisers.end()) {
+    throw std::invalid_argument("forecast: build_response_grid needs at least one optimiser, none null");
+  }
   ResponseGrid grid(spec);
   const uint64_t total = grid.size();
-  uint64_t done = 0;
-  optimiser.reset();
-  for (int j = 0; j < spec.elevation_nodes; ++j) {
-    for (int i = 0; i < spec.azimuth_nodes; ++i) {
-      const Quat q_BN = pose_for_view(grid.view_B(i, j), ctx.laser_position_N_m, ctx.roll_rad);
-      const optimise::AimDecision aim =
-          optimiser.step({done, q_BN, ctx.omega_BN_B_rad_s, ctx.laser_position_N_m});
-      PulseResponse& r = grid.node(i, j);
-      if (!aim.hold_fire) {
-        trace::PulseInput in;
-        in.q_BN = q_BN;
-        in.laser_position_N_m = ctx.laser_position_N_m;
-        in.aim_dir_N = aim.aim_dir_N;
-        const trace::PulseOutput out = ctx.tracer->fire(in);
-        r.delta_L_B_kgm2_s = out.delta_L_B_kgm2_s;
-        r.delta_p_B_Ns = out.delta_p_B_Ns;
-        r.energy_on_target_J = out.energy_on_target_J;
-        r.energy_restricted_J = out.energy_restricted_J;
-        r.fired = 1.0;
+  const uint64_t n_az = static_cast<uint64_t>(spec.azimuth_nodes);
+  std::atomic<uint64_t> done{0};
+  std::mutex progress_mutex;
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  // Thread t fills the nodes [t·total/T, (t+1)·total/T) in index order with optimiser t. A node
+  // depends only on its pose (the optimiser's maps are scratch, rewritten every step), so the
+  // grid is the same for any T.
+  auto work = [&](size_t t) {
+    try {
+      optimise::AimOptimiser& opt = *optimisers[t];
+      opt.reset();
+      const uint64_t T = optimisers.size(), lo = t * total / T, hi = (t + 1) * total / T;
+      for (uint64_t n = lo; n < hi; ++n) {
+        fill_node(opt, ctx, grid, static_cast<int>(n % n_az), static_cast<int>(n / n_az), n);
+        const uint64_t d = ++done;
+        if (progress) {
+          std::lock_guard<std::mutex> lock(progress_mutex);
+          progress(d, total);
+        }
       }
-      ++done;
-      if (progress) progress(done, total);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(error_mutex);
+      if (!error) error = std::current_exception();
     }
-  }
+  };
+  std::vector<std::thread> threads;
+  for (size_t t = 1; t < optimisers.size(); ++t) threads.emplace_back(work, t);
+  work(0);
+  for (std::thread& th : threads) th.join();
+  if (error) std::rethrow_exception(error);
   return grid;
 }
 

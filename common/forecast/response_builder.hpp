@@ -1,8 +1,8 @@
 // Builds a ResponseGrid from the real aim optimiser and tracer (docs/forecast.md):
 // at every node the target is posed so the laser is seen along the node's view direction,
 // the optimiser picks its aim exactly as in the pulse cycle, and the tracer fires the pulse
-// (undisturbed: the nominal pointing the optimiser plans for). Deterministic: the nodes are
-// visited in index order with one optimiser, so the grid does not depend on threads.
+// (undisturbed: the nominal pointing the optimiser plans for). Deterministic: a node depends
+// only on its pose, so the grid does not depend on how many threads build it.
 //
 // Pose of a node: q_BN takes v_B onto the unit laser direction in N and the part of z_B across
 // v_B onto the part of z_N across the line of sight (roll 0). For a flat spin about z_B with L
@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 #include "forecast/response_grid.hpp"
 #include "optimise/aim_optimiser.hpp"
@@ -33,6 +34,11 @@ using BuildProgress = std::function<void(uint64_t done, uint64_t total)>;
 // The optimiser keeps state (its maps): one build at a time per optimiser. Throws
 // std::invalid_argument for a missing tracer or a laser at the origin.
 ResponseGrid build_response_grid(optimise::AimOptimiser& optimiser, const BuildContext& ctx,
+                                 const ResponseGridSpec& spec, const BuildProgress& progress = {});
+// The same on len(optimisers) threads (one optimiser each, all over the same scene and tracer):
+// thread t fills the t-th contiguous share of the nodes. The grid is the same for any number of
+// optimisers (a node depends only on its pose). progress is called under a lock.
+ResponseGrid build_response_grid(const std::vector<optimise::AimOptimiser*>& optimisers, const BuildContext& ctx,
                                  const ResponseGridSpec& spec, const BuildProgress& progress = {});
 
 // The pose the builder uses for a view direction (exposed for tests and the run loop).

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "forecast/response_builder.hpp"
 
@@ -10,7 +11,7 @@ namespace despin::forecast {
 namespace {
 
 // x on the lattice of integers: the cell below and the fraction to the next (0 on a node).
-std::pair<int, double> lattice(double x) {
+std::pair<int, double> lattice_point(double x) {
   const double nearest = std::round(x);
   if (std::abs(x - nearest) < 1e-6) return {static_cast<int>(nearest), 0.0};
   const double k0 = std::floor(x);
@@ -19,18 +20,46 @@ std::pair<int, double> lattice(double x) {
 
 }  // namespace
 
-RollModel::RollModel(double roll_step_rad, double elevation_step_rad, Vec3 laser_position_N_m, CellMaker make_cell,
-                     bool interpolate)
-    : step_(roll_step_rad), el_step_(elevation_step_rad), laser_N_(std::move(laser_position_N_m)),
-      make_(std::move(make_cell)), interpolate_(interpolate) {
+RollModel::RollModel(double roll_unit_rad, double elevation_unit_rad, Vec3 laser_position_N_m, CellMaker make_cell,
+                     std::vector<Lattice> lattices)
+    : step_(roll_unit_rad), el_step_(elevation_unit_rad), laser_N_(std::move(laser_position_N_m)),
+      make_(std::move(make_cell)), lattices_(std::move(lattices)) {
   if (!(step_ > 0.0) || step_ > units::kPi) throw std::invalid_argument("RollModel: roll step must be in (0, pi]");
   if (!(el_step_ > 0.0) || el_step_ > 0.5 * units::kPi) {
     throw std::invalid_argument("RollModel: elevation step must be in (0, pi/2]");
   }
   if (!make_) throw std::invalid_argument("RollModel: needs a cell maker");
+  if (lattices_.empty()) throw std::invalid_argument("RollModel: needs at least one lookup lattice");
   n_ = std::max(1, static_cast<int>(std::lround(2.0 * units::kPi / step_)));
   step_ = 2.0 * units::kPi / n_;
+  for (const Lattice& l : lattices_) {
+    if (l.roll_units < 1 || l.elevation_units < 1 || n_ % l.roll_units != 0) {
+      throw std::invalid_argument("RollModel: a lookup lattice's roll units (" + std::to_string(l.roll_units) +
+                                  ") must divide the " + std::to_string(n_) +
+                                  " roll cells of a turn, its elevation units (" +
+                                  std::to_string(l.elevation_units) + ") must be >= 1");
+    }
+  }
+  for (size_t i = 1; i < lattices_.size(); ++i) {
+    if (!(lattices_[i].min_sweep_rad >= lattices_[i - 1].min_sweep_rad)) {
+      throw std::invalid_argument("RollModel: lookup lattices must be in ascending min_sweep_rad");
+    }
+  }
+  lookups_.assign(lattices_.size(), 0);
 }
+
+size_t RollModel::for_sweep(double sweep_rad) const {
+  size_t best = 0;
+  for (size_t i = 0; i < lattices_.size(); ++i) {
+    if (lattices_[i].min_sweep_rad <= sweep_rad) best = i;
+  }
+  return best;
+}
+
+RollModel::RollModel(double roll_step_rad, double elevation_step_rad, Vec3 laser_position_N_m, CellMaker make_cell,
+                     bool interpolate)
+    : RollModel(roll_step_rad, elevation_step_rad, std::move(laser_position_N_m), std::move(make_cell),
+                std::vector<Lattice>{{1, 1, interpolate, 0.0}}) {}
 
 RollModel RollModel::uniform(ResponseGrid grid, Vec3 laser_position_N_m) {
   RollModel m(units::kPi, 0.5 * units::kPi, std::move(laser_position_N_m),
@@ -54,15 +83,18 @@ const ResponseGrid& RollModel::cell(int k, int j) {
   return it->second;
 }
 
-PulseResponse RollModel::at(const Quat& q_BN) {
-  const Vec3 view_B = q_BN.conjugate() * laser_N_;
-  const double el = std::asin(std::clamp(view_B.normalized().z(), -1.0, 1.0));
-  if (uniform_) {
-    el_min_ = std::min(el_min_, el);
-    el_max_ = std::max(el_max_, el);
-    return cell(0, 0).at(view_B);
-  }
-  const double roll = roll_about_line_of_sight(q_BN, laser_N_);
+ViewAngles RollModel::angles(const Quat& q_BN) const {
+  ViewAngles a;
+  a.view_B = q_BN.conjugate() * laser_N_;
+  a.elevation_rad = std::asin(std::clamp(a.view_B.normalized().z(), -1.0, 1.0));
+  a.roll_rad = uniform_ ? 0.0 : roll_about_line_of_sight(q_BN, laser_N_);
+  return a;
+}
+
+PulseResponse RollModel::at(const ViewAngles& a, size_t which) {
+  const Lattice& l = lattices_.at(which);
+  ++lookups_[which];
+  const double roll = a.roll_rad, el = a.elevation_rad;
   if (!seen_) {
     roll_min_ = roll_max_ = roll;
     el_min_ = el_max_ = el;
@@ -72,15 +104,18 @@ PulseResponse RollModel::at(const Quat& q_BN) {
   roll_max_ = std::max(roll_max_, roll);
   el_min_ = std::min(el_min_, el);
   el_max_ = std::max(el_max_, el);
-  if (!interpolate_) {
-    return cell(static_cast<int>(std::lround(roll / step_)), static_cast<int>(std::lround(el / el_step_))).at(view_B);
+  if (uniform_) return cell(0, 0).at(a.view_B);
+  const double x = roll / (step_ * l.roll_units), y = el / (el_step_ * l.elevation_units);
+  if (!l.interpolate) {
+    return cell(static_cast<int>(std::lround(x)) * l.roll_units, static_cast<int>(std::lround(y)) * l.elevation_units)
+        .at(a.view_B);
   }
-  const auto [k0, fr] = lattice(roll / step_);
-  const auto [j0, fe] = lattice(el / el_step_);
+  const auto [k0, fr] = lattice_point(x);
+  const auto [j0, fe] = lattice_point(y);
   // Cells at a zero weight are not needed (and not built).
   auto along_roll = [&](int j) {
-    const PulseResponse a = cell(k0, j).at(view_B);
-    return fr == 0.0 ? a : blend(a, cell(k0 + 1, j).at(view_B), fr);
+    const PulseResponse lo = cell(k0 * l.roll_units, j * l.elevation_units).at(a.view_B);
+    return fr == 0.0 ? lo : blend(lo, cell((k0 + 1) * l.roll_units, j * l.elevation_units).at(a.view_B), fr);
   };
   const PulseResponse low = along_roll(j0);
   return fe == 0.0 ? low : blend(low, along_roll(j0 + 1), fe);

@@ -1,43 +1,76 @@
 // The response model over the whole attitude (docs/forecast.md): cells on a lattice of the
-// target's roll about the line of sight (k · roll_step) and of the view's elevation in B
-// (j · elevation_step), each a ResponseGrid over the view's azimuth at that roll and
-// elevation, built when a pulse first needs it, bilinear in roll and elevation between the
-// four cells around the attitude. The roll matters although the laser sees the same body
-// from the same direction: the optimiser's merit map has its pixel grid fixed in N (the beam
-// frame), and on DMSP a 3° roll doubles the exact ΔL_z per revolution. The elevation matters
-// as soon as L tilts toward the laser: 0.36° moves DMSP's ΔL_z by 5 % (docs/forecast.md).
+// target's roll about the line of sight (k · roll_unit) and of the view's elevation in B
+// (j · elevation_unit), each a ResponseGrid over the view's azimuth at that roll and
+// elevation, built when a pulse first needs it. The roll matters although the laser sees the
+// same body from the same direction: the optimiser's merit map has its pixel grid fixed in N
+// (the beam frame), and on DMSP a 3° roll doubles the exact ΔL_z per revolution. The
+// elevation matters as soon as L tilts toward the laser: 0.36° moves DMSP's ΔL_z by 5 %.
+//
+// A lookup reads the cells of one of several lattices on that unit lattice (Lattice: every
+// roll_units-th and elevation_units-th cell, the nearest one or bilinear between the four
+// around), chosen by the caller: ModelPulseSource picks the lattice by how far the attitude
+// swept over the last revolution (the "hold" lattice while it holds still, a coarse bilinear
+// one while it nutates). Lattices share the cells where they meet.
 #pragma once
 
 #include <cstdint>
 #include <functional>
 #include <map>
 #include <utility>
+#include <vector>
 
 #include "forecast/response_grid.hpp"
 
 namespace despin::forecast {
 
+// A lookup lattice: cells every roll_units × elevation_units of the model's unit lattice.
+struct Lattice {
+  int roll_units = 1, elevation_units = 1;  // ≥ 1
+  bool interpolate = false;                 // bilinear between the four cells around; else the nearest
+  // for_sweep() picks the last lattice (ascending) whose min_sweep_rad the sweep reaches.
+  double min_sweep_rad = 0.0;
+};
+
+// Where a pulse's attitude is on the model's axes.
+struct ViewAngles {
+  Vec3 view_B = Vec3::UnitX();  // laser direction seen from the target, in B (not normalised)
+  double roll_rad = 0.0;        // about the line of sight (response_builder.hpp)
+  double elevation_rad = 0.0;   // of view_B over x_B-y_B
+};
+
 class RollModel {
  public:
-  // make_cell(k, j, roll_rad, elevation_rad) returns the grid at roll k · roll_step_rad
-  // (k in (−n/2, n/2], n = round(2π / roll_step_rad)) and view elevation j · elevation_step_rad;
+  // make_cell(k, j, roll_rad, elevation_rad) returns the grid at roll k · roll_unit_rad
+  // (k in (−n/2, n/2], n = round(2π / roll_unit_rad)) and view elevation j · elevation_unit_rad;
   // called once per cell, in the order pulses need them.
   using CellMaker = std::function<ResponseGrid(int k, int j, double roll_rad, double elevation_rad)>;
-  // interpolate: bilinear between the four cells around the attitude; else the nearest cell.
+  // lattices[i] is lookup lattice i (at least one, min_sweep_rad ascending; at(q) uses lattice 0).
+  // Throws std::invalid_argument for a unit out of range, an empty list or a lattice under 1 unit.
+  RollModel(double roll_unit_rad, double elevation_unit_rad, Vec3 laser_position_N_m, CellMaker make_cell,
+            std::vector<Lattice> lattices);
+  // One lattice of these steps (bilinear, or the nearest cell).
   RollModel(double roll_step_rad, double elevation_step_rad, Vec3 laser_position_N_m, CellMaker make_cell,
             bool interpolate = true);
   // One grid for every roll and elevation (a model that ignores both, e.g. in tests).
   static RollModel uniform(ResponseGrid grid, Vec3 laser_position_N_m);
 
-  PulseResponse at(const Quat& q_BN);  // may build cells
-  double roll_step_rad() const { return step_; }
-  double elevation_step_rad() const { return el_step_; }
+  ViewAngles angles(const Quat& q_BN) const;
+  PulseResponse at(const ViewAngles& a, size_t lattice);  // may build cells
+  PulseResponse at(const Quat& q_BN) { return at(angles(q_BN), 0); }
+  size_t lattices() const { return lattices_.size(); }
+  // The lattice for an attitude that swept `sweep_rad` of roll or elevation (the larger) over the
+  // last revolution: the last one whose min_sweep_rad ≤ sweep_rad (0 if none).
+  size_t for_sweep(double sweep_rad) const;
+  const Lattice& lattice(size_t i) const { return lattices_.at(i); }
+  double roll_unit_rad() const { return step_; }
+  double elevation_unit_rad() const { return el_step_; }
   size_t cells() const { return cells_.size(); }
   double roll_min_rad() const { return roll_min_; }  // over every at() so far
   double roll_max_rad() const { return roll_max_; }
   double view_elevation_min_rad() const { return el_min_; }
   double view_elevation_max_rad() const { return el_max_; }
-  const ResponseGrid& cell(int k, int j);
+  uint64_t lookups(size_t lattice) const { return lookups_.at(lattice); }
+  const ResponseGrid& cell(int k, int j);  // in units
 
  private:
   int wrap(int k) const;
@@ -45,9 +78,10 @@ class RollModel {
   int n_;
   Vec3 laser_N_;
   CellMaker make_;
+  std::vector<Lattice> lattices_;
+  std::vector<uint64_t> lookups_;
   std::map<std::pair<int, int>, ResponseGrid> cells_;
   bool uniform_ = false;
-  bool interpolate_ = true;
   double roll_min_ = 0.0, roll_max_ = 0.0, el_min_ = 0.0, el_max_ = 0.0;
   bool seen_ = false;
 };

@@ -57,6 +57,19 @@ class EtaBar {
   Clock::time_point start_ = Clock::now(), last_{};
 };
 
+// The lookup lattices (forecast/roll_model.hpp) and how many pulses read each.
+nlohmann::json lattices_json(const forecast::RollModel& m) {
+  nlohmann::json a = nlohmann::json::array();
+  for (size_t i = 0; i < m.lattices(); ++i) {
+    const forecast::Lattice& l = m.lattice(i);
+    a.push_back({{"roll_step_deg", l.roll_units * m.roll_unit_rad() * 180.0 / M_PI},
+                 {"elevation_step_deg", l.elevation_units * m.elevation_unit_rad() * 180.0 / M_PI},
+                 {"lookup", l.interpolate ? "bilinear" : "nearest"},
+                 {"min_sweep_deg", l.min_sweep_rad * 180.0 / M_PI}, {"lookups", m.lookups(i)}});
+  }
+  return a;
+}
+
 double peak_rss_MB() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -96,7 +109,8 @@ int run_capture(const scenario::LoadedScenario& scn, const CaptureArgs& a) {
     };
     mo.note = [](const std::string& s) { std::cerr << "\rdespin run: " << s << std::endl; };
     rm.emplace(mission::open_response_model(scn, model, mo));
-    source = std::make_unique<mission::ModelPulseSource>(*rm->model, scn);
+    const mission::TwinConfig cfg = mission::twin_config(scn, model);
+    source = std::make_unique<mission::ModelPulseSource>(*rm->model, scn, &cfg);
   }
 
   mission::TwinCore twin(mission::twin_config(scn, model));
@@ -132,6 +146,8 @@ int run_capture(const scenario::LoadedScenario& scn, const CaptureArgs& a) {
     bar.show(p.fraction, d);
   };
   const mission::CaptureResult r = mission::run_until_capture(twin, *source, scn, o);
+  const auto* model_source = dynamic_cast<const mission::ModelPulseSource*>(source.get());
+  const uint64_t model_switches = model_source != nullptr ? model_source->switches() : 0;
   bar.done();
   csv.finish();
 
@@ -152,11 +168,12 @@ int run_capture(const scenario::LoadedScenario& scn, const CaptureArgs& a) {
     constexpr double kDeg = 180.0 / M_PI;
     j["model"] = {{"cache_dir", rm->cache_dir}, {"key", rm->key.scenario_hash},
                   {"code_version", rm->key.code_version}, {"azimuth_nodes", mo.azimuth_nodes},
-                  {"roll_step_deg", m.roll_step_rad() * kDeg},
-                  {"elevation_step_deg", m.elevation_step_rad() * kDeg}, {"cells", m.cells()},
+                  {"roll_step_deg", m.roll_unit_rad() * kDeg},
+                  {"elevation_step_deg", m.elevation_unit_rad() * kDeg}, {"cells", m.cells()},
                   {"cells_loaded", st.loaded}, {"cells_built", st.built},
                   {"cells_rebuilt_stale", st.rebuilt_stale}, {"cells_rebuilt_corrupt", st.rebuilt_corrupt},
-                  {"build_wall_s", st.build_wall_s},
+                  {"build_wall_s", st.build_wall_s}, {"build_threads", st.build_threads},
+                  {"lattices", lattices_json(m)}, {"lattice_switches", model_switches},
                   {"roll_range_deg", {m.roll_min_rad() * kDeg, m.roll_max_rad() * kDeg}},
                   {"view_elevation_range_deg", {m.view_elevation_min_rad() * kDeg, m.view_elevation_max_rad() * kDeg}}};
     j["forecast_error"] = mission::forecast_error_json(windows);

@@ -104,7 +104,8 @@ nlohmann::json forecast_error_json(const std::vector<ExactWindow>& windows) {
   for (const ExactWindow& w : windows) {
     j["windows"].push_back({{"start_seq", w.start_seq}, {"start_t_days", w.start_t_s / kDay_s},
                             {"rate_deg_s", w.rate_deg_s}, {"view_elevation_deg", w.view_elevation_deg},
-                            {"roll_deg", w.roll_deg}, {"phases", w.phases},
+                            {"roll_deg", w.roll_deg}, {"sweep_deg", w.sweep_deg},
+                            {"model_lattice", w.model_lattice}, {"phases", w.phases},
                             {"pulses_per_phase", w.pulses_per_phase}, {"revolutions", w.revolutions},
                             {"axis_N", vec_json(w.axis_N)},
                             {"exact_dL_per_rev_N_kgm2_s", vec_json(w.exact_dL_per_rev_N_kgm2_s)},

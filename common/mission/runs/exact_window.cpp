@@ -57,7 +57,6 @@ ExactWindow run_exact_window(const scenario::LoadedScenario& scn, const TargetMo
   w.roll_deg = forecast::roll_about_line_of_sight(start.q_BN, scn.laser_position_N_m) * 180.0 / M_PI;
   const TwinConfig cfg = twin_config(scn, model);
 
-  ModelPulseSource model_source(response, scn);
   ExactPulseSource exact_source(scn, model, o.seed, start.seq);
   PhaseSums exact, modelled;
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
@@ -71,7 +70,11 @@ ExactWindow run_exact_window(const scenario::LoadedScenario& scn, const TargetMo
     s.omega_BN_B_rad_s = rb.state().omega_BN_B;
     exact_source.reset();
     const PhaseSums e = fire(exact_source, cfg, s, w.pulses_per_phase);
+    // The model picks its lattice from this phase's own coming revolution (pulse_sources.hpp).
+    ModelPulseSource model_source(response, scn, &cfg);
     const PhaseSums m = fire(model_source, cfg, s, w.pulses_per_phase);
+    w.model_lattice = std::max(w.model_lattice, static_cast<int>(model_source.lattice()));
+    w.sweep_deg = std::max(w.sweep_deg, model_source.last_sweep_rad() * 180.0 / M_PI);
     exact.dL_N += e.dL_N;
     exact.energy_on_target_J += e.energy_on_target_J;
     modelled.dL_N += m.dL_N;

@@ -29,6 +29,8 @@ struct ExactWindow {
   Vec3 axis_N = Vec3::UnitZ();   // L direction at the start
   double view_elevation_deg = 0.0;  // the laser's elevation over x_B-y_B at the start
   double roll_deg = 0.0;            // the attitude's roll about the line of sight at the start
+  double sweep_deg = 0.0;           // roll or elevation swept over a revolution (the largest phase's)
+  int model_lattice = 0;            // the model's lookup lattice (RollModel::for_sweep; the largest)
   Vec3 exact_dL_per_rev_N_kgm2_s = Vec3::Zero();
   Vec3 model_dL_per_rev_N_kgm2_s = Vec3::Zero();
   double exact_axial_per_rev_kgm2_s = 0.0;  // along axis_N

@@ -1,13 +1,48 @@
 #include "mission/runs/pulse_sources.hpp"
 
 #include <algorithm>
+#include <cmath>
+
+#include "physics/rigid_body.hpp"
 
 #include "mission/runs/pulse_join.hpp"
 
 namespace despin::mission {
 
-ModelPulseSource::ModelPulseSource(forecast::RollModel& model, const scenario::LoadedScenario& scn)
-    : model_(model), pulse_energy_J_(scn.beam.pulse_energy_J) {}
+namespace {
+
+// The larger of the roll and elevation ranges of a set of view angles.
+struct Sweep {
+  double roll_lo = 0.0, roll_hi = 0.0, el_lo = 0.0, el_hi = 0.0;
+  bool any = false;
+  void add(const forecast::ViewAngles& a) {
+    if (!any) {
+      roll_lo = roll_hi = a.roll_rad;
+      el_lo = el_hi = a.elevation_rad;
+      any = true;
+    }
+    roll_lo = std::min(roll_lo, a.roll_rad);
+    roll_hi = std::max(roll_hi, a.roll_rad);
+    el_lo = std::min(el_lo, a.elevation_rad);
+    el_hi = std::max(el_hi, a.elevation_rad);
+  }
+  double size() const { return std::max(roll_hi - roll_lo, el_hi - el_lo); }
+};
+
+}  // namespace
+
+ModelPulseSource::ModelPulseSource(forecast::RollModel& model, const scenario::LoadedScenario& scn,
+                                   const TwinConfig* twin)
+    : model_(model), pulse_energy_J_(scn.beam.pulse_energy_J), dt_s_(1.0 / scn.rep_rate_hz) {
+  if (twin != nullptr) twin_ = *twin;
+}
+
+void ModelPulseSource::choose(double sweep_rad) {
+  last_sweep_ = sweep_rad;
+  const size_t l = model_.for_sweep(sweep_rad);
+  if (started_ && l != lattice_) ++switches_;
+  lattice_ = l;
+}
 
 PulseRecord ModelPulseSource::pulse(const TwinState& state) {
   PulseRecord r;
@@ -15,7 +50,37 @@ PulseRecord ModelPulseSource::pulse(const TwinState& state) {
   r.t_s = state.t_s;
   r.omega_BN_B_rad_s = state.omega_BN_B_rad_s;
   r.L_N_kgm2_s = state.L_N_kgm2_s;
-  const forecast::PulseResponse p = model_.at(state.q_BN);
+  const forecast::ViewAngles a = model_.angles(state.q_BN);
+  const double rate = state.omega_BN_B_rad_s.norm();
+  if (!started_) {
+    if (twin_ && model_.lattices() > 1 && rate > 0.0) {
+      // The coming revolution, torque-free, at the pulse times.
+      physics::RigidBody rb({twin_->inertia_B_kgm2, twin_->max_step_angle_rad});
+      rb.reset({state.q_BN, state.omega_BN_B_rad_s});
+      const uint64_t n = std::min<uint64_t>(1'000'000, static_cast<uint64_t>(std::ceil(2.0 * M_PI / (rate * dt_s_))));
+      Sweep s;
+      for (uint64_t i = 0; i < n; ++i) {
+        s.add(model_.angles(rb.state().q_BN));
+        rb.propagate(dt_s_);
+      }
+      choose(s.size());
+    }
+    started_ = true;
+    roll_lo_ = roll_hi_ = a.roll_rad;
+    el_lo_ = el_hi_ = a.elevation_rad;
+  }
+  roll_lo_ = std::min(roll_lo_, a.roll_rad);
+  roll_hi_ = std::max(roll_hi_, a.roll_rad);
+  el_lo_ = std::min(el_lo_, a.elevation_rad);
+  el_hi_ = std::max(el_hi_, a.elevation_rad);
+  angle_rad_ += rate * dt_s_;
+  const forecast::PulseResponse p = model_.at(a, lattice_);
+  if (angle_rad_ >= 2.0 * M_PI) {  // a revolution has passed: its sweep picks the next lattice
+    angle_rad_ -= 2.0 * M_PI;
+    choose(std::max(roll_hi_ - roll_lo_, el_hi_ - el_lo_));
+    roll_lo_ = roll_hi_ = a.roll_rad;
+    el_lo_ = el_hi_ = a.elevation_rad;
+  }
   r.held = !(p.fired > 0.0);
   if (r.held) return r;
   r.delta_L_B_kgm2_s = p.delta_L_B_kgm2_s;

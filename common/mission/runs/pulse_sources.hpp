@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "forecast/roll_model.hpp"
 #include "mission/cores/core_configs.hpp"
@@ -20,18 +21,34 @@ class PulseSource {
   virtual PulseRecord pulse(const TwinState& state) = 0;
 };
 
-// The model's interpolated response at the state's attitude, rotated into N. Energy fired is
-// the pulse energy × the interpolated firing fraction; what is neither on target nor on
-// restricted faces is booked as missed (the grid does not split clipping from misses).
+// The model's response at the state's attitude, rotated into N. Energy fired is the pulse
+// energy × the interpolated firing fraction; what is neither on target nor on restricted faces
+// is booked as missed (the grid does not split clipping from misses).
+//
+// The lookup lattice (forecast::RollModel::for_sweep) follows how far the attitude's roll and
+// view elevation swept over the last revolution (|ω| · Δt summed to 2π); before the first
+// revolution has passed, over the coming one, propagated torque-free from the first state
+// (with the twin's inertia; without a TwinConfig, lattice 0 until a revolution has passed).
 class ModelPulseSource : public PulseSource {
  public:
   // Keeps a reference to the model: it must outlive the source.
-  ModelPulseSource(forecast::RollModel& model, const scenario::LoadedScenario& scn);
+  ModelPulseSource(forecast::RollModel& model, const scenario::LoadedScenario& scn, const TwinConfig* twin = nullptr);
   PulseRecord pulse(const TwinState& state) override;
+  size_t lattice() const { return lattice_; }  // the one in use
+  double last_sweep_rad() const { return last_sweep_; }
+  uint64_t switches() const { return switches_; }  // lattice changes after the first choice
 
  private:
+  void choose(double sweep_rad);
   forecast::RollModel& model_;
   double pulse_energy_J_;
+  double dt_s_;
+  std::optional<TwinConfig> twin_;
+  bool started_ = false;
+  size_t lattice_ = 0;
+  uint64_t switches_ = 0;
+  double angle_rad_ = 0.0, last_sweep_ = 0.0;
+  double roll_lo_ = 0.0, roll_hi_ = 0.0, el_lo_ = 0.0, el_hi_ = 0.0;
 };
 
 // The exact cycle of the in-process run (runs/inproc_run.cpp): jitter k, aim k, fire k.

@@ -1,11 +1,13 @@
 #include "mission/runs/response_model.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <thread>
 #include <sstream>
 
 #include "forecast/code_version.hpp"
@@ -25,8 +27,8 @@ std::string file_bytes(const std::string& path) {
 
 std::string shape_text(const ResponseModelOptions& o) {
   char b[200];
-  std::snprintf(b, sizeof b, "azimuth %d roll_step %.17g elevation_step %.17g%s", o.azimuth_nodes,
-                o.roll_step_rad, o.elevation_step_rad, o.interpolate ? "" : " nearest");
+  std::snprintf(b, sizeof b, "azimuth %d roll_step %.17g elevation_step %.17g", o.azimuth_nodes, o.roll_step_rad,
+                o.elevation_step_rad);
   return b;
 }
 
@@ -77,11 +79,18 @@ ResponseModel open_response_model(const scenario::LoadedScenario& scn, const Tar
   ResponseModel m;
   m.key = response_cache_key(scn, o);
   m.cache_dir = o.cache_dir;
-  auto optimiser = std::make_shared<optimise::AimOptimiser>(model.scene(), scn.materials, model.tracer(),
-                                                           optimiser_config(scn));
+  // One optimiser per building thread (a cell's nodes are shared out among them).
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const size_t threads = o.build_threads > 0 ? static_cast<size_t>(o.build_threads) : hw;
+  auto optimisers = std::make_shared<std::vector<std::unique_ptr<optimise::AimOptimiser>>>();
+  for (size_t t = 0; t < threads; ++t) {
+    optimisers->push_back(
+        std::make_unique<optimise::AimOptimiser>(model.scene(), scn.materials, model.tracer(), optimiser_config(scn)));
+  }
   auto stats = m.stats;
+  stats->build_threads = static_cast<int>(threads);
   const forecast::CacheKey key = m.key;
-  auto make = [&scn, &model, o, optimiser, stats, key](int k, int j, double roll_rad, double el_rad) {
+  auto make = [&scn, &model, o, optimisers, stats, key](int k, int j, double roll_rad, double el_rad) {
     auto note = [&](const std::string& s) {
       if (o.note) o.note(s);
     };
@@ -106,7 +115,9 @@ ResponseModel open_response_model(const scenario::LoadedScenario& scn, const Tar
     note(what);
     const auto t0 = std::chrono::steady_clock::now();
     forecast::BuildContext ctx{&model.tracer(), scn.laser_position_N_m, scn.initial_state.omega_BN_B, roll_rad};
-    forecast::ResponseGrid grid = forecast::build_response_grid(*optimiser, ctx, spec, o.progress);
+    std::vector<optimise::AimOptimiser*> opts;
+    for (const auto& p : *optimisers) opts.push_back(p.get());
+    forecast::ResponseGrid grid = forecast::build_response_grid(opts, ctx, spec, o.progress);
     stats->build_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++*count;
     if (!path.empty()) {
@@ -121,7 +132,7 @@ ResponseModel open_response_model(const scenario::LoadedScenario& scn, const Tar
     return grid;
   };
   m.model = std::make_unique<forecast::RollModel>(o.roll_step_rad, o.elevation_step_rad, scn.laser_position_N_m, make,
-                                                   o.interpolate);
+                                                   o.lattices);
   return m;
 }
 

@@ -13,6 +13,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "forecast/response_cache.hpp"
 #include "forecast/roll_model.hpp"
@@ -22,17 +23,19 @@
 namespace despin::mission {
 
 struct ResponseModelOptions {
-  std::string cache_dir;  // empty: no cache (build every slice)
-  // 1021 azimuth nodes (0.35°, incommensurate with common pulse counts per revolution);
-  // bilinear between cells every 0.5° of roll and 0.25° of view elevation. Mid-cell on DMSP
-  // that reads −2 % low; the nearest cell of a 0.05° lattice (roll_step = elevation_step =
-  // 0.05°, interpolate = false) reads +0.005 % at the same state, but near capture a nutating
-  // DMSP sweeps ±1.5° of roll and elevation each revolution, thousands of such cells
-  // (docs/forecast.md, "Cell steps").
+  std::string cache_dir;  // empty: no cache (build every cell)
+  // 1021 azimuth nodes (0.35°, incommensurate with common pulse counts per revolution); cells on
+  // a 0.05° lattice of roll and view elevation (docs/forecast.md, "The adaptive lattice").
   int azimuth_nodes = 1021;
-  double roll_step_rad = 0.5 * M_PI / 180.0;
-  double elevation_step_rad = 0.25 * M_PI / 180.0;
-  bool interpolate = true;  // bilinear between the four cells around; false: the nearest cell
+  double roll_step_rad = 0.05 * M_PI / 180.0;
+  double elevation_step_rad = 0.05 * M_PI / 180.0;
+  // The lookup lattices, by the attitude's sweep over the last revolution: while it holds still
+  // (roll and elevation within 0.1°) the nearest 0.05° cell, which reads within 0.01 % of the
+  // exact cycle on DMSP where bilinear 0.5° × 0.25° cells read 2 % low; while it nutates, bilinear
+  // 0.5° roll × 0.25° elevation cells, which the sweep averages over (a 0.05° lattice over a
+  // ±1.5° nutation would be thousands of cells). Not part of the cache key: the cells are the same.
+  std::vector<forecast::Lattice> lattices = {{1, 1, false, 0.0}, {10, 5, true, 0.1 * M_PI / 180.0}};
+  int build_threads = 0;  // optimisers building a cell in parallel; 0: one per hardware thread
   std::function<void(uint64_t done, uint64_t total)> progress;  // while a cell builds
   std::function<void(const std::string&)> note;                 // cache messages for the user
 };
@@ -40,6 +43,7 @@ struct ResponseModelOptions {
 struct ResponseModelStats {
   int loaded = 0, built = 0, rebuilt_stale = 0, rebuilt_corrupt = 0;
   double build_wall_s = 0.0;
+  int build_threads = 1;
 };
 
 struct ResponseModel {

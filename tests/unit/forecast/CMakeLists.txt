@@ -1,9 +1,9 @@
 # The mission-scale response model and the whole de-spin (docs/forecast.md).
 despin_add_test(NAME test_forecast
   SOURCES test_response_grid.cpp test_response_builder.cpp test_response_cache.cpp
-          test_capture_run.cpp test_response_model.cpp
+          test_capture_run.cpp test_response_model.cpp test_lattice_choice.cpp
   LIBS despin_forecast despin_runs despin_outputs)
-# The model's error against exact windows on DMSP at three spin rates (≈ 1 min).
+# The model's error against exact windows on DMSP at the start, halved and near capture.
 despin_add_test(NAME test_forecast_error
   SOURCES test_forecast_error.cpp
   LIBS despin_forecast despin_runs despin_outputs)

@@ -34,7 +34,7 @@ TEST(ResponseModel, BuiltOnceThenLoadedStaleAndCorruptCachesAreRebuilt) {
   std::vector<std::string> notes;
   const auto o = small(dir, &notes);
 
-  // Cell (2, 1) (roll +1°, elevation +0.25°): built, then written.
+  // Cell (2, 1) (roll +0.1°, elevation +0.05°): built, then written.
   struct Got {
     forecast::ResponseGrid grid;
     mission::ResponseModelStats stats;
@@ -56,7 +56,7 @@ TEST(ResponseModel, BuiltOnceThenLoadedStaleAndCorruptCachesAreRebuilt) {
   for (int i = 0; i < 16; ++i) {
     EXPECT_EQ(loaded.grid.node(i, 0).delta_L_B_kgm2_s, built.grid.node(i, 0).delta_L_B_kgm2_s);
   }
-  EXPECT_DOUBLE_EQ(built.grid.spec().elevation_min_rad, 0.25 * M_PI / 180.0);
+  EXPECT_DOUBLE_EQ(built.grid.spec().elevation_min_rad, 0.05 * M_PI / 180.0);
   // Roll and elevation are part of the pose: cell (2, 1) is neither (0, 1) nor (2, 0).
   mission::ResponseModel m0 = mission::open_response_model(scn, model, o);
   double differ_roll = 0.0, differ_el = 0.0;

@@ -1,0 +1,137 @@
+// The adaptive lattice (docs/forecast.md, "The adaptive lattice"): a model pulse reads the
+// nearest fine cell while the attitude holds still and the coarse bilinear cells while it
+// sweeps (nutates), chosen from the last revolution's sweep of roll and view elevation
+// (before the first revolution, from the coming one propagated torque-free); coarse cells are
+// fine cells (shared, built once); and a cell built on two threads equals one built on one.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "forecast/response_builder.hpp"
+#include "mission/runs/pulse_sources.hpp"
+#include "mission/runs/response_model.hpp"
+
+using namespace despin;
+
+namespace {
+
+const std::string kDmsp = std::string(DESPIN_SOURCE_DIR) + "/deploy/scenarios/dmsp-5d2-f11.pbtxt";
+constexpr double kDeg = M_PI / 180.0;
+
+// A model whose cells are empty grids; records which (k, j) were made.
+struct Recorder {
+  std::set<std::pair<int, int>> made;
+  forecast::RollModel model(const std::vector<forecast::Lattice>& lattices) {
+    return forecast::RollModel(0.05 * kDeg, 0.05 * kDeg, {-80.0, 0.0, 0.0},
+                               [this](int k, int j, double, double) {
+                                 made.insert({k, j});
+                                 return forecast::ResponseGrid({8, 1, 0.0, 0.0});
+                               },
+                               lattices);
+  }
+};
+
+const std::vector<forecast::Lattice> kDefault = mission::ResponseModelOptions{}.lattices;
+
+// n pulses of a twin started at ω (rad/s, in B), attitude identity, through the source.
+void fly(mission::ModelPulseSource& source, const mission::TwinConfig& base, const Vec3& w_B, int n) {
+  mission::TwinConfig c = base;
+  c.initial.omega_BN_B = w_B;
+  mission::TwinCore twin(c);
+  for (int i = 0; i < n; ++i) {
+    source.pulse(twin.state());
+    twin.step(Vec3::Zero());
+  }
+}
+
+}  // namespace
+
+TEST(LatticeChoice, HoldStillReadsTheNearestFineCellNutatingReadsTheCoarseCells) {
+  const auto scn = scenario::load_scenario(kDmsp);
+  const mission::TargetModel target(scn);
+  const mission::TwinConfig cfg = mission::twin_config(scn, target);
+  ASSERT_EQ(kDefault.size(), 2u);
+  {
+    // A flat spin: the attitude holds still (sweep ≈ 0), lattice 0 from the first pulse.
+    Recorder rec;
+    forecast::RollModel m = rec.model(kDefault);
+    mission::ModelPulseSource s(m, scn, &cfg);
+    fly(s, cfg, {0.0, 0.0, 0.8267}, 800);  // two revolutions
+    EXPECT_EQ(s.lattice(), 0u);
+    EXPECT_LT(s.last_sweep_rad(), 1e-9);
+    EXPECT_EQ(m.lookups(1), 0u);
+    EXPECT_EQ(rec.made, (std::set<std::pair<int, int>>{{0, 0}}));
+  }
+  {
+    // z_B cones 1.5° about L (ω tilted off z_B): over one spin revolution (0.7 of a nutation
+    // cycle: the body nutation rate is ≈ 0.7 |ω| for this inertia) roll and elevation sweep
+    // between 1.5° and the cone's 3°; lattice 1 from the first pulse (the look-ahead), every
+    // cell on the coarse 10 × 5 sub-lattice.
+    Recorder rec;
+    forecast::RollModel m = rec.model(kDefault);
+    mission::ModelPulseSource s(m, scn, &cfg);
+    const double wz = 0.0925, wx = std::tan(1.5 * kDeg) * 460.0 * wz / 1500.0;
+    fly(s, cfg, {wx, 0.0, wz}, 4000);
+    EXPECT_EQ(s.lattice(), 1u);
+    EXPECT_GT(s.last_sweep_rad() / kDeg, 1.5);
+    EXPECT_LT(s.last_sweep_rad() / kDeg, 3.1);
+    EXPECT_EQ(m.lookups(0), 0u);
+    EXPECT_GT(rec.made.size(), 4u);
+    for (const auto& [k, j] : rec.made) {
+      EXPECT_EQ(k % 10, 0) << k;
+      EXPECT_EQ(j % 5, 0) << j;
+    }
+  }
+  {
+    // Without a twin config (no look-ahead): lattice 0 until a revolution has been seen.
+    Recorder rec;
+    forecast::RollModel m = rec.model(kDefault);
+    mission::ModelPulseSource s(m, scn);
+    const double wz = 0.0925, wx = std::tan(1.5 * kDeg) * 460.0 * wz / 1500.0;
+    fly(s, cfg, {wx, 0.0, wz}, 100);
+    EXPECT_EQ(s.lattice(), 0u);
+    fly(s, cfg, {wx, 0.0, wz}, 4000);
+    EXPECT_EQ(s.lattice(), 1u);
+    EXPECT_EQ(s.switches(), 1u);
+  }
+}
+
+TEST(LatticeChoice, SweepThresholdsPickTheLastLatticeReached) {
+  Recorder rec;
+  forecast::RollModel m = rec.model({{1, 1, false, 0.0}, {2, 2, true, 0.1 * kDeg}, {10, 5, true, 0.5 * kDeg}});
+  EXPECT_EQ(m.for_sweep(0.0), 0u);
+  EXPECT_EQ(m.for_sweep(0.099 * kDeg), 0u);
+  EXPECT_EQ(m.for_sweep(0.1 * kDeg), 1u);
+  EXPECT_EQ(m.for_sweep(3.0 * kDeg), 2u);
+  EXPECT_THROW(rec.model({{1, 1, false, 0.1}, {2, 2, true, 0.0}}), std::invalid_argument);
+  EXPECT_THROW(rec.model({{7, 1, false, 0.0}}), std::invalid_argument);  // 7 does not divide 7200
+  EXPECT_THROW(rec.model({}), std::invalid_argument);
+}
+
+TEST(LatticeChoice, ACellBuiltOnTwoThreadsEqualsOneBuiltOnOne) {
+  const auto scn = scenario::load_scenario(kDmsp, {{"optimiser.map_packets", "true"}, {"optimiser.candidate_rays", "1000"},
+                                                   {"laser.ray_sampling", "RAY_SAMPLING_EQUAL_ENERGY"},
+                                                   {"laser.rays_per_pulse", "8000"}});
+  const mission::TargetModel model(scn);
+  auto opt = [&] { return optimise::AimOptimiser(model.scene(), scn.materials, model.tracer(), mission::optimiser_config(scn)); };
+  optimise::AimOptimiser a = opt(), b = opt();
+  const forecast::BuildContext ctx{&model.tracer(), scn.laser_position_N_m, scn.initial_state.omega_BN_B, 0.3 * kDeg};
+  const forecast::ResponseGridSpec spec{24, 1, 0.1 * kDeg, 0.1 * kDeg};
+  uint64_t calls = 0, last = 0;
+  const forecast::ResponseGrid one = forecast::build_response_grid(a, ctx, spec);
+  const forecast::ResponseGrid two = forecast::build_response_grid({&a, &b}, ctx, spec, [&](uint64_t d, uint64_t t) {
+    ++calls;
+    last = std::max(last, d);
+    EXPECT_EQ(t, 24u);
+  });
+  EXPECT_EQ(calls, 24u);
+  EXPECT_EQ(last, 24u);
+  int fired = 0;
+  for (int i = 0; i < 24; ++i) {
+    EXPECT_EQ(one.node(i, 0).delta_L_B_kgm2_s, two.node(i, 0).delta_L_B_kgm2_s) << i;
+    EXPECT_EQ(one.node(i, 0).energy_on_target_J, two.node(i, 0).energy_on_target_J) << i;
+    EXPECT_EQ(one.node(i, 0).fired, two.node(i, 0).fired) << i;
+    fired += one.node(i, 0).fired > 0.0;
+  }
+  EXPECT_GT(fired, 12);
+}
