@@ -1,13 +1,16 @@
-# despin_add_test(NAME name SOURCES ... LIBS ...)
+# despin_add_test(NAME name SOURCES ... LIBS ... [TIMEOUT seconds])
 # One GoogleTest program per library, registered with CTest; working directory is the
 # source tree so tests can read deploy/, meshes/ and tests/data/ by relative path.
 function(despin_add_test)
-  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 600)
+  endif()
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest_main despin_warnings)
   target_compile_definitions(${T_NAME} PRIVATE DESPIN_SOURCE_DIR="${DESPIN_SOURCE_DIR}")
   gtest_discover_tests(${T_NAME} WORKING_DIRECTORY ${DESPIN_SOURCE_DIR}
-                       PROPERTIES TIMEOUT 600)
+                       PROPERTIES TIMEOUT ${T_TIMEOUT})
 endfunction()
 
 # despin_add_service(NAME twin SOURCES ... [LIBS ...])

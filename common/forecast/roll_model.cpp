@@ -91,9 +91,7 @@ ViewAngles RollModel::angles(const Quat& q_BN) const {
   return a;
 }
 
-PulseResponse RollModel::at(const ViewAngles& a, size_t which) {
-  const Lattice& l = lattices_.at(which);
-  ++lookups_[which];
+void RollModel::note(const ViewAngles& a) {
   const double roll = a.roll_rad, el = a.elevation_rad;
   if (!seen_) {
     roll_min_ = roll_max_ = roll;
@@ -104,6 +102,19 @@ PulseResponse RollModel::at(const ViewAngles& a, size_t which) {
   roll_max_ = std::max(roll_max_, roll);
   el_min_ = std::min(el_min_, el);
   el_max_ = std::max(el_max_, el);
+}
+
+PulseResponse RollModel::at_cell(const ViewAngles& a, int k, int j, size_t which) {
+  note(a);
+  ++lookups_.at(which);
+  return cell(k, j).at(a.view_B);
+}
+
+PulseResponse RollModel::at(const ViewAngles& a, size_t which) {
+  const Lattice& l = lattices_.at(which);
+  ++lookups_[which];
+  note(a);
+  const double roll = a.roll_rad, el = a.elevation_rad;
   if (uniform_) return cell(0, 0).at(a.view_B);
   const double x = roll / (step_ * l.roll_units), y = el / (el_step_ * l.elevation_units);
   if (!l.interpolate) {

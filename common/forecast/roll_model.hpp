@@ -57,6 +57,10 @@ class RollModel {
   ViewAngles angles(const Quat& q_BN) const;
   PulseResponse at(const ViewAngles& a, size_t lattice);  // may build cells
   PulseResponse at(const Quat& q_BN) { return at(angles(q_BN), 0); }
+  // Cell (k, j) alone (units), whatever a's roll and elevation (they still count in the ranges
+  // below), counted as a lookup of `lattice`: the caller pins the cell, e.g. to the attitude's
+  // mean over a revolution.
+  PulseResponse at_cell(const ViewAngles& a, int k, int j, size_t lattice);
   size_t lattices() const { return lattices_.size(); }
   // The lattice for an attitude that swept `sweep_rad` of roll or elevation (the larger) over the
   // last revolution: the last one whose min_sweep_rad ≤ sweep_rad (0 if none).
@@ -74,6 +78,7 @@ class RollModel {
 
  private:
   int wrap(int k) const;
+  void note(const ViewAngles& a);  // the ranges met
   double step_, el_step_;
   int n_;
   Vec3 laser_N_;

@@ -6,6 +6,8 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <stdexcept>
 #include <iostream>
 #include <optional>
 
@@ -91,6 +93,12 @@ int run_capture(const scenario::LoadedScenario& scn, const CaptureArgs& a) {
   services::StopSignals signals([&](int) { stop = true; });
   const auto t0 = Clock::now();
   const std::string out_dir = scn.proto.run().output_dir();
+  {
+    // `despin run` makes it too; `despin compare --until-capture` relies on this (one per target).
+    std::error_code ec;
+    std::filesystem::create_directories(out_dir, ec);
+    if (ec) throw std::runtime_error("run.output_dir = '" + out_dir + "': cannot create: " + ec.message());
+  }
   const mission::TargetModel model(scn);
   require_laser_outside_target(scn, model);
 
@@ -133,10 +141,11 @@ int run_capture(const scenario::LoadedScenario& scn, const CaptureArgs& a) {
       windows.push_back(mission::run_exact_window(scn, model, *rm->model, s,
                                                   {a.window_samples, scn.proto.run().seed()}));
       const auto& w = windows.back();
-      std::fprintf(stderr, "\rdespin run: exact window at day %.2f (%.2f deg/s, elevation %.2f deg, roll %.2f deg, %d x %llu pulses): "
-                   "model axial error %+.3f %%, exact phase spread %.2f %%\n", w.start_t_s / 86400.0,
-                   w.rate_deg_s, w.view_elevation_deg, w.roll_deg, w.phases, static_cast<unsigned long long>(w.pulses_per_phase),
-                   100.0 * w.axial_error, 100.0 * w.phase_spread);
+      std::fprintf(stderr, "\rdespin run: exact window at day %.2f (%.2f deg/s, elevation %.2f deg, roll %.2f deg, sweep %.2f deg, "
+                   "lattice %d, %d x %llu pulses): model axial error %+.3f %%, exact phase spread %.2f %%\n",
+                   w.start_t_s / 86400.0, w.rate_deg_s, w.view_elevation_deg, w.roll_deg, w.sweep_deg, w.model_lattice,
+                   w.phases, static_cast<unsigned long long>(w.pulses_per_phase), 100.0 * w.axial_error,
+                   100.0 * w.phase_spread);
     };
   }
   EtaBar bar("de-spin");

@@ -37,6 +37,27 @@ ModelPulseSource::ModelPulseSource(forecast::RollModel& model, const scenario::L
   if (twin != nullptr) twin_ = *twin;
 }
 
+void ModelPulseSource::pin(const TwinState& state) {
+  const forecast::Lattice& l = model_.lattice(lattice_);
+  if (l.interpolate) {
+    pinned_ = false;
+    return;
+  }
+  // The centre of the sweep: z_B cones about L, so the attitude with z_B along L (its roll and
+  // elevation depend only on where z_B points in N: response_builder.hpp).
+  const Vec3 L = state.L_N_kgm2_s.norm() > 0.0 ? Vec3(state.L_N_kgm2_s.normalized()) : Vec3(state.q_BN * Vec3::UnitZ());
+  const forecast::ViewAngles c = model_.angles(Quat::FromTwoVectors(Vec3::UnitZ(), L));
+  const double mean_roll_rad = c.roll_rad, mean_el_rad = c.elevation_rad;
+  const double step_r = l.roll_units * model_.roll_unit_rad(), step_e = l.elevation_units * model_.elevation_unit_rad();
+  if (pinned_ && std::abs(mean_roll_rad - pin_k_ * model_.roll_unit_rad()) <= 0.6 * step_r &&
+      std::abs(mean_el_rad - pin_j_ * model_.elevation_unit_rad()) <= 0.6 * step_e) {
+    return;  // still near enough the pinned cell
+  }
+  pin_k_ = static_cast<int>(std::lround(mean_roll_rad / step_r)) * l.roll_units;
+  pin_j_ = static_cast<int>(std::lround(mean_el_rad / step_e)) * l.elevation_units;
+  pinned_ = true;
+}
+
 void ModelPulseSource::choose(double sweep_rad) {
   last_sweep_ = sweep_rad;
   const size_t l = model_.for_sweep(sweep_rad);
@@ -65,6 +86,7 @@ PulseRecord ModelPulseSource::pulse(const TwinState& state) {
       }
       choose(s.size());
     }
+    pin(state);
     started_ = true;
     roll_lo_ = roll_hi_ = a.roll_rad;
     el_lo_ = el_hi_ = a.elevation_rad;
@@ -74,10 +96,12 @@ PulseRecord ModelPulseSource::pulse(const TwinState& state) {
   el_lo_ = std::min(el_lo_, a.elevation_rad);
   el_hi_ = std::max(el_hi_, a.elevation_rad);
   angle_rad_ += rate * dt_s_;
-  const forecast::PulseResponse p = model_.at(a, lattice_);
+  const forecast::PulseResponse p =
+      pinned_ ? model_.at_cell(a, pin_k_, pin_j_, lattice_) : model_.at(a, lattice_);
   if (angle_rad_ >= 2.0 * M_PI) {  // a revolution has passed: its sweep picks the next lattice
     angle_rad_ -= 2.0 * M_PI;
     choose(std::max(roll_hi_ - roll_lo_, el_hi_ - el_lo_));
+    pin(state);
     roll_lo_ = roll_hi_ = a.roll_rad;
     el_lo_ = el_hi_ = a.elevation_rad;
   }

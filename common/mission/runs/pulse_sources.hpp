@@ -29,6 +29,11 @@ class PulseSource {
 // view elevation swept over the last revolution (|ω| · Δt summed to 2π); before the first
 // revolution has passed, over the coming one, propagated torque-free from the first state
 // (with the twin's inertia; without a TwinConfig, lattice 0 until a revolution has passed).
+// On a nearest-cell lattice the cell is pinned for a whole revolution: the one nearest the
+// centre of the attitude's sweep (z_B along L: L_N gives its roll and elevation), chosen at the
+// revolution's start and kept until that centre is 0.6 of a step away. (A per-pulse nearest
+// cell switches at the nutation frequency where the attitude sits on a cell boundary, and that
+// forcing pumped DMSP's nutation by 0.03° a day: docs/forecast.md.)
 class ModelPulseSource : public PulseSource {
  public:
   // Keeps a reference to the model: it must outlive the source.
@@ -49,6 +54,9 @@ class ModelPulseSource : public PulseSource {
   uint64_t switches_ = 0;
   double angle_rad_ = 0.0, last_sweep_ = 0.0;
   double roll_lo_ = 0.0, roll_hi_ = 0.0, el_lo_ = 0.0, el_hi_ = 0.0;
+  bool pinned_ = false;
+  int pin_k_ = 0, pin_j_ = 0;  // the pinned cell (units)
+  void pin(const TwinState& state);
 };
 
 // The exact cycle of the in-process run (runs/inproc_run.cpp): jitter k, aim k, fire k.

@@ -83,6 +83,29 @@ TEST(LatticeChoice, HoldStillReadsTheNearestFineCellNutatingReadsTheCoarseCells)
     }
   }
   {
+    // A small nutation (0.02°, under the 0.1° sweep) about an attitude on the boundary between
+    // two fine cells (roll 0.025°): one cell for every pulse — the one pinned from the mean —
+    // never the two the instantaneous attitude alternates between.
+    Recorder rec;
+    forecast::RollModel m = rec.model(kDefault);
+    mission::ModelPulseSource s(m, scn, &cfg);
+    mission::TwinConfig c = cfg;
+    const double wz = 0.8267, wx = std::tan(0.02 * kDeg) * 460.0 * wz / 1500.0;
+    c.initial.omega_BN_B = {wx, 0.0, wz};
+    c.initial.q_BN = forecast::pose_for_view(Vec3::UnitX(), {-80.0, 0.0, 0.0}, 0.025 * kDeg);
+    mission::TwinCore twin(c);
+    for (int i = 0; i < 1200; ++i) {
+      s.pulse(twin.state());
+      twin.step(Vec3::Zero());
+    }
+    EXPECT_EQ(s.lattice(), 0u);
+    EXPECT_GT(s.last_sweep_rad(), 0.01 * kDeg);
+    EXPECT_LT(m.roll_min_rad(), 0.025 * kDeg);  // the attitude does cross the boundary
+    EXPECT_GT(m.roll_max_rad(), 0.025 * kDeg);
+    EXPECT_EQ(rec.made.size(), 1u);
+    EXPECT_EQ(m.lookups(0), 1200u);
+  }
+  {
     // Without a twin config (no look-ahead): lattice 0 until a revolution has been seen.
     Recorder rec;
     forecast::RollModel m = rec.model(kDefault);
