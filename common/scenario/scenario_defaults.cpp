@@ -92,6 +92,13 @@ void fill_defaults(Scenario& s, const std::string& source_path) {
   if (!r->has_max_duration_s()) r->set_max_duration_s(defaults::kMaxDuration_s);
   if (r->output_dir().empty()) r->set_output_dir(defaults::kOutputDir);
   r->set_output_dir(absolute_path(r->output_dir()));
+
+  AlarmLimits* a = s.mutable_alarms();
+  if (!a->has_transverse_rate_deg_s()) a->set_transverse_rate_deg_s(defaults::kAlarmTransverseRate_deg_s);
+  if (!a->has_deadline_misses()) a->set_deadline_misses(defaults::kAlarmDeadlineMisses);
+  if (!a->has_silent_heartbeats()) a->set_silent_heartbeats(defaults::kAlarmSilentHeartbeats);
+  if (!a->has_recorder_drops()) a->set_recorder_drops(defaults::kAlarmRecorderDrops);
+  if (!a->has_omega_rising_deg_s()) a->set_omega_rising_deg_s(defaults::kAlarmOmegaRising_deg_s);
 }
 
 }  // namespace despin::scenario

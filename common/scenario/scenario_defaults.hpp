@@ -2,6 +2,7 @@
 // docs/scenario-format.md) and path resolution.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "scenario/scenario.pb.h"
@@ -27,6 +28,12 @@ inline constexpr double kTimeScale = 1.0;
 inline constexpr double kCaptureRate_deg_s = 4.0;
 inline constexpr double kMaxDuration_s = 30.0 * 86400.0;  // 30 days
 inline constexpr const char* kOutputDir = "out";
+// The operator console's alarm limits (scenario.proto AlarmLimits, docs/console.md).
+inline constexpr double kAlarmTransverseRate_deg_s = 1.0;
+inline constexpr std::uint64_t kAlarmDeadlineMisses = 10;
+inline constexpr double kAlarmSilentHeartbeats = 2.0;
+inline constexpr std::uint64_t kAlarmRecorderDrops = 0;
+inline constexpr double kAlarmOmegaRising_deg_s = 0.01;
 }  // namespace defaults
 
 // Fills every absent optional field with its default and makes paths absolute: file paths

@@ -299,6 +299,20 @@ void check_resync(const Scenario& s, Problems& p) {
     check_file(p, "resync.measurement_csv_path", r.measurement_csv_path());
 }
 
+// The operator console's alarm limits (docs/console.md, "Alarms").
+void check_alarms(const Scenario& s, Problems& p) {
+  const AlarmLimits& a = s.alarms();
+  p.check_range("alarms.transverse_rate_deg_s", a.transverse_rate_deg_s(), closed(0.0, 360.0), "0 = off");
+  p.check_range("alarms.deadline_misses", static_cast<double>(a.deadline_misses()), closed(0.0, 1e9),
+                "misses per service in a run");
+  p.check_range("alarms.silent_heartbeats", a.silent_heartbeats(), closed(1.0, 1000.0),
+                "heartbeat periods of 0.25 s");
+  p.check_range("alarms.recorder_drops", static_cast<double>(a.recorder_drops()), closed(0.0, 1e9),
+                "samples; 0 = any drop raises");
+  p.check_range("alarms.omega_rising_deg_s", a.omega_rising_deg_s(), closed(0.0, 360.0),
+                "rise of |omega| over one revolution");
+}
+
 }  // namespace
 
 bool validate_scenario(const Scenario& s, Problems& p, ValidatedInputs& inputs) {
@@ -338,6 +352,7 @@ bool validate_scenario(const Scenario& s, Problems& p, ValidatedInputs& inputs) 
   check_physical_bounds(s, p);
   check_pointing(s, p);
   check_resync(s, p);
+  check_alarms(s, p);
   check_materials(s, p, inputs);
   return p.size() == before;
 }

@@ -42,6 +42,11 @@ TEST(ScenarioDefaults, MinimalScenarioGetsEveryDocumentedDefault) {
   EXPECT_EQ(p.run().output_dir(), fs::absolute("out").lexically_normal().string());
   EXPECT_EQ(p.run().mode(), RUN_MODE_INPROC);
   EXPECT_EQ(p.run().pacing(), PACING_LOCKSTEP);
+  EXPECT_EQ(p.alarms().transverse_rate_deg_s(), 1.0);
+  EXPECT_EQ(p.alarms().deadline_misses(), 10u);
+  EXPECT_EQ(p.alarms().silent_heartbeats(), 2.0);
+  EXPECT_EQ(p.alarms().recorder_drops(), 0u);
+  EXPECT_EQ(p.alarms().omega_rising_deg_s(), 0.01);
 }
 
 TEST(ScenarioDefaults, SpinPeriodAndAxisGiveOmega) {

@@ -173,6 +173,18 @@ TEST(ScenarioErrors, JitterOptimiserRunChecks) {
   EXPECT_THAT(test::reference_error({{"run.time_scale", "0"}}), HasSubstr("run.time_scale = 0: allowed range (0, 1000000]"));
 }
 
+TEST(ScenarioErrors, AlarmLimitsOutOfRange) {
+  EXPECT_THAT(test::reference_error({{"alarms.transverse_rate_deg_s", "-0.5"}}),
+              HasSubstr("alarms.transverse_rate_deg_s = -0.5 deg/s: allowed range [0, 360] deg/s"));
+  EXPECT_THAT(test::reference_error({{"alarms.silent_heartbeats", "0.5"}}),
+              HasSubstr("alarms.silent_heartbeats = 0.5: allowed range [1, 1000]"));
+  EXPECT_THAT(test::reference_error({{"alarms.deadline_misses", "2000000000"}}),
+              HasSubstr("alarms.deadline_misses = 2000000000: allowed range [0, 1000000000] (misses per service in a run)"));
+  EXPECT_THAT(test::reference_error({{"alarms.omega_rising_deg_s", "400"}}),
+              HasSubstr("alarms.omega_rising_deg_s = 400 deg/s: allowed range [0, 360] deg/s"));
+  EXPECT_NO_THROW(test::load_reference({{"alarms.silent_heartbeats", "1"}, {"alarms.transverse_rate_deg_s", "0"}}));
+}
+
 TEST(ScenarioErrors, StopConditionRequired) {
   test::TempDir dir;
   const auto path = dir.write("nostop.pbtxt", test::valid_scenario_text(test::kCubeInertiaAndRate, ""));
