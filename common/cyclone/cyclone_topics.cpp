@@ -27,6 +27,7 @@ const dds_topic_descriptor_t* descriptor_of(std::string_view type) {
       {"ScenarioAnnouncement", &despin_ScenarioAnnouncement_desc},
       {"RunControl", &despin_RunControl_desc},
       {"OperatorAction", &despin_OperatorAction_desc},
+      {"Alarm", &despin_Alarm_desc},
   };
   for (const auto& [t, d] : kDescriptors)
     if (t == type) return d;

@@ -1,7 +1,9 @@
 #include "recorder.hpp"
 
 #include <stdexcept>
+#include <string>
 
+#include "despin.h"  // idlc output: despin_ServiceStatus
 #include "mcap/despin_schemas.hpp"
 
 namespace despin::ground {
@@ -20,6 +22,12 @@ Recorder::Recorder(mcap::MessageSink& sink, RecorderOptions options) : sink_(sin
     }
     readers_ = std::make_unique<RawSampleReaders>(
         participant_, selected, [this](std::size_t i, std::vector<RawSample>&& batch) { on_samples(i, std::move(batch)); });
+    const CycloneTopic& st = cyclone_topic("despin_ServiceStatus");
+    const dds_entity_t topic = check(dds_create_topic(participant_, st.descriptor, std::string(st.topic).c_str(), nullptr, nullptr),
+                                     "dds_create_topic despin_ServiceStatus");
+    dds_qos_t* q = writer_qos(st);
+    status_writer_ = check(dds_create_writer(participant_, topic, q, nullptr), "ServiceStatus writer");
+    dds_delete_qos(q);
   } catch (...) {
     dds_delete(participant_);
     throw;
@@ -84,8 +92,33 @@ void Recorder::write_loop() {
   }
 }
 
+void Recorder::beat(bool stopping) {
+  if (stopped_) return;
+  std::uint64_t received = 0, written = 0, dropped = 0;
+  {
+    std::lock_guard lock(mu_);
+    for (const auto& [t, c] : counters_) {
+      received += c.received;
+      written += c.written;
+      dropped += c.dropped;
+    }
+  }
+  const std::string detail = "recording: " + std::to_string(written) + " written, " + std::to_string(dropped) + " dropped";
+  despin_ServiceStatus s{};
+  s.seq = ++beat_seq_;
+  s.service_name = const_cast<char*>("despin-recorder");
+  s.target_id = const_cast<char*>("");
+  s.state = stopping ? despin_SERVICE_STOPPING : despin_SERVICE_RUNNING;
+  s.samples_in = received;
+  s.samples_out = written;
+  s.samples_dropped = dropped;
+  s.detail = const_cast<char*>(detail.c_str());
+  dds_write(status_writer_, &s);  // a heartbeat that cannot be sent is not worth stopping the recording for
+}
+
 void Recorder::stop() {
   if (stopped_) return;
+  beat(true);
   stopped_ = true;
   readers_->stop();   // after its last take: nothing more is queued
   {

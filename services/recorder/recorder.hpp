@@ -54,6 +54,10 @@ class Recorder {
   // total matched count reaches n; returns false on timeout.
   bool wait_for_writers(const std::string& topic, int n, std::chrono::milliseconds timeout) const;
 
+  // One ServiceStatus heartbeat of despin-recorder (RUNNING, or STOPPING): samples received,
+  // written and dropped (samples_dropped), so the operator console can raise recorder_drops
+  // (docs/console.md). Call it every 250 ms; stop() sends the STOPPING one.
+  void beat(bool stopping = false);
   std::map<std::string, TopicCounters> counters() const;
   std::uint64_t dropped() const;
   // Repeated deliveries of one sample, recorded once (cyclone/raw_sample_readers.hpp).
@@ -78,6 +82,8 @@ class Recorder {
   mcap::MessageSink& sink_;
   RecorderOptions opt_;
   dds_entity_t participant_ = 0;
+  dds_entity_t status_writer_ = 0;             // the heartbeat (beat())
+  std::uint64_t beat_seq_ = 0;
   std::vector<Input> inputs_;
   std::unique_ptr<RawSampleReaders> readers_;   // the taking thread; stopped before the writer
   std::map<std::uint16_t, std::size_t> input_of_channel_;

@@ -80,7 +80,12 @@ int despin::ground::recorder_main(int argc, char** argv) {
     despin::ground::Recorder recorder(sink, ro);
     std::fprintf(stderr, "despin-recorder: recording into %s\n", out.c_str());
     const auto t0 = std::chrono::steady_clock::now();
+    auto next_beat = t0;
     while (!g_stop) {
+      if (std::chrono::steady_clock::now() >= next_beat) {  // 4 Hz, like the services' heartbeat
+        recorder.beat();
+        next_beat = std::chrono::steady_clock::now() + std::chrono::milliseconds(250);
+      }
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
       if (duration_s > 0 && std::chrono::steady_clock::now() - t0 >= std::chrono::duration<double>(duration_s)) break;
     }

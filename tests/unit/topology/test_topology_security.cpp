@@ -55,6 +55,7 @@ TEST(TopologySecurity, TheLaserCommandPathHasOneWriterPerTopic) {
       {"despin_AimCommand", {"despin-optimiser"}},
       {"despin_RunControl", {"despin", "despin-console"}},
       {"despin_OperatorAction", {"despin-console"}},
+      {"despin_Alarm", {"despin-console"}},
       {"despin_ScenarioAnnouncement", {"despin"}},
       {"despin_PulseResult", {"despin-tracer"}},
       {"despin_RotationMeasurement", {"despin-plant", "despin-replay"}},
@@ -67,11 +68,11 @@ TEST(TopologySecurity, TheLaserCommandPathHasOneWriterPerTopic) {
   }
 }
 
-TEST(TopologySecurity, TheRecorderSubscribesToAllAndPublishesNothing) {
+TEST(TopologySecurity, TheRecorderSubscribesToAllAndPublishesOnlyItsHeartbeat) {
   const std::string xml = permissions_of("despin-recorder");
   EXPECT_EQ(read_back(xml, "subscribe").size(), static_cast<size_t>(despin_topology().topic_size()));
-  EXPECT_TRUE(read_back(xml, "publish").empty());
-  EXPECT_EQ(xml.find("<publish>"), std::string::npos);
+  // Its heartbeat with samples_dropped (the console's recorder_drops alarm, docs/console.md).
+  EXPECT_EQ(read_back(xml, "publish"), (std::set<std::string>{"despin_ServiceStatus"}));
 }
 
 TEST(TopologySecurity, TheReplayMayNotDriveThePulseCycle) {
