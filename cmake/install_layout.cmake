@@ -19,7 +19,8 @@ install(FILES deploy/materials.pbtxt DESTINATION ${_data})
 # The operator page of despin-console (docs/console.md): its files, the bundle made by
 # install-deps.sh, and the uPlot files it loads from /npm/.
 install(FILES services/console/page/index.html services/console/page/console.css services/console/page/console.js
-              services/console/page/plots.js services/console/page/commands.js DESTINATION ${_data}/console)
+              services/console/page/plots.js services/console/page/commands.js
+              services/console/page/alarms.js services/console/page/alarms.css DESTINATION ${_data}/console)
 install(DIRECTORY services/console/page/vendor/ DESTINATION ${_data}/console/vendor OPTIONAL)
 install(FILES services/console/page/node_modules/uplot/dist/uPlot.iife.min.js
               services/console/page/node_modules/uplot/dist/uPlot.min.css

@@ -8,8 +8,12 @@ add_library(despin_console_net STATIC foxglove_protocol.cpp history.cpp http_fil
             command_token.cpp operator_commands.cpp)
 target_include_directories(despin_console_net PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(despin_console_net PUBLIC Boost::headers nlohmann_json::nlohmann_json PRIVATE despin_warnings)
+# despin_console_alarms: the alarm rules from the scenario's limits, no DDS (unit-tested alone).
+add_library(despin_console_alarms STATIC alarm_rules.cpp)
+target_include_directories(despin_console_alarms PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${DESPIN_SOURCE_DIR}/common)
+target_link_libraries(despin_console_alarms PUBLIC despin_scenario_proto PRIVATE despin_warnings)
 # despin_console: the DDS side (raw CDR readers of the topology's topics) feeding the server.
-add_library(despin_console STATIC console.cpp mcap_playback.cpp run_commands.cpp)
-target_link_libraries(despin_console PUBLIC despin_console_net despin_cyclone despin_mcap PRIVATE despin_warnings)
+add_library(despin_console STATIC console.cpp mcap_playback.cpp run_commands.cpp alarm_watch.cpp)
+target_link_libraries(despin_console PUBLIC despin_console_net despin_console_alarms despin_cyclone despin_mcap PRIVATE despin_warnings)
 despin_add_program(NAME despin-console SOURCES main.cpp console_cli.cpp
                    LIBS despin_console despin_paths despin_security CLI11::CLI11)

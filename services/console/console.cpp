@@ -22,6 +22,7 @@ Console::Console(ConsoleOptions options) : opt_(std::move(options)) {
     participant_ = ground::create_participant(opt_.security_dir, "despin-console");
     try {
       commands_ = std::make_unique<RunCommands>(participant_, *opt_.token);
+      alarms_ = std::make_unique<AlarmWatch>(participant_, *opt_.token, *commands_);
     } catch (...) {
       dds_delete(participant_);
       throw;
@@ -30,8 +31,10 @@ Console::Console(ConsoleOptions options) : opt_(std::move(options)) {
   try {
     server_ = std::make_unique<WsServer>(
         opt_.server, ServerHooks{[this] { return greeting(); }, [this](std::uint32_t id) { return advertised(id); },
-                                 [this](std::string_view a, std::string_view b) { return command(a, b); }});
+                                 [this](std::string_view a, std::string_view b) { return command(a, b); },
+                                 [this](std::string_view a, std::string_view b) { return acknowledge(a, b); }});
   } catch (...) {
+    if (alarms_) alarms_->stop();
     if (participant_) dds_delete(participant_);
     throw;
   }
@@ -48,6 +51,7 @@ Console::Console(ConsoleOptions options) : opt_(std::move(options)) {
     readers_ = std::make_unique<ground::RawSampleReaders>(
         participant_, selected, [this](std::size_t i, std::vector<ground::RawSample>&& b) { on_samples(i, std::move(b)); });
   } catch (...) {
+    alarms_->stop();
     dds_delete(participant_);
     throw;
   }
@@ -62,6 +66,7 @@ void Console::stop() {
   if (playback_) playback_->stop();
   if (readers_) {
     readers_->stop();
+    alarms_->stop();
     dds_delete(participant_);
   }
   server_->stop();
@@ -95,6 +100,20 @@ HttpReply Console::command(std::string_view authorization, std::string_view body
   } catch (const std::exception& e) {  // a DDS write failed: said, the console goes on
     return {503, nlohmann::json{{"accepted", false}, {"reason", e.what()}}.dump()};
   }
+}
+
+HttpReply Console::acknowledge(std::string_view authorization, std::string_view body) {
+  if (!alarms_) return {503, R"({"acknowledged":false,"reason":"despin-console --mcap serves a recording: its alarms are as recorded"})"};
+  try {
+    return alarms_->acknowledge(authorization, body);
+  } catch (const std::exception& e) {  // a DDS write failed: said, the console goes on
+    return {503, nlohmann::json{{"acknowledged", false}, {"reason", e.what()}}.dump()};
+  }
+}
+
+std::optional<AlarmWatch::Counters> Console::alarm_counters() const {
+  if (!alarms_) return std::nullopt;
+  return alarms_->counters();
 }
 
 std::optional<RunCommands::Counters> Console::command_counters() const {

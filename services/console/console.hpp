@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "alarm_watch.hpp"
 #include "cyclone/raw_sample_readers.hpp"
 #include "foxglove_protocol.hpp"
 #include "mcap_playback.hpp"
@@ -59,6 +60,8 @@ class Console {
   ServerStats server_stats() const { return server_->stats(); }
   // The operator's commands (live only).
   std::optional<RunCommands::Counters> command_counters() const;
+  // The alarms raised from the scenario's limits (live only; alarm_watch.hpp).
+  std::optional<AlarmWatch::Counters> alarm_counters() const;
   void stop();
 
  private:
@@ -76,9 +79,11 @@ class Console {
   ConsoleOptions opt_;
   std::vector<std::unique_ptr<Channel>> channels_;   // index = channel id - 1
   HttpReply command(std::string_view authorization, std::string_view body);
+  HttpReply acknowledge(std::string_view authorization, std::string_view body);
 
   dds_entity_t participant_ = 0;                     // deleted by stop(), after the readers
   std::unique_ptr<RunCommands> commands_;            // live: before the server, entities owned by participant_
+  std::unique_ptr<AlarmWatch> alarms_;               // live: after commands_ (it publishes through it)
   std::unique_ptr<WsServer> server_;                 // before the readers, stopped after them
   std::unique_ptr<ground::RawSampleReaders> readers_;   // live: the domain
   std::unique_ptr<McapPlayback> playback_;              // or --mcap: a recording

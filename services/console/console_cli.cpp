@@ -48,6 +48,9 @@ std::string counters_json(const Console& c) {
   if (const auto k = c.command_counters())
     j["commands"] = {{"accepted", k->accepted}, {"refused", k->refused}, {"unauthorized", k->unauthorized},
                      {"malformed", k->malformed}};
+  if (const auto a = c.alarm_counters())
+    j["alarms"] = {{"published", a->published}, {"acknowledged", a->acknowledged}, {"refused", a->refused},
+                   {"unauthorized", a->unauthorized}, {"malformed", a->malformed}};
   return j.dump();
 }
 

@@ -15,6 +15,27 @@ bool name_char(char c) {
 }
 }  // namespace
 
+void check_operator_name(const std::string& who) {
+  if (who.empty() || who.size() > 64) throw std::invalid_argument("field \"operator\": 1..64 characters, got " + std::to_string(who.size()));
+  for (char ch : who)
+    if (!name_char(ch)) throw std::invalid_argument("field \"operator\": only A-Z a-z 0-9 space . _ @ - are allowed");
+}
+
+AcknowledgeRequest parse_acknowledge_request(std::string_view body) {
+  const nlohmann::json j = nlohmann::json::parse(body, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) throw std::invalid_argument("the body is not a JSON object");
+  if (!j.contains("alarm_id") || !j["alarm_id"].is_string() || j["alarm_id"].get<std::string>().empty() ||
+      j["alarm_id"].get<std::string>().size() > 256)
+    throw std::invalid_argument("field \"alarm_id\": a string of 1..256 characters, the alarm's id (\"service_silent/despin-tracer\")");
+  if (!j.contains("operator") || !j["operator"].is_string())
+    throw std::invalid_argument("field \"operator\": a string, who acknowledges (1..64 of A-Z a-z 0-9 space . _ @ -)");
+  const std::string who = j["operator"].get<std::string>();
+  check_operator_name(who);
+  for (const auto& [k, v] : j.items())
+    if (k != "alarm_id" && k != "operator") throw std::invalid_argument("unknown field \"" + k + "\" (allowed: alarm_id, operator)");
+  return {j["alarm_id"].get<std::string>(), who};
+}
+
 std::optional<RunCommandValue> operator_command_named(std::string_view name) {
   for (std::uint32_t i = 1; i < std::size(kNames); ++i)  // START is the supervisor's alone
     if (kNames[i] == name) return static_cast<RunCommandValue>(i);
@@ -36,9 +57,7 @@ CommandRequest parse_command_request(std::string_view body) {
   if (!j.contains("operator") || !j["operator"].is_string())
     throw std::invalid_argument("field \"operator\": a string, who gives the command (1..64 of A-Z a-z 0-9 space . _ @ -)");
   const std::string who = j["operator"].get<std::string>();
-  if (who.empty() || who.size() > 64) throw std::invalid_argument("field \"operator\": 1..64 characters, got " + std::to_string(who.size()));
-  for (char ch : who)
-    if (!name_char(ch)) throw std::invalid_argument("field \"operator\": only A-Z a-z 0-9 space . _ @ - are allowed");
+  check_operator_name(who);
   for (const auto& [k, v] : j.items())
     if (k != "command" && k != "operator") throw std::invalid_argument("unknown field \"" + k + "\" (allowed: command, operator)");
   return {*c, who};

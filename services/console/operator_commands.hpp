@@ -25,6 +25,17 @@ struct CommandRequest {
 // std::invalid_argument with the field and what is allowed.
 CommandRequest parse_command_request(std::string_view body);
 
+// Throws std::invalid_argument unless `who` is 1..64 of [A-Za-z0-9 ._@-].
+void check_operator_name(const std::string& who);
+
+// The body of POST /api/alarm/acknowledge: {"alarm_id": "service_silent/despin-tracer",
+// "operator": "alice"}. Throws std::invalid_argument with the field and what is allowed.
+struct AcknowledgeRequest {
+  std::string alarm_id;
+  std::string operator_name;
+};
+AcknowledgeRequest parse_acknowledge_request(std::string_view body);
+
 // The run as the console sees it on RunControl (the supervisor's and its own commands).
 struct RunView {
   std::string target_id;  // the run's target ("": no run seen)

@@ -87,7 +87,8 @@ void RunCommands::poll() {
   take_run_control();
 }
 
-void RunCommands::publish_action(const CommandRequest& r, bool accepted, std::uint64_t rc_seq, const std::string& reason) {
+void RunCommands::publish_action(const CommandRequest& r, bool accepted, std::uint64_t rc_seq, const std::string& reason,
+                                 const std::string& alarm_id) {
   despin_OperatorAction a{};
   a.seq = ++action_seq_;
   a.time_utc_ns = static_cast<std::uint64_t>(
@@ -98,7 +99,17 @@ void RunCommands::publish_action(const CommandRequest& r, bool accepted, std::ui
   a.accepted = accepted;
   a.run_control_seq = rc_seq;
   a.reason = const_cast<char*>(reason.c_str());
+  a.kind = alarm_id.empty() ? despin_ACTION_RUN_COMMAND : despin_ACTION_ACKNOWLEDGE_ALARM;
+  a.alarm_id = const_cast<char*>(alarm_id.c_str());
   check(dds_write(action_writer_, &a), "dds_write OperatorAction");
+}
+
+std::uint64_t RunCommands::publish_acknowledgement(const std::string& operator_name, const std::string& alarm_id,
+                                                   bool accepted, const std::string& reason) {
+  std::lock_guard lock(mutex_);
+  take_run_control();
+  publish_action(CommandRequest{RunCommandValue::Start, operator_name}, accepted, 0, reason, alarm_id);
+  return action_seq_;
 }
 
 HttpReply RunCommands::handle(std::string_view authorization, std::string_view body) {

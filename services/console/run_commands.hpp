@@ -34,6 +34,11 @@ class RunCommands {
   // the actions) never reaches the next run or its recording.
   void poll();
 
+  // An operator's alarm acknowledgement as an OperatorAction (kind ACTION_ACKNOWLEDGE_ALARM,
+  // the console's one action counter); returns its seq (any thread).
+  std::uint64_t publish_acknowledgement(const std::string& operator_name, const std::string& alarm_id, bool accepted,
+                                        const std::string& reason);
+
   struct Counters {
     std::uint64_t accepted = 0, refused = 0, unauthorized = 0, malformed = 0;
   };
@@ -41,7 +46,8 @@ class RunCommands {
 
  private:
   void take_run_control();  // mutex held
-  void publish_action(const CommandRequest& r, bool accepted, std::uint64_t rc_seq, const std::string& reason);
+  void publish_action(const CommandRequest& r, bool accepted, std::uint64_t rc_seq, const std::string& reason,
+                      const std::string& alarm_id = "");
   dds_entity_t make_control_writer();
   dds_entity_t make_action_writer();
 

@@ -206,10 +206,13 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     }
     ++server_.http_requests;
     const std::string_view target(req.target().data(), req.target().size());
-    if (server_.hooks.command && target.substr(0, target.find('?')) == "/api/command") {
+    const std::string_view api = target.substr(0, target.find('?'));
+    const auto* hook = api == "/api/command" ? &server_.hooks.command
+                       : api == "/api/alarm/acknowledge" ? &server_.hooks.acknowledge : nullptr;
+    if (hook && *hook) {
       if (req.method() != http::verb::post) return refuse(http::status::method_not_allowed, "POST only");
       const auto auth = req[http::field::authorization];
-      const HttpReply r = server_.hooks.command(std::string_view(auth.data(), auth.size()), req.body());
+      const HttpReply r = (*hook)(std::string_view(auth.data(), auth.size()), req.body());
       auto res = std::make_shared<http::response<http::string_body>>(static_cast<http::status>(r.status), req.version());
       res->set(http::field::server, "despin-console");
       res->set(http::field::content_type, "application/json");

@@ -8,8 +8,9 @@
 // Refused with a status and a closed connection, the console going on: an HTTP request
 // over the size limits (431/413), a method other than GET/HEAD (405), a path outside the
 // page (404), a WebSocket upgrade without the subprotocol (400), a malformed or oversized
-// WebSocket frame (the connection is closed). POST /api/command goes to ServerHooks::command
-// (401 carries WWW-Authenticate: Bearer); any other method there is 405.
+// WebSocket frame (the connection is closed). POST /api/command goes to ServerHooks::command,
+// POST /api/alarm/acknowledge to ServerHooks::acknowledge (401 carries WWW-Authenticate:
+// Bearer); any other method there is 405.
 #pragma once
 
 #include <atomic>
@@ -52,6 +53,8 @@ struct ServerHooks {
   // POST /api/command: the Authorization header's value and the body (I/O thread). Unset:
   // the path is 404.
   std::function<HttpReply(std::string_view authorization, std::string_view body)> command;
+  // POST /api/alarm/acknowledge: the same (alarm_watch.hpp). Unset: the path is 404.
+  std::function<HttpReply(std::string_view authorization, std::string_view body)> acknowledge;
 };
 
 struct ServerStats {

@@ -8,7 +8,7 @@
   const { plots, put } = window.despinPlots;
   const DEG = 180 / Math.PI;
   const WANTED = ["despin_TwinState", "despin_PulseResult", "despin_AimCommand", "despin_ServiceStatus",
-    "despin_ScenarioAnnouncement", "despin_RunControl", "despin_OperatorAction"];
+    "despin_ScenarioAnnouncement", "despin_RunControl", "despin_OperatorAction", "despin_Alarm"];
   const SERVICE_STATES = ["STARTING", "READY", "RUNNING", "PAUSED", "STOPPING", "FAILED"];
   const RUN_COMMANDS = ["START", "PAUSE", "RESUME", "STOP", "HOLD_FIRE", "RELEASE_FIRE"];
   const $ = (id) => document.getElementById(id);
@@ -118,7 +118,8 @@
     const tr = document.createElement("tr");
     const when = new Date(Number(m.time_utc_ns / 1000000n)).toISOString().replace("T", " ").slice(0, 23);
     const result = m.accepted ? `accepted (RunControl ${m.run_control_seq})` : `refused: ${m.reason}`;
-    for (const v of [when, m.operator_name, RUN_COMMANDS[m.command] ?? String(m.command), result]) {
+    const what = m.kind === 1 ? `ACKNOWLEDGE ${m.alarm_id}` : RUN_COMMANDS[m.command] ?? String(m.command);
+    for (const v of [when, m.operator_name, what, m.kind === 1 && m.accepted ? "accepted" : result]) {
       const td = document.createElement("td");
       td.textContent = String(v);
       tr.appendChild(td);
@@ -128,7 +129,7 @@
   };
   const HANDLERS = { despin_TwinState: onState, despin_PulseResult: onPulse, despin_AimCommand: onAim,
     despin_ServiceStatus: onStatus, despin_ScenarioAnnouncement: onScenario, despin_RunControl: onControl,
-    despin_OperatorAction: onAction };
+    despin_OperatorAction: onAction, despin_Alarm: (m) => window.despinAlarms?.onAlarm(m) };
 
   const connect = () => {
     const url = `${location.protocol === "https:" ? "wss" : "ws"}://${location.host}/`;
