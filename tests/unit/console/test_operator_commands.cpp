@@ -121,5 +121,16 @@ TEST(RunView, TheRunsStateDecidesWhatAnOperatorMayDo) {
   EXPECT_EQ(run.target_id, "DMSP");
 }
 
+TEST(AcknowledgeRequest, TheBodyNamesAnAlarmAndItsOperator) {
+  const auto r = parse_acknowledge_request(R"({"alarm_id": "service_silent/despin-tracer", "operator": "alice"})");
+  EXPECT_EQ(r.alarm_id, "service_silent/despin-tracer");
+  EXPECT_EQ(r.operator_name, "alice");
+  EXPECT_THROW(parse_acknowledge_request("[]"), std::invalid_argument);
+  EXPECT_THROW(parse_acknowledge_request(R"({"operator": "alice"})"), std::invalid_argument);
+  EXPECT_THROW(parse_acknowledge_request(R"({"alarm_id": "", "operator": "alice"})"), std::invalid_argument);
+  EXPECT_THROW(parse_acknowledge_request(R"({"alarm_id": "a/b", "operator": "al<ice"})"), std::invalid_argument);
+  EXPECT_THROW(parse_acknowledge_request(R"({"alarm_id": "a/b", "operator": "alice", "x": 1})"), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace despin::console
