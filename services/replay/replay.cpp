@@ -69,8 +69,8 @@ const struct ddsi_sertype* probe_sertype(dds_entity_t participant, dds_entity_t 
   return type;
 }
 
-// A live run is on the domain when a service beats a heartbeat that is not STOPPING or
-// FAILED (ServiceStatus is latched and beaten at 4 Hz): "despin-twin RUNNING for <target>".
+// A live run is on the domain when a service (not the recorder) beats a heartbeat that is not
+// STOPPING or FAILED (ServiceStatus is latched and beaten at 4 Hz): "despin-twin RUNNING for <target>".
 std::string live_run_on_domain(dds_entity_t participant, double listen_s) {
   const CycloneTopic* status = nullptr;
   for (const auto* t : select_topics(""))
@@ -92,6 +92,9 @@ std::string live_run_on_domain(dds_entity_t participant, double listen_s) {
       if (!infos[i].valid_data) continue;
       const auto* st = static_cast<const despin_ServiceStatus*>(samples[i]);
       if (st->state == despin_SERVICE_STOPPING || st->state == despin_SERVICE_FAILED) continue;
+      // The recorder beats too (its drops, for the console's alarms), but a recording alone
+      // is no run to protect: recording a replay is what a replay is for.
+      if (st->service_name && std::strcmp(st->service_name, "despin-recorder") == 0) continue;
       found = std::string(st->service_name ? st->service_name : "?") + " " +
               (st->state >= 0 && st->state < 6 ? kState[st->state] : "?") + " for target '" +
               (st->target_id ? st->target_id : "") + "'";
