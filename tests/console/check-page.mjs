@@ -3,7 +3,7 @@
 // 1. loads the page from despin-console before the run and waits until it is live;
 // 1b. with FREEZE_DIR: once 20 pulses are drawn it writes FREEZE_DIR/freeze-now (the test
 //    script then freezes despin-tracer with SIGSTOP), waits until the services table flags
-//    despin-tracer silent, saves SCREENSHOT_PREFIX-alarm.png and writes FREEZE_DIR/alarm-seen
+//    despin-tracer silent, saves SCREENSHOT_PREFIX-silent.png and writes FREEZE_DIR/alarm-seen
 //    (the script resumes the tracer with SIGCONT and the run goes on);
 // 2. when DONE_FILE exists (the run has ended) and the page has been quiet for 1 s, reads
 //    what the page's uPlot charts hold and compares it with RUN_DIR/pulses.csv: for every
@@ -63,7 +63,7 @@ if (freezeDir) {
   writeFileSync(`${freezeDir}/freeze-now`, "");
   await page.waitForFunction(() => window.despin.silent.includes("despin-tracer"), { timeout: 30000, polling: 100 })
     .catch(() => fail("the page did not flag the frozen despin-tracer within 30 s"));
-  await page.screenshot({ path: `${shotPrefix}-alarm.png`, fullPage: true });
+  await page.screenshot({ path: `${shotPrefix}-silent.png`, fullPage: true });
   writeFileSync(`${freezeDir}/alarm-seen`, "");
   console.error("check-page: frozen tracer flagged");
 }

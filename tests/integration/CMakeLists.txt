@@ -71,6 +71,8 @@ if(DESPIN_CONSOLE_NODE_TESTS)
     despin_integration_test(console_page 186 300)
     # The operator's commands: token, 401, PAUSE/RESUME, HOLD FIRE, STOP (docs/console.md).
     despin_integration_test(console_commands 200 300)
+    # The operator's alarms: a frozen service raised, acknowledged from the page, recorded.
+    despin_integration_test(console_alarms 202 300)
   else()
     message(STATUS "/usr/bin/chromium missing (deploy/install-deps.sh): integration_console_page not registered")
   endif()

@@ -5,9 +5,10 @@
 // of its channel).
 //
 // usage: node check-mcap.mjs FILE.mcap [--expect TOPIC=COUNT]... [--min TOPIC=COUNT]...
-//                                       [--metadata NAME]
+//                                       [--metadata NAME] [--dump TOPIC]...
 // Prints a JSON summary on stdout (with --metadata: "metadata", the pairs of every Metadata
-// record of that name, read through the summary's MetadataIndex); exits 1 with a message on
+// record of that name, read through the summary's MetadataIndex; with --dump: "dump", each
+// such topic's decoded messages in log-time order, integers as strings); exits 1 with a message on
 // the first failed check.
 import { readFileSync } from "node:fs";
 import { McapIndexedReader, McapStreamReader } from "@mcap/core";
@@ -27,10 +28,17 @@ const file = args[0];
 const expect = new Map();
 const atLeast = new Map();
 let metadataName;
+const dumpTopics = new Set();  // --dump TOPIC: its decoded messages in the output ("dump")
+const dump = {};
 for (let i = 1; i < args.length; i += 2) {
   if (args[i] === "--metadata") {
     metadataName = args[i + 1];
     if (!metadataName) fail("--metadata needs a NAME");
+    continue;
+  }
+  if (args[i] === "--dump") {
+    if (!args[i + 1]) fail("--dump needs a TOPIC");
+    dumpTopics.add(args[i + 1]);
     continue;
   }
   const [topic, count] = (args[i + 1] ?? "").split("=");
@@ -111,6 +119,7 @@ for await (const msg of reader.readMessages({ validateCrcs: true })) {
   } else if (typeof value.t_s !== "number" || !Number.isFinite(value.t_s) && !Number.isNaN(value.t_s)) {
     fail(`${channel.topic}: decoded message has no t_s field`);
   }
+  if (dumpTopics.has(channel.topic)) (dump[channel.topic] ??= []).push(value);
   perTopic[channel.topic] = (perTopic[channel.topic] ?? 0n) + 1n;
   perChannel.set(channel.id, (perChannel.get(channel.id) ?? 0n) + 1n);
   total++;
@@ -131,4 +140,5 @@ if (metadataName !== undefined) {
   out.metadata = [];
   for await (const m of reader.readMetadata({ name: metadataName })) out.metadata.push(Object.fromEntries(m.metadata));
 }
-process.stdout.write(JSON.stringify(out) + "\n");
+if (dumpTopics.size) out.dump = dump;
+process.stdout.write(JSON.stringify(out, (k, v) => (typeof v === "bigint" ? v.toString() : v)) + "\n");
