@@ -26,7 +26,7 @@ void decode(const uint8_t* data, size_t size) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size < 1 || size > (1u << 20)) return 0;
-  const uint8_t which = data[0] % 10;  // one of the 10 topic types of the topology
+  const uint8_t which = data[0] % 13;  // one of the 13 topic types of the topology
   ++data;
   --size;
   switch (which) {
@@ -39,7 +39,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     case 6: decode<despin::ServiceStatusPubSubType>(data, size); break;
     case 7: decode<despin::ScenarioAnnouncementPubSubType>(data, size); break;
     case 8: decode<despin::RunControlPubSubType>(data, size); break;
-    default: decode<despin::PlantTruthPubSubType>(data, size); break;
+    case 9: decode<despin::PlantTruthPubSubType>(data, size); break;
+    case 10: decode<despin::OperatorActionPubSubType>(data, size); break;
+    case 11: decode<despin::MissionForecastPubSubType>(data, size); break;
+    default: decode<despin::AlarmPubSubType>(data, size); break;
   }
   return 0;
 }

@@ -43,4 +43,15 @@ int main() {
   despin::ScenarioAnnouncement sa; sa.target_id("dmsp"); sa.scenario_text("run { pulses: 3 }");
   dds<despin::ScenarioAnnouncementPubSubType>(7, "scenario_announcement", sa);
   dds<despin::RunControlPubSubType>(8, "run_control", {});
+  despin::PlantTruth pt; pt.target_id("dmsp"); pt.seq(3);
+  dds<despin::PlantTruthPubSubType>(9, "plant_truth", pt);
+  despin::OperatorAction oa; oa.target_id("dmsp"); oa.operator_name("alice"); oa.kind(despin::ACTION_ACKNOWLEDGE_ALARM);
+  oa.alarm_id("service_silent/despin-tracer"); oa.accepted(true);
+  dds<despin::OperatorActionPubSubType>(10, "operator_action", oa);
+  despin::MissionForecast mf; mf.target_id("dmsp"); mf.seq(7);
+  dds<despin::MissionForecastPubSubType>(11, "mission_forecast", mf);
+  despin::Alarm al; al.alarm_id("service_silent/despin-tracer"); al.rule("service_silent"); al.subject("despin-tracer");
+  al.level(despin::ALARM_CRITICAL); al.state(despin::ALARM_ACKNOWLEDGED); al.value(0.55); al.limit(0.5); al.unit("s");
+  al.acknowledged_by("alice"); al.detail("despin-tracer silent for 0.55 s > 2 heartbeats (0.5 s)");
+  dds<despin::AlarmPubSubType>(12, "alarm", al);
 }
