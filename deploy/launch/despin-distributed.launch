@@ -23,12 +23,13 @@
 #       writes RotationMeasurement, PlantTruth, ServiceStatus
 #       reads  AimCommand, PointingDisturbance, TwinState, ScenarioAnnouncement, RunControl
 #   despin-recorder [ground, recording]
+#       writes ServiceStatus
 #       reads  every topic
 #   despin-replay [ground, by hand]
 #       writes RotationMeasurement
 #       reads  RotationMeasurement, ServiceStatus
 #   despin-console [ground, console]
-#       writes RunControl, OperatorAction
+#       writes RunControl, OperatorAction, Alarm
 #       reads  every topic
 #
 # Order does not matter: every service waits for its peers (--discovery-timeout) and for
