@@ -1,5 +1,6 @@
 #include "recorder.hpp"
 
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -22,12 +23,20 @@ Recorder::Recorder(mcap::MessageSink& sink, RecorderOptions options) : sink_(sin
     }
     readers_ = std::make_unique<RawSampleReaders>(
         participant_, selected, [this](std::size_t i, std::vector<RawSample>&& batch) { on_samples(i, std::move(batch)); });
+    // The heartbeat is worth less than the recording: a PKI made before the recorder could
+    // publish it (its permissions do not grant ServiceStatus) costs the heartbeat, said once.
     const CycloneTopic& st = cyclone_topic("despin_ServiceStatus");
     const dds_entity_t topic = check(dds_create_topic(participant_, st.descriptor, std::string(st.topic).c_str(), nullptr, nullptr),
                                      "dds_create_topic despin_ServiceStatus");
     dds_qos_t* q = writer_qos(st);
-    status_writer_ = check(dds_create_writer(participant_, topic, q, nullptr), "ServiceStatus writer");
+    status_writer_ = dds_create_writer(participant_, topic, q, nullptr);
     dds_delete_qos(q);
+    if (status_writer_ < 0) {
+      std::fprintf(stderr, "despin-recorder: no heartbeat (ServiceStatus writer: %s; on a secure domain re-run "
+                           "deploy/security/make-pki.sh for the current permissions); recording goes on\n",
+                   dds_strretcode(status_writer_));
+      status_writer_ = 0;
+    }
   } catch (...) {
     dds_delete(participant_);
     throw;
@@ -93,7 +102,7 @@ void Recorder::write_loop() {
 }
 
 void Recorder::beat(bool stopping) {
-  if (stopped_) return;
+  if (stopped_ || status_writer_ == 0) return;
   std::uint64_t received = 0, written = 0, dropped = 0;
   {
     std::lock_guard lock(mu_);
