@@ -29,6 +29,9 @@ Recorder::Recorder(mcap::MessageSink& sink, RecorderOptions options) : sink_(sin
     const dds_entity_t topic = check(dds_create_topic(participant_, st.descriptor, std::string(st.topic).c_str(), nullptr, nullptr),
                                      "dds_create_topic despin_ServiceStatus");
     dds_qos_t* q = writer_qos(st);
+    // Not into its own recording: its counters are in FILE.counters.json, and a recording
+    // replayed into another recorder must not mix two recorders' heartbeats on one key.
+    dds_qset_ignorelocal(q, DDS_IGNORELOCAL_PARTICIPANT);
     status_writer_ = dds_create_writer(participant_, topic, q, nullptr);
     dds_delete_qos(q);
     if (status_writer_ < 0) {

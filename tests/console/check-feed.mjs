@@ -139,6 +139,9 @@ for (const t of topics) {
     return m;
   };
   const la = byKey(a), lb = byKey(b);
+  // The recorder's own heartbeat is not in its recording (it ignores its own writer,
+  // services/recorder/README.md); the console sees it live.
+  if (t.name === "despin_ServiceStatus") la.delete("despin-recorder");
   if ([...la.keys()].sort().join() !== [...lb.keys()].sort().join())
     fail(`${t.name}: keys live ${[...la.keys()]}, recorded ${[...lb.keys()]}`);
   for (const [k, xa] of la) {
