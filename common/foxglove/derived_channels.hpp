@@ -1,0 +1,82 @@
+// The derived channels for Foxglove's 3D and Log panels (docs/console.md, "Derived
+// channels"): from the raw samples of despin's topics, in the order they arrive, the console
+// (live and --mcap) and the recorder make the same four channels, encoding "json", schemas
+// exactly @foxglove/schemas' JSON Schemas (schemaEncoding "jsonschema"):
+//   /despin/tf            foxglove.FrameTransform  N -> B from each TwinState's q_BN
+//   /despin/scene/target  foxglove.SceneUpdate     the target mesh by material, and the laser;
+//                                                  once per announced scenario (latched)
+//   /despin/scene/pulse   foxglove.SceneUpdate     per PulseResult: aim point, beam axis,
+//                                                  recent hit points
+//   /despin/log           foxglove.Log             run commands, operator actions, service
+//                                                  state changes, the scenario and its mesh
+// No DDS here; the mesh comes from a loader (scene_mesh.hpp in the programs, a fixed mesh in
+// the tests). Not thread-safe: one caller at a time (the console's and the recorder's one
+// taking/writing thread).
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "foxglove/despin_cdr.hpp"
+#include "foxglove/foxglove_messages.hpp"
+
+namespace despin::foxglove {
+
+struct DerivedChannel {
+  std::string_view topic;
+  std::string_view schema_name;  // "foxglove.FrameTransform"
+  std::string_view schema;       // the JSON Schema text
+  bool latched;                  // a late subscriber must get the last message whatever its age
+};
+inline constexpr std::string_view kDerivedEncoding = "json";
+inline constexpr std::string_view kDerivedSchemaEncoding = "jsonschema";
+enum DerivedId : std::size_t { kFrames = 0, kTargetScene = 1, kPulseScene = 2, kEvents = 3, kDerivedCount = 4 };
+// Index = DerivedId.
+const std::vector<DerivedChannel>& derived_channels();
+bool is_derived_topic(std::string_view topic);
+
+struct DerivedMessage {
+  std::size_t channel;  // DerivedId
+  std::string json;
+};
+
+// Builds the scene of an announced scenario's text; throws with a message on failure.
+using MeshLoader = std::function<SceneMesh(const std::string& scenario_text)>;
+
+class DerivedChannels {
+ public:
+  static constexpr std::size_t kRecentHits = 32;
+  explicit DerivedChannels(MeshLoader loader) : loader_(std::move(loader)) {}
+
+  // One raw sample (encapsulation header + XCDR1) of a despin topic, received at
+  // log_time_ns (UTC). Returns what it derives (often nothing). Never throws: a sample that
+  // does not decode is counted (undecodable()).
+  std::vector<DerivedMessage> on_sample(std::string_view topic, Bytes cdr, std::uint64_t log_time_ns);
+
+  std::uint64_t undecodable() const { return undecodable_; }
+  // The loaded scene (after a ScenarioAnnouncement), if any.
+  const std::optional<SceneMesh>& scene() const { return scene_; }
+
+ private:
+  void on_scenario(Bytes cdr, std::uint64_t log_ns, std::vector<DerivedMessage>& out);
+  void on_result(Bytes cdr, std::vector<DerivedMessage>& out);
+  void on_status(Bytes cdr, std::uint64_t log_ns, std::vector<DerivedMessage>& out);
+  void log(std::vector<DerivedMessage>& out, std::uint64_t utc_ns, LogLevel level, const std::string& message,
+           const std::string& name);
+
+  MeshLoader loader_;
+  std::optional<SceneMesh> scene_;
+  std::optional<std::uint64_t> scenario_hash_;
+  std::map<std::uint64_t, AimFields> aims_;   // by seq, the last few
+  std::deque<P3> hits_;
+  std::map<std::string, std::uint32_t> service_state_;
+  std::uint64_t undecodable_ = 0;
+};
+
+}  // namespace despin::foxglove
