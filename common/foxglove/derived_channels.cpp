@@ -32,8 +32,11 @@ std::vector<DerivedMessage> DerivedChannels::on_sample(std::string_view topic, B
       const AimFields a = decode_aim(cdr);
       aims_[a.seq] = a;
       while (aims_.size() > 64) aims_.erase(aims_.begin());
+      emit_ready(out);
     } else if (topic == "despin_PulseResult") {
-      on_result(cdr, out);
+      const ResultFields r = decode_result(cdr);
+      if (scene_) results_[r.seq] = r;  // nothing to place the marks in before the scene
+      emit_ready(out);
     } else if (topic == "despin_ScenarioAnnouncement") {
       on_scenario(cdr, log_ns, out);
     } else if (topic == "despin_ServiceStatus") {
@@ -61,6 +64,7 @@ void DerivedChannels::on_scenario(Bytes cdr, std::uint64_t log_ns, std::vector<D
   if (scenario_hash_ == s.scenario_hash) return;  // re-announced unchanged: the mesh stands
   scenario_hash_ = s.scenario_hash;
   hits_.clear();
+  results_.clear();
   try {
     scene_ = loader_(s.scenario_text);
   } catch (const std::exception& e) {
@@ -75,15 +79,22 @@ void DerivedChannels::on_scenario(Bytes cdr, std::uint64_t log_ns, std::vector<D
       "despin");
 }
 
-void DerivedChannels::on_result(Bytes cdr, std::vector<DerivedMessage>& out) {
-  const ResultFields r = decode_result(cdr);
-  if (!scene_) return;  // nothing to place the marks in yet
+void DerivedChannels::emit_ready(std::vector<DerivedMessage>& out) {
+  while (!results_.empty()) {
+    const auto first = results_.begin();
+    const auto aim = aims_.find(first->first);
+    if (aim == aims_.end() && results_.size() <= kMaxWaiting) return;
+    emit(first->second, aim == aims_.end() ? nullptr : &aim->second, out);
+    results_.erase(first);
+  }
+}
+
+void DerivedChannels::emit(const ResultFields& r, const AimFields* aim, std::vector<DerivedMessage>& out) {
   PulseMarks m;
   m.t_s = r.t_s;
-  const auto it = aims_.find(r.seq);
-  if (it != aims_.end() && !it->second.hold_fire && !r.held) {
+  if (aim && !aim->hold_fire && !r.held) {
     m.aimed = true;
-    for (int i = 0; i < 3; ++i) m.aim_point_B_m[i] = it->second.aim_point_B_m[i], m.aim_dir_N[i] = it->second.aim_dir_N[i];
+    for (int i = 0; i < 3; ++i) m.aim_point_B_m[i] = aim->aim_point_B_m[i], m.aim_dir_N[i] = aim->aim_dir_N[i];
     if (r.hits > 0) {
       hits_.push_back(m.aim_point_B_m);
       if (hits_.size() > kRecentHits) hits_.pop_front();

@@ -10,7 +10,7 @@
 //   /despin/log           foxglove.Log             run commands, operator actions, service
 //                                                  state changes, the scenario and its mesh
 // No DDS here; the mesh comes from a loader (scene_mesh.hpp in the programs, a fixed mesh in
-// the tests). Not thread-safe: one caller at a time (the console's and the recorder's one
+// the tests). Pulse marks follow seq order (below). Not thread-safe: one caller at a time (the console's and the recorder's one
 // taking/writing thread).
 #pragma once
 
@@ -52,6 +52,7 @@ using MeshLoader = std::function<SceneMesh(const std::string& scenario_text)>;
 class DerivedChannels {
  public:
   static constexpr std::size_t kRecentHits = 32;
+  static constexpr std::size_t kMaxWaiting = 8;  // results waiting for their aims (below)
   explicit DerivedChannels(MeshLoader loader) : loader_(std::move(loader)) {}
 
   // One raw sample (encapsulation header + XCDR1) of a despin topic, received at
@@ -65,7 +66,8 @@ class DerivedChannels {
 
  private:
   void on_scenario(Bytes cdr, std::uint64_t log_ns, std::vector<DerivedMessage>& out);
-  void on_result(Bytes cdr, std::vector<DerivedMessage>& out);
+  void emit_ready(std::vector<DerivedMessage>& out);
+  void emit(const ResultFields& r, const AimFields* aim, std::vector<DerivedMessage>& out);
   void on_status(Bytes cdr, std::uint64_t log_ns, std::vector<DerivedMessage>& out);
   void log(std::vector<DerivedMessage>& out, std::uint64_t utc_ns, LogLevel level, const std::string& message,
            const std::string& name);
@@ -73,7 +75,11 @@ class DerivedChannels {
   MeshLoader loader_;
   std::optional<SceneMesh> scene_;
   std::optional<std::uint64_t> scenario_hash_;
-  std::map<std::uint64_t, AimFields> aims_;   // by seq, the last few
+  // Pulse marks go out in seq order once a result's aim is in: DDS delivers AimCommand k and
+  // PulseResult k on different topics, in either order; a result waits for its aim until
+  // kMaxWaiting later results have arrived (a lost aim must not stop the marks).
+  std::map<std::uint64_t, AimFields> aims_;       // by seq, the last few
+  std::map<std::uint64_t, ResultFields> results_;  // waiting for their aim, by seq
   std::deque<P3> hits_;
   std::map<std::string, std::uint32_t> service_state_;
   std::uint64_t undecodable_ = 0;

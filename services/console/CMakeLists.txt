@@ -9,7 +9,7 @@ add_library(despin_console_net STATIC foxglove_protocol.cpp history.cpp http_fil
 target_include_directories(despin_console_net PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(despin_console_net PUBLIC Boost::headers nlohmann_json::nlohmann_json PRIVATE despin_warnings)
 # despin_console: the DDS side (raw CDR readers of the topology's topics) feeding the server.
-add_library(despin_console STATIC console.cpp mcap_playback.cpp run_commands.cpp)
-target_link_libraries(despin_console PUBLIC despin_console_net despin_cyclone despin_mcap PRIVATE despin_warnings)
+add_library(despin_console STATIC console.cpp derived_feed.cpp mcap_playback.cpp run_commands.cpp)
+target_link_libraries(despin_console PUBLIC despin_console_net despin_cyclone despin_mcap despin_foxglove_scene PRIVATE despin_warnings)
 despin_add_program(NAME despin-console SOURCES main.cpp console_cli.cpp
                    LIBS despin_console despin_paths despin_security CLI11::CLI11)

@@ -35,15 +35,22 @@ Console::Console(ConsoleOptions options) : opt_(std::move(options)) {
     if (participant_) dds_delete(participant_);
     throw;
   }
+  const auto first_derived = static_cast<std::uint32_t>(channels_.size() + 1);
   if (!opt_.mcap_path.empty()) {
     playback_ = std::make_unique<McapPlayback>(
         opt_.mcap_path, opt_.mcap_rate, [this](const std::string& topic, std::uint64_t log_ns, const std::vector<std::uint8_t>& b) {
+          if (derived_->on_recorded(topic, log_ns, b)) return;
           for (auto& c : channels_)
             if (c->info.topic == topic) return forward(*c, log_ns, b);
         });
+    // A recording made with the derived channels is served as recorded; an older one is derived.
+    bool recorded = false;
+    for (const auto& d : foxglove::derived_channels()) recorded |= playback_->has_topic(d.topic);
+    derived_ = std::make_unique<DerivedFeed>(first_derived, *server_, !recorded);
     playback_->start();
     return;
   }
+  derived_ = std::make_unique<DerivedFeed>(first_derived, *server_, true);
   try {
     readers_ = std::make_unique<ground::RawSampleReaders>(
         participant_, selected, [this](std::size_t i, std::vector<ground::RawSample>&& b) { on_samples(i, std::move(b)); });
@@ -71,10 +78,12 @@ std::vector<std::string> Console::greeting() const {
   std::vector<ChannelInfo> on;
   for (const auto& c : channels_)
     if (c->advertised) on.push_back(c->info);
+  if (derived_) on.insert(on.end(), derived_->channels().begin(), derived_->channels().end());
   return {server_info_json("despin-console", session_id_), advertise_json(on)};
 }
 
 bool Console::advertised(std::uint32_t id) const {
+  if (derived_ && derived_->owns(id)) return true;
   return id >= 1 && id <= channels_.size() && channels_[id - 1]->advertised;
 }
 
@@ -84,6 +93,7 @@ void Console::on_samples(std::size_t i, std::vector<ground::RawSample>&& batch) 
 
 void Console::forward(Channel& c, std::uint64_t log_time_ns, std::vector<std::uint8_t> bytes) {
   ++c.received;
+  if (derived_) derived_->on_raw(c.info.topic, bytes, log_time_ns);
   if (!c.advertised) return;  // a late sample of a topic already gone: nobody can be subscribed
   server_->publish(c.info.id, log_time_ns, std::make_shared<const std::vector<std::uint8_t>>(std::move(bytes)));
 }

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "cyclone/raw_sample_readers.hpp"
+#include "derived_feed.hpp"
 #include "foxglove_protocol.hpp"
 #include "mcap_playback.hpp"
 #include "run_commands.hpp"
@@ -59,6 +60,8 @@ class Console {
   ServerStats server_stats() const { return server_->stats(); }
   // The operator's commands (live only).
   std::optional<RunCommands::Counters> command_counters() const;
+  // The derived Foxglove channels (derived_feed.hpp): messages published.
+  std::uint64_t derived_published() const { return derived_ ? derived_->published() : 0; }
   void stop();
 
  private:
@@ -80,6 +83,7 @@ class Console {
   dds_entity_t participant_ = 0;                     // deleted by stop(), after the readers
   std::unique_ptr<RunCommands> commands_;            // live: before the server, entities owned by participant_
   std::unique_ptr<WsServer> server_;                 // before the readers, stopped after them
+  std::unique_ptr<DerivedFeed> derived_;             // after the server, before the readers
   std::unique_ptr<ground::RawSampleReaders> readers_;   // live: the domain
   std::unique_ptr<McapPlayback> playback_;              // or --mcap: a recording
   std::string session_id_;

@@ -44,7 +44,8 @@ std::string counters_json(const Console& c) {
                    {"clients", s.clients},
                    {"frames_sent", s.frames_sent},
                    {"dropped", s.dropped},
-                   {"http_requests", s.http_requests}};
+                   {"http_requests", s.http_requests},
+                   {"derived_published", c.derived_published()}};
   if (const auto k = c.command_counters())
     j["commands"] = {{"accepted", k->accepted}, {"refused", k->refused}, {"unauthorized", k->unauthorized},
                      {"malformed", k->malformed}};

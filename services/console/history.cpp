@@ -11,22 +11,24 @@ void History::add(std::uint32_t channel, HistorySample s) {
   auto& q = by_channel_[channel];
   q.push_back(std::move(s));
   bytes_ += size;
-  while (bytes_ > max_bytes_) drop_oldest_locked();
+  while (bytes_ > max_bytes_ && drop_oldest_locked()) {
+  }
   const std::uint64_t age = static_cast<std::uint64_t>(max_age_.count());
-  while (!q.empty() && now > age && q.front().log_time_ns < now - age) {
+  while (!q.empty() && !keeps(channel, q) && now > age && q.front().log_time_ns < now - age) {
     bytes_ -= q.front().payload->size();
     q.pop_front();
   }
 }
 
-void History::drop_oldest_locked() {
+bool History::drop_oldest_locked() {
   std::deque<HistorySample>* oldest = nullptr;
   for (auto& [c, q] : by_channel_)
-    if (!q.empty() && (!oldest || q.front().log_time_ns < oldest->front().log_time_ns)) oldest = &q;
-  if (!oldest) return;
+    if (!q.empty() && !keeps(c, q) && (!oldest || q.front().log_time_ns < oldest->front().log_time_ns)) oldest = &q;
+  if (!oldest) return false;
   bytes_ -= oldest->front().payload->size();
   oldest->pop_front();
   ++evicted_;
+  return true;
 }
 
 std::vector<HistorySample> History::samples(std::uint32_t channel) const {
@@ -41,10 +43,15 @@ void History::prune(std::uint64_t now_ns) {
   const std::uint64_t age = static_cast<std::uint64_t>(max_age_.count());
   if (now_ns <= age) return;
   for (auto& [c, q] : by_channel_)
-    while (!q.empty() && q.front().log_time_ns < now_ns - age) {
+    while (!q.empty() && !keeps(c, q) && q.front().log_time_ns < now_ns - age) {
       bytes_ -= q.front().payload->size();
       q.pop_front();
     }
+}
+
+void History::set_latched(std::uint32_t channel) {
+  std::lock_guard lock(mu_);
+  latched_.insert(channel);
 }
 
 std::size_t History::count(std::uint32_t channel) const {

@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <vector>
 
 namespace despin::console {
@@ -33,13 +34,18 @@ class History {
   std::size_t count(std::uint32_t channel) const;
   std::size_t bytes() const;
   std::uint64_t evicted() const;  // samples dropped for the byte bound
+  // A latched channel keeps its newest sample whatever its age and the byte bound (the
+  // target mesh of the 3D view: a late subscriber must still get it).
+  void set_latched(std::uint32_t channel);
 
  private:
-  void drop_oldest_locked();
+  bool drop_oldest_locked();  // false: nothing may go
   const std::chrono::nanoseconds max_age_;
   const std::size_t max_bytes_;
   mutable std::mutex mu_;
+  bool keeps(std::uint32_t channel, const std::deque<HistorySample>& q) const { return q.size() == 1 && latched_.count(channel); }
   std::map<std::uint32_t, std::deque<HistorySample>> by_channel_;
+  std::set<std::uint32_t> latched_;
   std::size_t bytes_ = 0;
   std::uint64_t evicted_ = 0;
 };

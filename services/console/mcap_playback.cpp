@@ -18,6 +18,12 @@ McapPlayback::McapPlayback(const std::string& path, double rate, Handler on_mess
 
 McapPlayback::~McapPlayback() { stop(); }
 
+bool McapPlayback::has_topic(std::string_view topic) const {
+  for (const auto& [id, c] : reader_.channels())
+    if (c.topic == topic) return true;
+  return false;
+}
+
 void McapPlayback::start() {
   if (!thread_.joinable()) thread_ = std::thread([this] { play(); });
 }

@@ -27,6 +27,8 @@ class McapPlayback {
   McapPlayback(const McapPlayback&) = delete;
   McapPlayback& operator=(const McapPlayback&) = delete;
 
+  // Whether the recording has a channel on this topic.
+  bool has_topic(std::string_view topic) const;
   void start();
   void stop();
   bool done() const { return done_.load(); }   // every message handed over

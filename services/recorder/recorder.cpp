@@ -18,6 +18,7 @@ Recorder::Recorder(mcap::MessageSink& sink, RecorderOptions options) : sink_(sin
       input_of_channel_[in.channel] = inputs_.size();
       inputs_.push_back(in);
     }
+    if (opt_.derived_channels) derived_ = std::make_unique<RecordedDerived>(sink_);
     readers_ = std::make_unique<RawSampleReaders>(
         participant_, selected, [this](std::size_t i, std::vector<RawSample>&& batch) { on_samples(i, std::move(batch)); });
   } catch (...) {
@@ -66,6 +67,7 @@ void Recorder::write_loop() {
       for (auto& s : work) {
         Input& in = inputs_[input_of_channel_.at(s.channel)];
         sink_.write(mcap::MessageRef{s.channel, in.sequence++, s.log_time_ns, s.publish_time_ns, s.data});
+        if (derived_) derived_->on_written(in.topic->topic, s.data, s.log_time_ns, s.publish_time_ns);
       }
       if (std::chrono::steady_clock::now() >= next_flush || done) {
         sink_.flush();

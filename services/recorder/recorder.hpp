@@ -23,6 +23,7 @@
 #include "cyclone/cyclone_topics.hpp"
 #include "cyclone/raw_sample_readers.hpp"
 #include "mcap/message_sink.hpp"
+#include "recorded_derived.hpp"
 
 namespace despin::ground {
 
@@ -31,6 +32,7 @@ struct RecorderOptions {
   std::size_t max_queue_bytes = 256u << 20;
   std::chrono::milliseconds flush_interval{500};
   std::string security_dir;                             // --security-dir; "" = no DDS Security
+  bool derived_channels = true;                         // also write the derived Foxglove channels (recorded_derived.hpp)
 };
 
 struct TopicCounters {
@@ -81,6 +83,7 @@ class Recorder {
   std::vector<Input> inputs_;
   std::unique_ptr<RawSampleReaders> readers_;   // the taking thread; stopped before the writer
   std::map<std::uint16_t, std::size_t> input_of_channel_;
+  std::unique_ptr<RecordedDerived> derived_;    // writer thread only
 
   mutable std::mutex mu_;
   std::condition_variable cv_;

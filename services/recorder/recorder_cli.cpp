@@ -39,6 +39,9 @@ int despin::ground::recorder_main(int argc, char** argv) {
                  "DDS Security: a deploy/security/make-pki.sh directory (identity despin-recorder; docs/security.md)");
   app.add_option("--queue", queue_mb, "write queue bound [MB]; samples beyond it are dropped and counted")->check(CLI::Range(0.001, 1e5));
 
+  bool no_derived = false;
+  app.add_flag("--no-derived", no_derived, "do not write the derived Foxglove channels (/despin/tf, /despin/scene/*, /despin/log)");
+
   auto* rec = app.add_subcommand("recover", "rebuild a complete MCAP file from a truncated or damaged one");
   std::string in_path, out_path;
   rec->add_option("IN", in_path, "damaged MCAP file")->required();
@@ -75,6 +78,7 @@ int despin::ground::recorder_main(int argc, char** argv) {
     despin::ground::RecorderOptions ro;
     ro.topics = topics;
     ro.security_dir = security_dir;
+    ro.derived_channels = !no_derived;
     ro.flush_interval = std::chrono::milliseconds(static_cast<long>(flush_s * 1000));
     ro.max_queue_bytes = static_cast<std::size_t>(queue_mb * 1e6);
     despin::ground::Recorder recorder(sink, ro);

@@ -65,6 +65,8 @@ despin_integration_test(realtime_100hz 187 150 RUN_SERIAL TRUE)
 # The operator console (docs/console.md): its Foxglove WebSocket feed equals the recording.
 if(DESPIN_CONSOLE_NODE_TESTS)
   despin_integration_test(console_feed 185 300)
+  # The derived Foxglove channels (FrameTransform, SceneUpdate, Log), live and recorded.
+  despin_integration_test(console_derived 184 150)
   # The operator page in headless Debian Chromium (puppeteer-core, no browser download).
   find_program(DESPIN_CHROMIUM chromium PATHS /usr/bin NO_DEFAULT_PATH)
   if(DESPIN_CHROMIUM)

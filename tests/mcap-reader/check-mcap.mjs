@@ -83,9 +83,23 @@ let previous = -1n;
 for await (const msg of reader.readMessages({ validateCrcs: true })) {
   const channel = reader.channelsById.get(msg.channelId);
   if (!channel) fail(`message on unknown channel ${msg.channelId}`);
-  if (channel.messageEncoding !== "cdr") fail(`channel ${channel.topic}: message encoding ${channel.messageEncoding}`);
   if (msg.logTime < previous) fail("indexed reader returned messages out of log-time order");
   previous = msg.logTime;
+  if (channel.messageEncoding === "json") {
+    // The derived Foxglove channels (docs/console.md): JSON with a JSON Schema.
+    const schema = reader.schemasById.get(channel.schemaId);
+    if (!schema || schema.encoding !== "jsonschema") fail(`channel ${channel.topic}: json without a jsonschema schema`);
+    try {
+      JSON.parse(new TextDecoder().decode(msg.data));
+    } catch (e) {
+      fail(`${channel.topic} seq ${msg.sequence}: not JSON: ${e.message}`);
+    }
+    perTopic[channel.topic] = (perTopic[channel.topic] ?? 0n) + 1n;
+    perChannel.set(channel.id, (perChannel.get(channel.id) ?? 0n) + 1n);
+    total++;
+    continue;
+  }
+  if (channel.messageEncoding !== "cdr") fail(`channel ${channel.topic}: message encoding ${channel.messageEncoding}`);
   let dec = decoders.get(channel.id);
   if (!dec) {
     const schema = reader.schemasById.get(channel.schemaId);

@@ -43,5 +43,22 @@ TEST(History, ZeroAgeTurnsItOff) {
   EXPECT_EQ(h.count(1), 0u);
 }
 
+TEST(History, ALatchedChannelKeepsItsNewestSampleWhateverTheBounds) {
+  History h(std::chrono::seconds(10), 100);
+  h.set_latched(7);
+  h.add(7, sample(1 * kS, 60));  // the mesh, once
+  h.add(7, sample(2 * kS, 30));  // a new scenario's mesh replaces it only by age or bytes
+  for (std::uint64_t t = 3; t <= 40; ++t) h.add(1, sample(t * kS, 30));
+  h.prune(1000 * kS);
+  ASSERT_EQ(h.count(7), 1u);
+  EXPECT_EQ(h.samples(7).front().log_time_ns, 2 * kS);
+  EXPECT_EQ(h.count(1), 0u);
+  History tiny(std::chrono::seconds(10), 40);  // a latched sample alone over the bound: kept, no endless eviction
+  tiny.set_latched(7);
+  tiny.add(7, sample(1 * kS, 30));
+  tiny.add(1, sample(1 * kS, 30));
+  EXPECT_EQ(tiny.count(7), 1u);
+}
+
 }  // namespace
 }  // namespace despin::console

@@ -144,6 +144,36 @@ TEST(DerivedChannels, PulseMarksFollowTheAims) {
   EXPECT_EQ(aim_and_result(100, false, 10)["entities"][2]["spheres"].size(), fx::DerivedChannels::kRecentHits);
 }
 
+TEST(DerivedChannels, AResultBeforeItsAimWaitsForItMarksInSeqOrder) {
+  auto d = with_box();
+  on(d, "despin_ScenarioAnnouncement", scenario_sample(1), fx::kTargetScene);
+  auto result = [&](std::uint64_t k) {
+    despin::PulseResult r;
+    r.seq(k);
+    r.hits(5);
+    return on(d, "despin_PulseResult", cdr_of<despin::PulseResult, despin::PulseResultPubSubType>(r), fx::kPulseScene);
+  };
+  auto aim = [&](std::uint64_t k) {
+    despin::AimCommand a;
+    a.seq(k);
+    a.aim_point_B_m({0.5, 0.0, 0.01 * k});
+    return on(d, "despin_AimCommand", cdr_of<despin::AimCommand, despin::AimCommandPubSubType>(a), fx::kPulseScene);
+  };
+  EXPECT_TRUE(result(1).empty());  // its aim not in yet
+  EXPECT_TRUE(result(2).empty());
+  EXPECT_TRUE(aim(2).empty());     // pulse 1 still first in line
+  const auto both = aim(1);
+  ASSERT_EQ(both.size(), 2u);      // 1 then 2
+  EXPECT_DOUBLE_EQ(both[0]["entities"][0]["spheres"][0]["pose"]["position"]["z"].get<double>(), 0.01);
+  EXPECT_DOUBLE_EQ(both[1]["entities"][0]["spheres"][0]["pose"]["position"]["z"].get<double>(), 0.02);
+  // An aim that never comes: its result goes out unaimed once kMaxWaiting later ones wait.
+  std::size_t out = result(3).size();
+  for (std::uint64_t k = 4; k <= 3 + fx::DerivedChannels::kMaxWaiting; ++k) out += result(k).size();
+  ASSERT_EQ(out, 1u);
+  const auto rest = aim(4);
+  ASSERT_EQ(rest.size(), 1u);  // 4 aimed; 5.. still wait
+}
+
 TEST(DerivedChannels, EventsAreLogged) {
   auto d = with_box();
   despin::ServiceStatus st;

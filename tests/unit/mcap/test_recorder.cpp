@@ -93,6 +93,7 @@ TEST(Recorder, RecordsEverySampleWithItsCdrBytesAndSourceTime) {
   mc::MemorySink* mem = sink.get();
   mc::Writer writer(std::move(sink), mc::WriterOptions{});
   const dds_time_t t_src = DDS_SECS(1'700'000'000);
+  std::uint64_t last_log_ns = 0;
   {
     RecorderOptions o;
     o.topics = "despin_TwinState";
@@ -111,10 +112,19 @@ TEST(Recorder, RecordsEverySampleWithItsCdrBytesAndSourceTime) {
   }
   writer.close();
   mc::Reader r(mem->bytes());
-  EXPECT_EQ(r.verify().messages, 500u);
-  std::uint64_t k = 0;
+  EXPECT_EQ(r.verify().messages, 1000u);  // each TwinState and its derived FrameTransform
+  std::uint64_t k = 0, frames = 0;
   r.for_each_message([&](const mc::Channel& ch, const mc::Message& m) {
+    if (ch.topic == "/despin/tf") {  // the derived channel (recorded_derived.hpp): q_BN of the same sample
+      EXPECT_EQ(ch.message_encoding, "json");
+      const std::string json(m.data.begin(), m.data.end());
+      EXPECT_NE(json.find("\"rotation\":{\"x\":0,\"y\":0,\"z\":0,\"w\":1}"), std::string::npos) << json;
+      EXPECT_EQ(m.log_time_ns, last_log_ns);
+      EXPECT_EQ(m.sequence, frames++);
+      return;
+    }
     EXPECT_EQ(ch.topic, "despin_TwinState");
+    last_log_ns = m.log_time_ns;
     // XCDR1 little endian: encapsulation 00 01 00 00, then seq (u64) and t_s (f64).
     ASSERT_GE(m.data.size(), 20u);
     EXPECT_EQ(m.data[0], 0x00);
@@ -128,6 +138,7 @@ TEST(Recorder, RecordsEverySampleWithItsCdrBytesAndSourceTime) {
     ++k;
   });
   EXPECT_EQ(k, 500u);
+  EXPECT_EQ(frames, 500u);
 }
 
 TEST(Recorder, FullQueueDropsAndCountsEverySampleItCannotHold) {
@@ -136,6 +147,7 @@ TEST(Recorder, FullQueueDropsAndCountsEverySampleItCannotHold) {
   RecorderOptions o;
   o.topics = "despin_TwinState";
   o.max_queue_bytes = 10 * 1024;   // about 100 TwinState samples of ~100 bytes
+  o.derived_channels = false;      // counts the raw samples alone
   Recorder rec(sink, o);
   TwinPublisher pub;
   ASSERT_TRUE(pub.wait_matched());

@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# The derived Foxglove channels (docs/console.md, "Derived channels") of a distributed lockstep
+# run that is also recorded: a @foxglove/ws-protocol client (tests/console/check-derived.mjs)
+# connected before the run finds FrameTransform, SceneUpdate (mesh, pulse marks) and Log
+# advertised with @foxglove/schemas' JSON Schemas, every message valid, the FrameTransforms equal
+# to the TwinStates' q_BN, the mesh's triangle count the loaded mesh's, the aims the
+# AimCommands'; the recording has the same channels with the same messages. Then a late client
+# of `despin-console --mcap` whose history has expired still gets the mesh (latched).
+source "$(dirname "$0")/lib.sh"
+: "${DESPIN_CONSOLE_NODE:?ctest sets DESPIN_CONSOLE_NODE (node and tests/console/node_modules)}"
+N=40
+mesh="$(sed -n 's/^ *mesh_path: *"\(.*\)".*/\1/p' "$SCENARIO" | head -1)"
+[[ "$mesh" = /* ]] || mesh="$(dirname "$SCENARIO")/$mesh"
+triangles="$("$BIN/despin" inspect-mesh "$mesh" --json | python3 -c 'import json,sys; print(json.load(sys.stdin)["triangle_count"])')"
+[[ "$triangles" -gt 0 ]] || fail "despin inspect-mesh gave no triangle count for $mesh"
+
+"$BIN/despin-console" --port 0 --token-file "$WORK/console.token" >"$WORK/console.json" 2>"$WORK/console.err" &
+CONSOLE=$!
+PIDS+=("$CONSOLE")
+for _ in $(seq 100); do grep -q "operator page" "$WORK/console.err" && break; sleep 0.1; done
+port="$(sed -n 's|.*ws://127.0.0.1:\([0-9]*\)/.*|\1|p' "$WORK/console.err")"
+[[ -n "$port" ]] || { cat "$WORK/console.err" >&2; fail "despin-console did not start"; }
+
+$DESPIN_CONSOLE_NODE "$SRC/tests/console/check-derived.mjs" "ws://127.0.0.1:$port/" "$WORK/run/run.mcap" "$WORK/done" \
+  "$triangles" >"$WORK/derived.json" 2>"$WORK/derived.err" &
+CHECK=$!
+PIDS+=("$CHECK")
+for _ in $(seq 200); do grep -q "waiting for the run" "$WORK/derived.err" && break; kill -0 $CHECK 2>/dev/null || break; sleep 0.1; done
+grep -q "waiting for the run" "$WORK/derived.err" || { cat "$WORK/derived.json" "$WORK/derived.err" >&2; fail "the client did not subscribe"; }
+
+"$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses $N --no-plots --out "$WORK/run" --mode distributed --insecure \
+  --pacing lockstep --console-attached >/dev/null
+touch "$WORK/done"
+wait $CHECK || { cat "$WORK/derived.json" "$WORK/derived.err" >&2; fail "derived channels wrong"; }
+kill -TERM "$CONSOLE"
+wait_pid "$CONSOLE" 10
+python3 - "$WORK/derived.json" "$WORK/console.json" $N "$triangles" <<'PY'
+import json, sys
+d, c, n, tri = json.load(open(sys.argv[1])), json.load(open(sys.argv[2])), int(sys.argv[3]), int(sys.argv[4])
+for where in ("live", "recording"):
+    assert d[where]["frames"] == n + 1 and d[where]["pulses"] == n and d[where]["triangles"] == tri, d
+assert d["live"]["aimed"] > 0, d
+assert c["dropped"] == 0 and c["derived_published"] > 0, c
+print(f"derived channels: {d['live']['frames']} FrameTransforms = TwinStates' q_BN, mesh {tri} triangles, "
+      f"{d['live']['pulses']} pulse scenes ({d['live']['aimed']} aimed), {d['live']['logs']} log events; recording identical")
+PY
+
+# A late client: a console with a 1 s history, joined 2 s after a 10-pulse run: everything has
+# expired but the latched mesh.
+"$BIN/despin-console" --port 0 --history 1 --token-file "$WORK/late.token" >"$WORK/late.json" 2>"$WORK/late.err" &
+LATE=$!
+PIDS+=("$LATE")
+for _ in $(seq 100); do grep -q "operator page" "$WORK/late.err" && break; sleep 0.1; done
+lport="$(sed -n 's|.*ws://127.0.0.1:\([0-9]*\)/.*|\1|p' "$WORK/late.err")"
+[[ -n "$lport" ]] || { cat "$WORK/late.err" >&2; fail "despin-console did not start"; }
+"$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses 10 --no-plots --out "$WORK/run2" --mode distributed --insecure \
+  --pacing lockstep --no-record --console-attached >/dev/null
+sleep 2
+$DESPIN_CONSOLE_NODE "$SRC/tests/console/check-late-mesh.mjs" "ws://127.0.0.1:$lport/" "$triangles" || fail "a late client got no mesh"
+kill -TERM "$LATE"
+wait_pid "$LATE" 10
