@@ -5,7 +5,7 @@ find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 # despin_console_net: the protocol, the page's files and the server, no DDS (unit-tested alone).
 add_library(despin_console_net STATIC foxglove_protocol.cpp history.cpp http_files.cpp ws_server.cpp
-            command_token.cpp operator_commands.cpp)
+            command_token.cpp operator_commands.cpp playback_parameters.cpp)
 target_include_directories(despin_console_net PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(despin_console_net PUBLIC Boost::headers nlohmann_json::nlohmann_json PRIVATE despin_warnings)
 # despin_console: the DDS side (raw CDR readers of the topology's topics) feeding the server.

@@ -27,22 +27,28 @@ Console::Console(ConsoleOptions options) : opt_(std::move(options)) {
       throw;
     }
   }
+  if (!opt_.mcap_path.empty())  // before the server: its parameter hook controls it (not started yet)
+    playback_ = std::make_unique<McapPlayback>(
+        opt_.mcap_path, opt_.mcap_rate,
+        [this](const std::string& topic, std::uint64_t log_ns, const std::vector<std::uint8_t>& b) {
+          if (derived_->on_recorded(topic, log_ns, b)) return;
+          for (auto& c : channels_)
+            if (c->info.topic == topic) return forward(*c, log_ns, b);
+        },
+        [this] { server_->clear_history(); });
+  if (playback_ && opt_.mcap_paused) playback_->set_paused(true);
   try {
-    server_ = std::make_unique<WsServer>(
-        opt_.server, ServerHooks{[this] { return greeting(); }, [this](std::uint32_t id) { return advertised(id); },
-                                 [this](std::string_view a, std::string_view b) { return command(a, b); }});
+    ServerHooks hooks{[this] { return greeting(); }, [this](std::uint32_t id) { return advertised(id); },
+                      [this](std::string_view a, std::string_view b) { return command(a, b); }, {}};
+    if (playback_)
+      hooks.client_text = [this](std::string_view text) { return handle_parameter_request(text, *playback_); };
+    server_ = std::make_unique<WsServer>(opt_.server, std::move(hooks));
   } catch (...) {
     if (participant_) dds_delete(participant_);
     throw;
   }
   const auto first_derived = static_cast<std::uint32_t>(channels_.size() + 1);
-  if (!opt_.mcap_path.empty()) {
-    playback_ = std::make_unique<McapPlayback>(
-        opt_.mcap_path, opt_.mcap_rate, [this](const std::string& topic, std::uint64_t log_ns, const std::vector<std::uint8_t>& b) {
-          if (derived_->on_recorded(topic, log_ns, b)) return;
-          for (auto& c : channels_)
-            if (c->info.topic == topic) return forward(*c, log_ns, b);
-        });
+  if (playback_) {
     // A recording made with the derived channels is served as recorded; an older one is derived.
     bool recorded = false;
     for (const auto& d : foxglove::derived_channels()) recorded |= playback_->has_topic(d.topic);
@@ -79,7 +85,9 @@ std::vector<std::string> Console::greeting() const {
   for (const auto& c : channels_)
     if (c->advertised) on.push_back(c->info);
   if (derived_) on.insert(on.end(), derived_->channels().begin(), derived_->channels().end());
-  return {server_info_json("despin-console", session_id_), advertise_json(on)};
+  // --mcap: playback control through the protocol's parameters (playback_parameters.hpp).
+  return {server_info_json("despin-console", session_id_, playback_ ? std::vector<std::string>{"parameters"} : std::vector<std::string>{}),
+          advertise_json(on)};
 }
 
 bool Console::advertised(std::uint32_t id) const {

@@ -34,6 +34,7 @@ struct ConsoleOptions {
   std::string security_dir;  // DDS Security as despin-console; "" = none
   std::string mcap_path;     // --mcap: serve this recording instead of the domain (mcap_playback.hpp)
   double mcap_rate = 1.0;    // --rate: playback speed over the recorded pacing (0: as fast as possible)
+  bool mcap_paused = false;  // --paused: the playback starts paused (play from the page or Foxglove)
   std::optional<CommandToken> token;  // live: the operator's command token (run_commands.hpp)
 };
 

@@ -1,6 +1,6 @@
 // despin-console: the ground station's live feed (docs/console.md).
 //   despin-console [--address 127.0.0.1] [--port 8765] [--topics A,B] [--page-dir DIR]
-//                  [--mcap FILE [--rate R]] [--history S] [--history-mb MB] [--security-dir DIR] [--duration S]
+//                  [--mcap FILE [--rate R] [--paused]] [--history S] [--history-mb MB] [--security-dir DIR] [--duration S]
 //                  [--token-file FILE] [--allow-remote]
 // Stops on SIGINT/SIGTERM (or after --duration) and prints one JSON line of counters.
 #include "console_cli.hpp"
@@ -75,6 +75,7 @@ int console_main(int argc, char** argv) {
   app.add_option("--mcap", o.mcap_path, "serve this recording (despin-recorder MCAP) instead of the live domain");
   app.add_option("--rate", o.mcap_rate, "--mcap: playback speed over the recorded pacing (0: as fast as possible)")
       ->check(CLI::Range(0.0, 1e6));
+  app.add_flag("--paused", o.mcap_paused, "--mcap: start paused (play, pause, seek and rate from the page or Foxglove's parameters)");
   std::string token_file = default_token_file();
   app.add_option("--token-file", token_file,
                  "the operator's command token: made (0600) when missing, refused when others may read it")

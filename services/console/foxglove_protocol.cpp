@@ -6,10 +6,10 @@ namespace despin::console {
 
 using nlohmann::json;
 
-std::string server_info_json(std::string_view name, std::string_view session_id) {
+std::string server_info_json(std::string_view name, std::string_view session_id, const std::vector<std::string>& capabilities) {
   return json{{"op", "serverInfo"},
               {"name", name},
-              {"capabilities", json::array()},
+              {"capabilities", capabilities},
               {"metadata", {{"despin", "despin-console"}}},
               {"sessionId", session_id}}
       .dump();

@@ -29,7 +29,8 @@ struct ChannelInfo {
 
 enum class StatusLevel { Info = 0, Warning = 1, Error = 2 };
 
-std::string server_info_json(std::string_view name, std::string_view session_id);
+std::string server_info_json(std::string_view name, std::string_view session_id,
+                             const std::vector<std::string>& capabilities = {});
 std::string advertise_json(const std::vector<ChannelInfo>& channels);
 std::string unadvertise_json(const std::vector<std::uint32_t>& channel_ids);
 std::string status_json(StatusLevel level, std::string_view message);

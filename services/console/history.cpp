@@ -54,6 +54,15 @@ void History::set_latched(std::uint32_t channel) {
   latched_.insert(channel);
 }
 
+void History::clear_unlatched() {
+  std::lock_guard lock(mu_);
+  for (auto& [c, q] : by_channel_)
+    while (!q.empty() && !keeps(c, q)) {
+      bytes_ -= q.front().payload->size();
+      q.pop_front();
+    }
+}
+
 std::size_t History::count(std::uint32_t channel) const {
   std::lock_guard lock(mu_);
   auto it = by_channel_.find(channel);

@@ -37,6 +37,8 @@ class History {
   // A latched channel keeps its newest sample whatever its age and the byte bound (the
   // target mesh of the 3D view: a late subscriber must still get it).
   void set_latched(std::uint32_t channel);
+  // Drops every sample but the newest of each latched channel.
+  void clear_unlatched();
 
  private:
   bool drop_oldest_locked();  // false: nothing may go

@@ -115,6 +115,12 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
         self->send_text(status_json(StatusLevel::Error, "binary client messages are not supported (no clientPublish)"));
       } else {
         const std::string text = beast::buffers_to_string(self->in_.data());
+        if (self->server_.hooks.client_text)
+          if (auto replies = self->server_.hooks.client_text(text)) {
+            for (auto& r : *replies) self->send_text(std::move(r));
+            self->in_.consume(self->in_.size());
+            return self->read();
+          }
         std::vector<std::pair<std::uint32_t, std::uint32_t>> added;
         for (auto& p : self->subs_.apply(text, self->server_.hooks.advertised, &added))
           self->send_text(status_json(StatusLevel::Error, p));
@@ -342,6 +348,10 @@ void WsServer::send_text_all(std::string text) {
   net::post(impl_->ioc, [impl = impl_, text = std::move(text)] {
     for (auto& s : impl->sessions) s->send_text(text);
   });
+}
+
+void WsServer::clear_history() {
+  net::post(impl_->ioc, [impl = impl_] { impl->history->clear_unlatched(); });
 }
 
 void WsServer::unadvertise(std::uint32_t channel) {

@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -52,6 +53,9 @@ struct ServerHooks {
   // POST /api/command: the Authorization header's value and the body (I/O thread). Unset:
   // the path is 404.
   std::function<HttpReply(std::string_view authorization, std::string_view body)> command;
+  // A client's text message before the subscriptions see it (I/O thread): the texts to send
+  // back when the hook took it (playback parameters, playback_parameters.hpp), else nullopt.
+  std::function<std::optional<std::vector<std::string>>(std::string_view text)> client_text;
 };
 
 struct ServerStats {
@@ -76,6 +80,9 @@ class WsServer {
   void publish(std::uint32_t channel_id, std::uint64_t log_time_ns, std::shared_ptr<const std::vector<std::uint8_t>> payload);
   // A text message (advertise, status...) to every client.
   void send_text_all(std::string text);
+  // Drops the history of every channel but the latched ones, in order with the publish()es
+  // before and after it (a seek of --mcap: a new subscriber gets what follows the seek).
+  void clear_history();
   // Unadvertises a channel to every client and drops their subscriptions on it.
   void unadvertise(std::uint32_t channel_id);
   ServerStats stats() const;

@@ -5,7 +5,9 @@
 # advertised with @foxglove/schemas' JSON Schemas, every message valid, the FrameTransforms equal
 # to the TwinStates' q_BN, the mesh's triangle count the loaded mesh's, the aims the
 # AimCommands'; the recording has the same channels with the same messages. Then a late client
-# of `despin-console --mcap` whose history has expired still gets the mesh (latched).
+# of a console whose history has expired still gets the mesh (latched), and the recording is
+# played back with pause, seek and rate (tests/console/check-playback.mjs).
+
 source "$(dirname "$0")/lib.sh"
 : "${DESPIN_CONSOLE_NODE:?ctest sets DESPIN_CONSOLE_NODE (node and tests/console/node_modules)}"
 N=40
@@ -59,3 +61,15 @@ sleep 2
 $DESPIN_CONSOLE_NODE "$SRC/tests/console/check-late-mesh.mjs" "ws://127.0.0.1:$lport/" "$triangles" || fail "a late client got no mesh"
 kill -TERM "$LATE"
 wait_pid "$LATE" 10
+
+# Playback of the recording: play, pause, seek and rate through the protocol's parameters
+# (tests/console/check-playback.mjs): after a seek the data are the recording's from there.
+"$BIN/despin-console" --mcap "$WORK/run/run.mcap" --paused --port 0 >"$WORK/pb.json" 2>"$WORK/pb.err" &
+PB=$!
+PIDS+=("$PB")
+for _ in $(seq 100); do grep -q "operator page" "$WORK/pb.err" && break; sleep 0.1; done
+pbport="$(sed -n 's|.*ws://127.0.0.1:\([0-9]*\)/.*|\1|p' "$WORK/pb.err")"
+[[ -n "$pbport" ]] || { cat "$WORK/pb.err" >&2; fail "despin-console --mcap did not start"; }
+$DESPIN_CONSOLE_NODE "$SRC/tests/console/check-playback.mjs" "ws://127.0.0.1:$pbport/" "$WORK/run/run.mcap" || fail "playback control"
+kill -TERM "$PB"
+wait_pid "$PB" 10

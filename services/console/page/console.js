@@ -20,6 +20,11 @@
     pulsesApplied: 0, fireHeld: false, actions: [],  // OperatorAction samples, in arrival order
   };
   window.despin = state;
+  // The other panels (laser_eye.js, forecast.js, playback.js) listen to topics of their own,
+  // raw (cdr) or derived (json): window.despinListen(topic, fn(message, receive_ms)).
+  const LISTENERS = new Map();
+  window.despinListen = (topic, fn) => LISTENERS.set(topic, [...(LISTENERS.get(topic) ?? []), fn]);
+  const JSON_READER = { readMessage: (d) => JSON.parse(new TextDecoder().decode(d)) };
 
   const onState = (m, t_ms) => {
     const w = m.omega_BN_B_rad_s;
@@ -134,6 +139,8 @@
     const url = `${location.protocol === "https:" ? "wss" : "ws"}://${location.host}/`;
     const client = new FoxgloveClient({ ws: new WebSocket(url, [FoxgloveClient.SUPPORTED_SUBPROTOCOL]) });
     const subs = new Map();  // subscription id -> { topic, reader }
+    window.despinClient = client;  // playback.js: parameters
+    client.on("serverInfo", (info) => (state.serverInfo = info));
     client.on("open", () => {
       state.connected = true;
       $("link").textContent = "live";
@@ -147,7 +154,12 @@
     });
     client.on("advertise", (channels) => {
       for (const c of channels) {
-        if (!WANTED.includes(c.topic) || c.encoding !== "cdr" || c.schemaEncoding !== "omgidl") continue;
+        if (!WANTED.includes(c.topic) && !LISTENERS.has(c.topic)) continue;
+        if (c.encoding === "json" && LISTENERS.has(c.topic)) {
+          subs.set(client.subscribe(c.id), { topic: c.topic, reader: JSON_READER, channel: c.id });
+          continue;
+        }
+        if (c.encoding !== "cdr" || c.schemaEncoding !== "omgidl") continue;
         const reader = new MessageReader(c.schemaName, parseIDL(c.schema));
         subs.set(client.subscribe(c.id), { topic: c.topic, reader, channel: c.id });
       }
@@ -159,7 +171,9 @@
       const s = subs.get(subscriptionId);
       if (!s) return;
       state.messages++;
-      HANDLERS[s.topic](s.reader.readMessage(data), Number(timestamp) / 1e6);  // receive time [ms]
+      const m = s.reader.readMessage(data), t_ms = Number(timestamp) / 1e6;  // receive time [ms]
+      HANDLERS[s.topic]?.(m, t_ms);
+      for (const fn of LISTENERS.get(s.topic) ?? []) fn(m, t_ms);
     });
   };
   setInterval(renderServices, HEARTBEAT_MS);
