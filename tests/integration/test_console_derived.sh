@@ -6,7 +6,8 @@
 # to the TwinStates' q_BN, the mesh's triangle count the loaded mesh's, the aims the
 # AimCommands'; the recording has the same channels with the same messages. Then a late client
 # of a console whose history has expired still gets the mesh (latched), and the recording is
-# played back with pause, seek and rate (tests/console/check-playback.mjs).
+# played back with pause, seek and rate (tests/console/check-playback.mjs) and the page's views
+# checked in headless Chromium (tests/console/check-views.mjs).
 
 source "$(dirname "$0")/lib.sh"
 : "${DESPIN_CONSOLE_NODE:?ctest sets DESPIN_CONSOLE_NODE (node and tests/console/node_modules)}"
@@ -71,5 +72,14 @@ for _ in $(seq 100); do grep -q "operator page" "$WORK/pb.err" && break; sleep 0
 pbport="$(sed -n 's|.*ws://127.0.0.1:\([0-9]*\)/.*|\1|p' "$WORK/pb.err")"
 [[ -n "$pbport" ]] || { cat "$WORK/pb.err" >&2; fail "despin-console --mcap did not start"; }
 $DESPIN_CONSOLE_NODE "$SRC/tests/console/check-playback.mjs" "ws://127.0.0.1:$pbport/" "$WORK/run/run.mcap" || fail "playback control"
+# The page on the same console (its history: the recording from the last seek on): the
+# laser's-eye view at the last FrameTransform with every aim, the forecast panel, the
+# playback bar's pause (tests/console/check-views.mjs; screenshots to $DESPIN_CONSOLE_SHOTS).
+if [[ -x /usr/bin/chromium ]]; then
+  $DESPIN_CONSOLE_NODE "$SRC/tests/console/check-views.mjs" "http://127.0.0.1:$pbport/" "$WORK/run/run.mcap" \
+    "${DESPIN_CONSOLE_SHOTS:-$WORK}/console" || fail "the page's laser's-eye, forecast or playback view"
+else
+  echo "integration_console_derived: /usr/bin/chromium missing, the page's views not checked" >&2
+fi
 kill -TERM "$PB"
 wait_pid "$PB" 10

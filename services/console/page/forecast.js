@@ -1,5 +1,5 @@
 // The mission forecast panel (docs/console.md): the twin's MissionForecast samples, when one
-// is published — the predicted capture time ± 1σ [days] against the mission time each
+// is published — the predicted capture time ± 1σ [days] against the mission time [s] each
 // forecast was made at (uPlot), and the latest forecast's figures: capture time ± 1σ, time
 // and laser energy to capture, the model error, the coupling scale. window.despinForecast
 // holds what is shown (the page test reads it).
@@ -14,7 +14,8 @@
   const chart = new uPlot({
     width: Math.max(560, Math.min(900, (window.innerWidth - 60) / 2)), height: 220,
     scales: { x: { time: false } },
-    axes: [{ label: "forecast made at mission time [days]" }, { label: "capture [days]", size: 60 }],
+    axes: [{ label: "forecast made at mission time [s]" }, { label: "capture [days]", size: 60 }],
+    legend: { live: false },
     series: [{ label: "t" }, { label: "capture time", stroke: "#2e86ab", width: 2 },
       { label: "+1σ", stroke: "#2e86ab", dash: [5, 4] }, { label: "−1σ", stroke: "#2e86ab", dash: [5, 4] }],
   }, f.data, document.getElementById("plot-forecast"));
@@ -24,7 +25,7 @@
     f.latest = m;
     panel.classList.remove("empty");
     if (m.valid) {
-      const x = m.t_s / DAY;
+      const x = m.t_s;
       let i = f.data[0].length;
       while (i > 0 && f.data[0][i - 1] > x) i--;
       f.data[0].splice(i, 0, x);

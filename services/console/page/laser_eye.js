@@ -104,7 +104,9 @@
         view.mesh = e.triangles;
         let r = 0;
         for (const l of e.triangles) for (const p of l.points) r = Math.max(r, Math.hypot(p.x, p.y, p.z));
-        R = 1.15 * r;
+        R = 1.1 * r;
+        chart.setScale("x", { min: -R, max: R });
+        chart.setScale("y", { min: -R, max: R });
       }
       if (e.id === "laser" && e.spheres.length) { const p = e.spheres[0].pose.position; view.laser = [p.x, p.y, p.z]; }
     }
