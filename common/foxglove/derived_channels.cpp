@@ -65,6 +65,7 @@ void DerivedChannels::on_scenario(Bytes cdr, std::uint64_t log_ns, std::vector<D
   scenario_hash_ = s.scenario_hash;
   hits_.clear();
   results_.clear();
+  pulse_scenes_ = 0;
   try {
     scene_ = loader_(s.scenario_text);
   } catch (const std::exception& e) {
@@ -100,7 +101,8 @@ void DerivedChannels::emit(const ResultFields& r, const AimFields* aim, std::vec
       if (hits_.size() > kRecentHits) hits_.pop_front();
     }
   }
-  m.recent_hits_B_m.assign(hits_.begin(), hits_.end());
+  m.with_hits = pulse_scenes_++ % kHitsEvery == 0;
+  if (m.with_hits) m.recent_hits_B_m.assign(hits_.begin(), hits_.end());
   out.push_back({kPulseScene, pulse_scene_json(m, *scene_)});
 }
 

@@ -53,6 +53,9 @@ class DerivedChannels {
  public:
   static constexpr std::size_t kRecentHits = 32;
   static constexpr std::size_t kMaxWaiting = 8;  // results waiting for their aims (below)
+  // The recent hits go out with every kHitsEvery-th pulse scene (and the first): 32 spheres
+  // are most of a pulse scene's bytes and JSON time (bench/console/bench_console_derived).
+  static constexpr std::uint64_t kHitsEvery = 8;
   explicit DerivedChannels(MeshLoader loader) : loader_(std::move(loader)) {}
 
   // One raw sample (encapsulation header + XCDR1) of a despin topic, received at
@@ -81,6 +84,7 @@ class DerivedChannels {
   std::map<std::uint64_t, AimFields> aims_;       // by seq, the last few
   std::map<std::uint64_t, ResultFields> results_;  // waiting for their aim, by seq
   std::deque<P3> hits_;
+  std::uint64_t pulse_scenes_ = 0;
   std::map<std::string, std::uint32_t> service_state_;
   std::uint64_t undecodable_ = 0;
 };

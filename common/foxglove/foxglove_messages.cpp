@@ -138,11 +138,13 @@ std::string pulse_scene_json(const PulseMarks& m, const SceneMesh& mesh) {
   j.end_array();
   close_entity(j, {"lines"});
 
-  open_entity(j, m.t_s, "B", "hits", true);
-  j.key("spheres").begin_array();
-  for (const P3& h : m.recent_hits_B_m) sphere(j, h, 0.5 * mark_m, kHit);
-  j.end_array();
-  close_entity(j, {"spheres"});
+  if (m.with_hits) {
+    open_entity(j, m.t_s, "B", "hits", true);
+    j.key("spheres").begin_array();
+    for (const P3& h : m.recent_hits_B_m) sphere(j, h, 0.5 * mark_m, kHit);
+    j.end_array();
+    close_entity(j, {"spheres"});
+  }
   j.end_array().end_object();
   return j.take();
 }

@@ -48,11 +48,13 @@ struct PulseMarks {
   bool aimed = false;             // an AimCommand that fires (not hold fire) for this pulse
   P3 aim_point_B_m{0, 0, 0};
   P3 aim_dir_N{0, 0, 0};
+  bool with_hits = true;            // include the "hits" entity (else the last one sent stands)
   std::vector<P3> recent_hits_B_m;  // aim points of the last pulses that hit, oldest first
 };
 // Entity "aim" (frame B): a sphere at the aim point; "beam" (frame N): the beam axis from the
 // laser along aim_dir_N, past the target; "hits" (frame B): the recent hit points. A pulse
-// held or not aimed sends the three entities empty (so the last aim does not linger).
+// held or not aimed sends aim and beam empty (so the last aim does not linger). "hits" is
+// left out when !with_hits: Foxglove keeps an entity until one of the same id replaces it.
 std::string pulse_scene_json(const PulseMarks& marks, const SceneMesh& mesh);
 
 // foxglove.Log level values.

@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "cdr_samples.hpp"
@@ -128,20 +129,28 @@ TEST(DerivedChannels, PulseMarksFollowTheAims) {
     EXPECT_EQ(s.size(), 1u);
     return s.at(0);
   };
-  const json p1 = aim_and_result(1, false, 1500);
+  auto hits = [](const json& scene) -> std::optional<std::size_t> {
+    for (const auto& e : scene["entities"])
+      if (e["id"] == "hits") return e["spheres"].size();
+    return std::nullopt;
+  };
+  const json p1 = aim_and_result(1, false, 1500);  // pulse scene 0: with the hits
   ASSERT_EQ(p1["entities"][0]["id"], "aim");
   EXPECT_DOUBLE_EQ(p1["entities"][0]["spheres"][0]["pose"]["position"]["y"].get<double>(), 0.1);
   const json& beam = p1["entities"][1]["lines"][0]["points"];
   EXPECT_EQ(beam[0]["x"], -80.0);  // from the laser along aim_dir_N past the target
   EXPECT_GT(beam[1]["x"].get<double>(), 0.5);
-  EXPECT_EQ(p1["entities"][2]["spheres"].size(), 1u);
-  aim_and_result(2, false, 0);  // a miss adds no hit point
+  EXPECT_EQ(hits(p1), 1u);
+  EXPECT_FALSE(hits(aim_and_result(2, false, 0)));  // scene 1: hits left out (the last one stands)
   const json held = aim_and_result(3, true, 0);
   EXPECT_TRUE(held["entities"][0]["spheres"].empty());
   EXPECT_TRUE(held["entities"][1]["lines"].empty());
-  EXPECT_EQ(held["entities"][2]["spheres"].size(), 1u);
-  for (std::uint64_t k = 4; k < 4 + fx::DerivedChannels::kRecentHits + 5; ++k) aim_and_result(k, false, 10);
-  EXPECT_EQ(aim_and_result(100, false, 10)["entities"][2]["spheres"].size(), fx::DerivedChannels::kRecentHits);
+  for (std::uint64_t k = 4; k <= 8; ++k) aim_and_result(k, false, 10);  // scenes 3..7; 4..8 hit
+  EXPECT_EQ(hits(aim_and_result(9, false, 10)), 7u);  // scene 8: 1, 4..9 hit
+  for (std::uint64_t k = 10; k < 10 + fx::DerivedChannels::kRecentHits * 2; ++k) aim_and_result(k, false, 10);
+  std::optional<std::size_t> last;
+  for (std::uint64_t k = 100; k < 100 + fx::DerivedChannels::kHitsEvery && !last; ++k) last = hits(aim_and_result(k, false, 10));
+  EXPECT_EQ(last, fx::DerivedChannels::kRecentHits);
 }
 
 TEST(DerivedChannels, AResultBeforeItsAimWaitsForItMarksInSeqOrder) {
