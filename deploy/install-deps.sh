@@ -58,8 +58,9 @@ if [ ! -d "$here/tests/mcap-reader/node_modules/@mcap/core" ]; then
 fi
 
 # npm packages of the console's end-to-end tests (@foxglove/ws-protocol, @mcap/core, ws,
-# puppeteer-core), pinned by tests/console/package-lock.json; only when they are not there yet.
-if [ ! -d "$here/tests/console/node_modules/@foxglove/ws-protocol" ]; then
+# puppeteer-core, ajv: the JSON Schema validator of the derived Foxglove channels), pinned by
+# tests/console/package-lock.json; only when they are not there yet.
+if [ ! -d "$here/tests/console/node_modules/@foxglove/ws-protocol" ] || [ ! -d "$here/tests/console/node_modules/ajv" ]; then
   if ! npm ci --prefix "$here/tests/console" --no-audit --no-fund --loglevel=error; then
     echo "install-deps: WARNING: npm ci in tests/console failed; the console's Node tests are not registered" >&2
   fi
