@@ -4,8 +4,8 @@
 # connected before the run finds FrameTransform, SceneUpdate (mesh, pulse marks) and Log
 # advertised with @foxglove/schemas' JSON Schemas, every message valid, the FrameTransforms equal
 # to the TwinStates' q_BN, the mesh's triangle count the loaded mesh's, the aims the
-# AimCommands'; the recording has the same channels with the same messages. Then a late client
-# of a console whose history has expired still gets the mesh (latched), and the recording is
+# AimCommands'; the recording has the same channels with the same messages; a client joining
+# once the console's history has expired still gets the mesh (latched). Then the recording is
 # played back with pause, seek and rate (tests/console/check-playback.mjs) and the page's views
 # checked in headless Chromium (tests/console/check-views.mjs).
 
@@ -17,7 +17,9 @@ mesh="$(sed -n 's/^ *mesh_path: *"\(.*\)".*/\1/p' "$SCENARIO" | head -1)"
 triangles="$("$BIN/despin" inspect-mesh "$mesh" --json | python3 -c 'import json,sys; print(json.load(sys.stdin)["triangle_count"])')"
 [[ "$triangles" -gt 0 ]] || fail "despin inspect-mesh gave no triangle count for $mesh"
 
-"$BIN/despin-console" --port 0 --token-file "$WORK/console.token" >"$WORK/console.json" 2>"$WORK/console.err" &
+# A 1 s history: the client below subscribes before the run (live samples need no history), and a
+# client joining 2 s after the run must still get the latched mesh, and nothing else.
+"$BIN/despin-console" --port 0 --history 1 --token-file "$WORK/console.token" >"$WORK/console.json" 2>"$WORK/console.err" &
 CONSOLE=$!
 PIDS+=("$CONSOLE")
 for _ in $(seq 100); do grep -q "operator page" "$WORK/console.err" && break; sleep 0.1; done
@@ -35,6 +37,9 @@ grep -q "waiting for the run" "$WORK/derived.err" || { cat "$WORK/derived.json" 
   --pacing lockstep --console-attached >/dev/null
 touch "$WORK/done"
 wait $CHECK || { cat "$WORK/derived.json" "$WORK/derived.err" >&2; fail "derived channels wrong"; }
+sleep 2
+$DESPIN_CONSOLE_NODE "$SRC/tests/console/check-late-mesh.mjs" "ws://127.0.0.1:$port/" "$triangles" >"$WORK/late.out" \
+  || { cat "$WORK/late.out" >&2; fail "a late client got no mesh"; }
 kill -TERM "$CONSOLE"
 wait_pid "$CONSOLE" 10
 python3 - "$WORK/derived.json" "$WORK/console.json" $N "$triangles" <<'PY'
@@ -47,21 +52,6 @@ assert c["dropped"] == 0 and c["derived_published"] > 0, c
 print(f"derived channels: {d['live']['frames']} FrameTransforms = TwinStates' q_BN, mesh {tri} triangles, "
       f"{d['live']['pulses']} pulse scenes ({d['live']['aimed']} aimed), {d['live']['logs']} log events; recording identical")
 PY
-
-# A late client: a console with a 1 s history, joined 2 s after a 10-pulse run: everything has
-# expired but the latched mesh.
-"$BIN/despin-console" --port 0 --history 1 --token-file "$WORK/late.token" >"$WORK/late.json" 2>"$WORK/late.err" &
-LATE=$!
-PIDS+=("$LATE")
-for _ in $(seq 100); do grep -q "operator page" "$WORK/late.err" && break; sleep 0.1; done
-lport="$(sed -n 's|.*ws://127.0.0.1:\([0-9]*\)/.*|\1|p' "$WORK/late.err")"
-[[ -n "$lport" ]] || { cat "$WORK/late.err" >&2; fail "despin-console did not start"; }
-"$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses 10 --no-plots --out "$WORK/run2" --mode distributed --insecure \
-  --pacing lockstep --no-record --console-attached >/dev/null
-sleep 2
-$DESPIN_CONSOLE_NODE "$SRC/tests/console/check-late-mesh.mjs" "ws://127.0.0.1:$lport/" "$triangles" || fail "a late client got no mesh"
-kill -TERM "$LATE"
-wait_pid "$LATE" 10
 
 # Playback of the recording: play, pause, seek and rate through the protocol's parameters
 # (tests/console/check-playback.mjs): after a seek the data are the recording's from there.
