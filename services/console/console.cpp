@@ -28,25 +28,38 @@ Console::Console(ConsoleOptions options) : opt_(std::move(options)) {
       throw;
     }
   }
+  if (!opt_.mcap_path.empty())  // before the server: its parameter hook controls it (not started yet)
+    playback_ = std::make_unique<McapPlayback>(
+        opt_.mcap_path, opt_.mcap_rate,
+        [this](const std::string& topic, std::uint64_t log_ns, const std::vector<std::uint8_t>& b) {
+          if (derived_->on_recorded(topic, log_ns, b)) return;
+          for (auto& c : channels_)
+            if (c->info.topic == topic) return forward(*c, log_ns, b);
+        },
+        [this] { server_->clear_history(); });
+  if (playback_ && opt_.mcap_paused) playback_->set_paused(true);
   try {
-    server_ = std::make_unique<WsServer>(
-        opt_.server, ServerHooks{[this] { return greeting(); }, [this](std::uint32_t id) { return advertised(id); },
-                                 [this](std::string_view a, std::string_view b) { return command(a, b); },
-                                 [this](std::string_view a, std::string_view b) { return acknowledge(a, b); }});
+    ServerHooks hooks{[this] { return greeting(); }, [this](std::uint32_t id) { return advertised(id); },
+                      [this](std::string_view a, std::string_view b) { return command(a, b); },
+                      [this](std::string_view a, std::string_view b) { return acknowledge(a, b); }, {}};
+    if (playback_)
+      hooks.client_text = [this](std::string_view text) { return handle_parameter_request(text, *playback_); };
+    server_ = std::make_unique<WsServer>(opt_.server, std::move(hooks));
   } catch (...) {
     if (alarms_) alarms_->stop();
     if (participant_) dds_delete(participant_);
     throw;
   }
-  if (!opt_.mcap_path.empty()) {
-    playback_ = std::make_unique<McapPlayback>(
-        opt_.mcap_path, opt_.mcap_rate, [this](const std::string& topic, std::uint64_t log_ns, const std::vector<std::uint8_t>& b) {
-          for (auto& c : channels_)
-            if (c->info.topic == topic) return forward(*c, log_ns, b);
-        });
+  const auto first_derived = static_cast<std::uint32_t>(channels_.size() + 1);
+  if (playback_) {
+    // A recording made with the derived channels is served as recorded; an older one is derived.
+    bool recorded = false;
+    for (const auto& d : foxglove::derived_channels()) recorded |= playback_->has_topic(d.topic);
+    derived_ = std::make_unique<DerivedFeed>(first_derived, *server_, !recorded);
     playback_->start();
     return;
   }
+  derived_ = std::make_unique<DerivedFeed>(first_derived, *server_, true);
   try {
     readers_ = std::make_unique<ground::RawSampleReaders>(
         participant_, selected, [this](std::size_t i, std::vector<ground::RawSample>&& b) { on_samples(i, std::move(b)); });
@@ -76,10 +89,14 @@ std::vector<std::string> Console::greeting() const {
   std::vector<ChannelInfo> on;
   for (const auto& c : channels_)
     if (c->advertised) on.push_back(c->info);
-  return {server_info_json("despin-console", session_id_), advertise_json(on)};
+  if (derived_) on.insert(on.end(), derived_->channels().begin(), derived_->channels().end());
+  // --mcap: playback control through the protocol's parameters (playback_parameters.hpp).
+  return {server_info_json("despin-console", session_id_, playback_ ? std::vector<std::string>{"parameters"} : std::vector<std::string>{}),
+          advertise_json(on)};
 }
 
 bool Console::advertised(std::uint32_t id) const {
+  if (derived_ && derived_->owns(id)) return true;
   return id >= 1 && id <= channels_.size() && channels_[id - 1]->advertised;
 }
 
@@ -89,6 +106,7 @@ void Console::on_samples(std::size_t i, std::vector<ground::RawSample>&& batch) 
 
 void Console::forward(Channel& c, std::uint64_t log_time_ns, std::vector<std::uint8_t> bytes) {
   ++c.received;
+  if (derived_) derived_->on_raw(c.info.topic, bytes, log_time_ns);
   if (!c.advertised) return;  // a late sample of a topic already gone: nobody can be subscribed
   server_->publish(c.info.id, log_time_ns, std::make_shared<const std::vector<std::uint8_t>>(std::move(bytes)));
 }

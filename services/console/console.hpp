@@ -21,6 +21,7 @@
 
 #include "alarm_watch.hpp"
 #include "cyclone/raw_sample_readers.hpp"
+#include "derived_feed.hpp"
 #include "foxglove_protocol.hpp"
 #include "mcap_playback.hpp"
 #include "run_commands.hpp"
@@ -34,6 +35,7 @@ struct ConsoleOptions {
   std::string security_dir;  // DDS Security as despin-console; "" = none
   std::string mcap_path;     // --mcap: serve this recording instead of the domain (mcap_playback.hpp)
   double mcap_rate = 1.0;    // --rate: playback speed over the recorded pacing (0: as fast as possible)
+  bool mcap_paused = false;  // --paused: the playback starts paused (play from the page or Foxglove)
   std::optional<CommandToken> token;  // live: the operator's command token (run_commands.hpp)
 };
 
@@ -62,6 +64,8 @@ class Console {
   std::optional<RunCommands::Counters> command_counters() const;
   // The alarms raised from the scenario's limits (live only; alarm_watch.hpp).
   std::optional<AlarmWatch::Counters> alarm_counters() const;
+  // The derived Foxglove channels (derived_feed.hpp): messages published.
+  std::uint64_t derived_published() const { return derived_ ? derived_->published() : 0; }
   void stop();
 
  private:
@@ -85,6 +89,7 @@ class Console {
   std::unique_ptr<RunCommands> commands_;            // live: before the server, entities owned by participant_
   std::unique_ptr<AlarmWatch> alarms_;               // live: after commands_ (it publishes through it)
   std::unique_ptr<WsServer> server_;                 // before the readers, stopped after them
+  std::unique_ptr<DerivedFeed> derived_;             // after the server, before the readers
   std::unique_ptr<ground::RawSampleReaders> readers_;   // live: the domain
   std::unique_ptr<McapPlayback> playback_;              // or --mcap: a recording
   std::string session_id_;
