@@ -49,13 +49,19 @@ TargetMesh load_target_mesh(const std::string& path, const physics::MaterialLibr
   if (std::filesystem::file_size(path, ec) == 0 && !ec)
     throw std::runtime_error(who + ": file is empty");
 
+  // Only the formats despin checks and fuzzes reach a reader: any other extension would make
+  // assimp guess among its ~40 importers by content, none of them checked or fuzzed.
+  const std::string ext = lower_extension(path);
+  if (ext != ".obj" && ext != ".stl" && ext != ".ply" && ext != ".gltf" && ext != ".glb")
+    throw std::runtime_error(who + ": extension '" + ext +
+                             "' is not a mesh format despin reads (allowed: .obj, .stl, .ply, .gltf, .glb)");
   // assimp's PLY reader hangs or aborts on some malformed files: check them ourselves first.
   if (looks_like_ply(path)) check_ply_file(path);
   // assimp's glTF 2 reader trusts the file (a null read, a 64 GiB allocation): check it first.
   if (is_gltf_path(path)) check_gltf_file(path, who);
 
   const std::vector<SourceSubMesh> sources =
-      lower_extension(path) == ".obj" ? read_obj(path, who) : read_with_assimp(path, who);
+      ext == ".obj" ? read_obj(path, who) : read_with_assimp(path, who);
   return build_target_mesh(sources, path, library, options);
 }
 

@@ -62,7 +62,8 @@ despin_integration_test(realtime_100hz 187 150 RUN_SERIAL TRUE)
 # not registered: in 2 of about 9 runs the ground host's tracer discovered none of the onboard
 # Fast DDS participants within 60 s (docs/hil.md, open). A test that fails for a cause not yet
 # found is a bug to fix, not a check to keep in the suite. (Session 5: 27 of 27 full runs
-# passed since the descriptor-inheritance fix, at load up to 28; cause still not shown.)
+# passed since the descriptor-inheritance fix, at load up to 28 — then the lead's first run on a
+# quiet machine failed the same way: not fixed.)
 # The operator console (docs/console.md): its Foxglove WebSocket feed equals the recording.
 if(DESPIN_CONSOLE_NODE_TESTS)
   despin_integration_test(console_feed 185 300)

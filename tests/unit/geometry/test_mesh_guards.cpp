@@ -238,5 +238,21 @@ TEST(MeshGuards, WindingReportOfTheOutwardTetrahedron) {
   EXPECT_FALSE(check_winding(plate).inward());
 }
 
+// Only the five formats despin checks and fuzzes are read: a valid PLY named .dae (which
+// assimp would otherwise hand to whichever importer guesses it) is refused by its extension,
+// while the extension's case does not matter.
+TEST_F(PlyFiles, OnlyTheCheckedFormatsAreRead) {
+  EXPECT_EQ(refusal(write("tetra.dae", kHeader + kVertices + kFaces)),
+            "mesh '" + (dir_ / "tetra.dae").string() +
+                "': extension '.dae' is not a mesh format despin reads (allowed: .obj, .stl, .ply, .gltf, .glb)");
+  EXPECT_NE(refusal(write("tetra", kHeader + kVertices + kFaces)).find("extension '' is not a mesh format"),
+            std::string::npos);
+  MeshLoadOptions opt;
+  opt.default_material = "aluminium";
+  EXPECT_EQ(load_target_mesh(write("TETRA.PLY", kHeader + kVertices + kFaces), make_test_library(), opt)
+                .triangles.size(),
+            4u);
+}
+
 }  // namespace
 }  // namespace despin::geometry
