@@ -20,6 +20,10 @@ S="$WORK/a/summary.json"
 rows=$(($(wc -l <"$WORK/a/pulses.csv") - 1))
 [[ "$rows" == "$(json "$S" "j['revolutions']")" ]] || fail "$rows rows for $(json "$S" "j['revolutions']") revolutions"
 [[ -s "$WORK/a/despin_curve.png" ]] || fail "no despin_curve.png"
+# The cells of run a's hour (a mission-time bound: the same cells on any machine).
+cells_a=$(ls "$CACHE"/*.grid)
+built_a=$(json "$S" "j['model']['cells_built']")
+[[ $(wc -l <<<"$cells_a") == "$built_a" ]] || fail "$built_a cells built, cache holds: $cells_a"
 
 # 2. Ctrl-C in a long run: the model comes from the cache, the summary says what ran.
 "$DESPIN" run "$SCENARIO" --until-capture --exact-windows 0 --model-cache "$CACHE" --out "$WORK/b" \
@@ -33,12 +37,18 @@ wait "$pid" || rc=$?
 [[ $rc == 130 ]] || fail "Ctrl-C: exit $rc, $(cat "$WORK/b.err")"
 S="$WORK/b/summary.json"
 [[ "$(json "$S" "(j['complete'], j['stop_reason'])")" == "(False, 'interrupted')" ]] || fail "not marked incomplete"
-[[ "$(json "$S" "j['model']['cells_loaded'] >= 1 and j['model']['cells_built'] == 0")" == True ]] || fail "cache not used"
+# The cache is used: a cell found there is loaded, never built again; a cell built is one the
+# cache did not hold (how far past run a's hour this run gets in 4 s, and so whether it needs
+# a cell more, depends on the machine's speed).
+m="j['model']"
+new_b=$(( $(ls "$CACHE"/*.grid | wc -l) - built_a ))
+[[ "$(json "$S" "$m['cells_loaded'] >= 1 and $m['cells_built'] == $new_b and $m['cells_rebuilt_stale'] == 0 and $m['cells_rebuilt_corrupt'] == 0")" == True ]] ||
+  fail "cache not used ($new_b new cell files): $(json "$S" "{k: v for k, v in $m.items() if k.startswith('cells')}")"
 [[ "$(json "$S" "j['pulses'] > 0")" == True ]] || fail "nothing ran"
 [[ -s "$WORK/b/pulses.csv" && ! -e "$WORK/b/pulses.csv.partial" ]] || fail "pulses.csv of what ran"
 
 # 3. A damaged cache file: named, rebuilt, the run goes on.
-f=$(ls "$CACHE"/*.grid | head -1)
+f=$(head -1 <<<"$cells_a")  # run c's first minute needs run a's first cell
 printf 'garbage' | dd of="$f" bs=1 seek=300 conv=notrunc status=none
 "$DESPIN" run "$SCENARIO" --until-capture --set run.max_duration_s=60 --exact-windows 0 \
   --model-cache "$CACHE" --out "$WORK/c" >"$WORK/c.out" 2>"$WORK/c.err" || fail "damaged cache: $(cat "$WORK/c.err")"

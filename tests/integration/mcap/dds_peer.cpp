@@ -197,9 +197,16 @@ int compare(const std::string& a_path, const std::string& b_path, bool prefix, b
   const mc::Reader a = mc::Reader::open(a_path), b = mc::Reader::open(b_path);
   a.verify();
   b.verify();
+  // The DDS samples (cdr channels) only: the recorder's derived Foxglove channels (json,
+  // docs/console.md) are made from them at recording time, so they are no part of what was
+  // published and carry the recorder's own times.
   std::map<std::string, std::vector<mc::Bytes>> pa, pb;
-  a.for_each_message([&](const mc::Channel& c, const mc::Message& m) { pa[c.topic].push_back(m.data); });
-  b.for_each_message([&](const mc::Channel& c, const mc::Message& m) { pb[c.topic].push_back(m.data); });
+  a.for_each_message([&](const mc::Channel& c, const mc::Message& m) {
+    if (c.message_encoding == "cdr") pa[c.topic].push_back(m.data);
+  });
+  b.for_each_message([&](const mc::Channel& c, const mc::Message& m) {
+    if (c.message_encoding == "cdr") pb[c.topic].push_back(m.data);
+  });
   std::uint64_t compared = 0, pads = 0;
   for (const auto& [topic, want] : pa) {
     const auto& got = pb[topic];
