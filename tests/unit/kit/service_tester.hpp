@@ -6,6 +6,7 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <future>
 #include <map>
 #include <memory>
@@ -55,7 +56,11 @@ class ServiceTester {
   template <class T>
   dds::Writer<T>& input() {
     auto& slot = writers_[std::string(dds::TopicTraits<T>::type)];
-    if (!slot) slot = std::make_shared<dds::Writer<T>>(peer_);
+    if (!slot) {
+      auto w = std::make_shared<dds::Writer<T>>(peer_);
+      matched_.push_back([w](std::chrono::nanoseconds t) { return w->wait_for_readers(1, t); });
+      slot = w;
+    }
     return *std::static_pointer_cast<dds::Writer<T>>(slot);
   }
   // The tester's end of an output port; `index` > 0 gives further readers of the same topic
@@ -63,11 +68,18 @@ class ServiceTester {
   template <class T>
   dds::Reader<T>& output(int index = 0) {
     auto& slot = readers_[std::string(dds::TopicTraits<T>::type) + "#" + std::to_string(index)];
-    if (!slot) slot = std::make_shared<dds::Reader<T>>(peer_);
+    if (!slot) {
+      auto r = std::make_shared<dds::Reader<T>>(peer_);
+      matched_.push_back([r](std::chrono::nanoseconds t) { return r->wait_for_writers(1, t); });
+      slot = r;
+    }
     return *std::static_pointer_cast<dds::Reader<T>>(slot);
   }
 
-  // Starts the service's thread, waits for its READY heartbeat, sends RunControl START.
+  // Starts the service's thread, waits for its READY heartbeat and for every port of the
+  // tester to match the service's end (the service's READY says it sees the tester's
+  // endpoints, not that the tester's writers see its readers: a sample written before that
+  // match is lost), then sends RunControl START.
   void start() {
     auto ready = constructed_.get_future();
     thread_ = std::thread([this] {
@@ -89,6 +101,9 @@ class ServiceTester {
     ready.wait();
     if (error_) std::rethrow_exception(error_);
     wait_for_state(despin::SERVICE_READY, std::chrono::seconds(30));
+    for (const auto& matched : matched_)
+      if (!matched(std::chrono::seconds(30)))
+        throw std::runtime_error(std::string(Service::kName) + ": a tester port never matched the service");
     command(despin::RUN_START);
   }
 
@@ -131,6 +146,7 @@ class ServiceTester {
   dds::Reader<despin::ServiceStatus> status_in_;
   dds::Writer<despin::RunControl> control_out_;
   std::map<std::string, std::shared_ptr<void>> writers_, readers_;
+  std::vector<std::function<bool(std::chrono::nanoseconds)>> matched_;
   std::promise<void> constructed_;
   std::thread thread_;
   std::exception_ptr error_;
