@@ -23,10 +23,14 @@
 
 namespace despin::services::testing {
 
+// `domain` is the test's id in the tree; the build's DESPIN_TEST_DOMAIN_OFFSET shifts it as it
+// shifts the integration tests' ids, so two checkouts testing at once never share a domain.
+inline int tester_domain(int domain) { return domain + DESPIN_TEST_DOMAIN_OFFSET; }
+
 inline dds::ParticipantOptions tester_participant(int domain, const std::string& name) {
   dds::ParticipantOptions p;
   p.profile_file = DESPIN_SOURCE_DIR "/deploy/dds/fastdds-loopback.xml";
-  p.domain_id = domain;
+  p.domain_id = tester_domain(domain);
   p.name = name;
   return p;
 }
@@ -42,7 +46,7 @@ class ServiceTester {
         control_out_(peer_) {
     options_.scenario_path = std::move(scenario_path);
     options_.sets = std::move(sets);
-    options_.domain_id = domain;
+    options_.domain_id = tester_domain(domain);
     options_.dds_profile = DESPIN_SOURCE_DIR "/deploy/dds/fastdds-loopback.xml";
     options_.observers = {"none"};
     options_.extra_writers = {"tester"};  // the tester's participant plays every peer
