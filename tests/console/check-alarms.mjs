@@ -14,29 +14,13 @@
 // Prints one JSON line and exits 0, or prints "FAIL: ..." and exits 1.
 import { existsSync, readFileSync, writeFileSync } from "node:fs";
 import { setTimeout as sleep } from "node:timers/promises";
-import puppeteer from "puppeteer-core";
+import { closeBrowser, fail, openPage, waitConnected } from "./browser.mjs";
 
 const ID = "service_silent/despin-tracer";
-let browser;
-const fail = async (why) => {
-  console.log(`FAIL: ${why}`);
-  if (browser) await browser.close();
-  process.exit(1);
-};
 const [url, signalDir, doneFile, shotPrefix, tokenFile] = process.argv.slice(2);
 if (!tokenFile) await fail("usage: check-alarms.mjs PAGE_URL SIGNAL_DIR DONE_FILE SCREENSHOT_PREFIX TOKEN_FILE");
-browser = await puppeteer.launch({
-  executablePath: process.env.DESPIN_CHROMIUM ?? "/usr/bin/chromium",
-  headless: true,
-  args: ["--no-sandbox", "--disable-gpu", "--proxy-server=127.0.0.1:9", "--proxy-bypass-list=127.0.0.1"],
-});
-const page = await browser.newPage();
-await page.setViewport({ width: 1400, height: 1100 });
-const pageErrors = [];
-page.on("pageerror", (e) => pageErrors.push(e.message));
-const res = await page.goto(url, { waitUntil: "load" });
-if (!res.ok()) await fail(`GET ${url}: ${res.status()}`);
-await page.waitForFunction(() => window.despin?.connected === true, { timeout: 20000 }).catch(() => fail("page never connected"));
+const { page, errors: pageErrors } = await openPage(url);
+await waitConnected(page);
 console.error("check-alarms: page live; waiting for the run");
 
 const alarm = () =>
@@ -102,4 +86,4 @@ if (pageErrors.length) await fail(`page errors: ${pageErrors.join("; ")}`);
 const actions = await page.evaluate(() =>
   window.despin.actions.filter((a) => a.kind === 1).map((a) => ({ alarm_id: a.alarm_id, accepted: a.accepted, operator: a.operator_name })));
 console.log(JSON.stringify({ raised, acked, cleared, unauthorized: unauthorized.status, accepted: accepted.status, actions }));
-await browser.close();
+await closeBrowser();

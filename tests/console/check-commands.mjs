@@ -12,30 +12,14 @@
 // of the 401s. Prints one JSON line and exits 0, or "FAIL: ..." and exits 1.
 import { existsSync, readFileSync, writeFileSync } from "node:fs";
 import { setTimeout as sleep } from "node:timers/promises";
-import puppeteer from "puppeteer-core";
+import { closeBrowser, fail, openPage, waitConnected } from "./browser.mjs";
 
-let browser;
-const fail = async (why) => {
-  console.log(`FAIL: ${why}`);
-  if (browser) await browser.close();
-  process.exit(1);
-};
 const [url, tokenFile, sync, shotPrefix] = process.argv.slice(2);
 if (!shotPrefix) await fail("usage: check-commands.mjs PAGE_URL TOKEN_FILE SYNC_DIR SCREENSHOT_PREFIX");
 const token = readFileSync(tokenFile, "utf8").trim();
-browser = await puppeteer.launch({
-  executablePath: process.env.DESPIN_CHROMIUM ?? "/usr/bin/chromium",
-  headless: true,
-  args: ["--no-sandbox", "--disable-gpu", "--proxy-server=127.0.0.1:9", "--proxy-bypass-list=127.0.0.1"],
-});
-const page = await browser.newPage();
-await page.setViewport({ width: 1400, height: 1300 });
-const pageErrors = [];
-page.on("pageerror", (e) => pageErrors.push(e.message));
+const { page, errors: pageErrors } = await openPage(url, { height: 1300 });
 page.on("dialog", (d) => d.accept());  // STOP's confirmation
-const res = await page.goto(url, { waitUntil: "load" });
-if (!res.ok()) await fail(`GET ${url}: ${res.status()}`);
-await page.waitForFunction(() => window.despin?.connected === true, { timeout: 20000 }).catch(() => fail("page never connected"));
+await waitConnected(page);
 console.error("check-commands: page live; waiting for run 1");
 
 const get = (f) => page.evaluate(f);
@@ -125,5 +109,5 @@ const want = [["x", 1, false, "no run is going on (no RunControl START seen on t
   ["it-script", 1, true, ""], ["it-operator", 3, true, ""]];
 if (JSON.stringify(actions) !== JSON.stringify(want)) await fail(`OperatorAction samples ${JSON.stringify(actions)}, wanted ${JSON.stringify(want)}`);
 if (pageErrors.length) await fail(`page errors: ${pageErrors.join("; ")}`);
-await browser.close();
+await closeBrowser();
 console.log(JSON.stringify({ run1_paused_at: frozen[0], actions: actions.length }));

@@ -16,29 +16,12 @@
 // Prints one JSON line and exits 0, or prints "FAIL: ..." and exits 1.
 import { existsSync, readFileSync, writeFileSync } from "node:fs";
 import { setTimeout as sleep } from "node:timers/promises";
-import puppeteer from "puppeteer-core";
+import { closeBrowser, fail, openPage, waitConnected } from "./browser.mjs";
 
-const fail = async (why) => {
-  console.log(`FAIL: ${why}`);
-  if (browser) await browser.close();
-  process.exit(1);
-};
 const [url, runDir, doneFile, shotPrefix, freezeDir] = process.argv.slice(2);
-let browser;
 if (!shotPrefix) await fail("usage: check-page.mjs PAGE_URL RUN_DIR DONE_FILE SCREENSHOT_PREFIX");
-browser = await puppeteer.launch({
-  executablePath: process.env.DESPIN_CHROMIUM ?? "/usr/bin/chromium",
-  headless: true,
-  args: ["--no-sandbox", "--disable-gpu", "--proxy-server=127.0.0.1:9", "--proxy-bypass-list=127.0.0.1"],
-});
-const page = await browser.newPage();
-await page.setViewport({ width: 1400, height: 1100 });
-const pageErrors = [];
-page.on("pageerror", (e) => pageErrors.push(e.message));
-page.on("requestfailed", (r) => pageErrors.push(`request failed: ${r.url()}`));
-const res = await page.goto(url, { waitUntil: "load" });
-if (!res.ok()) await fail(`GET ${url}: ${res.status()}`);
-await page.waitForFunction(() => window.despin?.connected === true, { timeout: 20000 }).catch(() => fail("page never connected"));
+const { page, errors: pageErrors } = await openPage(url, { requestFailures: true });
+await waitConnected(page);
 console.error("check-page: page live; waiting for the run");
 
 const readPlots = (p) =>
@@ -113,9 +96,7 @@ for (const s of ["despin-twin", "despin-jitter", "despin-optimiser", "despin-tra
   if (!drawn.services.includes(s)) await fail(`services table lacks ${s} (${drawn.services})`);
 await page.screenshot({ path: `${shotPrefix}-live.png`, fullPage: true });
 
-const late = await browser.newPage();
-await late.setViewport({ width: 1400, height: 1100 });
-await late.goto(url, { waitUntil: "load" });
+const { page: late } = await openPage(url);
 await late.waitForFunction(() => window.despin?.connected === true && window.despin.messages > 0, { timeout: 20000 })
   .catch(() => fail("the late page got nothing from the history"));
 await quiet(late);
@@ -123,6 +104,6 @@ await sleep(300);
 const lateDrawn = await readPlots(late);
 for (const k of ["omega", "norm", "dl", "energy", "timing"])
   if (JSON.stringify(lateDrawn[k]) !== JSON.stringify(drawn[k])) await fail(`late page: chart ${k} differs from the live page's`);
-await browser.close();
+await closeBrowser();
 console.log(JSON.stringify({ pulses: csv.length, plotted_states: drawn.omega[0].length, capture_rate_deg_s: capture,
   services: drawn.services, late_page_identical: true, frozen_tracer_flagged: Boolean(freezeDir) }));

@@ -9,18 +9,12 @@
 // SHOT_PREFIX-laser-eye.png, -forecast.png, -playback.png. Exits 0, or "FAIL: ..." and 1.
 import { readFileSync } from "node:fs";
 import { setTimeout as sleep } from "node:timers/promises";
-import puppeteer from "puppeteer-core";
+import { closeBrowser, fail, openPage } from "./browser.mjs";
 import { McapStreamReader } from "@mcap/core";
 import { parseIDL } from "@foxglove/omgidl-parser";
 import { MessageReader } from "@foxglove/omgidl-serialization";
 import { decompress } from "fzstd";
 
-let browser;
-const fail = async (why) => {
-  console.log(`FAIL: ${why}`);
-  if (browser) await browser.close();
-  process.exit(1);
-};
 const [url, mcapFile, shots] = process.argv.slice(2);
 if (!shots) await fail("usage: check-views.mjs PAGE_URL MCAP_FILE SHOT_PREFIX");
 
@@ -44,17 +38,7 @@ for (let r; (r = stream.nextRecord()) !== undefined; ) {
 }
 if (!lastTf || aimed === 0) await fail("the recording has no FrameTransform or no aimed pulse");
 
-browser = await puppeteer.launch({
-  executablePath: process.env.DESPIN_CHROMIUM ?? "/usr/bin/chromium",
-  headless: true,
-  args: ["--no-sandbox", "--disable-gpu", "--proxy-server=127.0.0.1:9", "--proxy-bypass-list=127.0.0.1"],
-});
-const page = await browser.newPage();
-await page.setViewport({ width: 1400, height: 1100 });
-const errors = [];
-page.on("pageerror", (e) => errors.push(e.message));
-const res = await page.goto(url, { waitUntil: "load" });
-if (!res.ok()) await fail(`GET ${url}: ${res.status()}`);
+const { page, errors } = await openPage(url);
 const wantAims = Math.min(aimed, 2001);
 const t0 = Date.now();
 let v;
@@ -96,4 +80,4 @@ await sleep(300);
 await page.screenshot({ path: `${shots}-playback.png`, clip: { x: 0, y: 0, width: 1400, height: 330 } });
 if (errors.length) await fail(`page errors: ${errors}`);
 console.log(JSON.stringify({ aims: wantAims, triangles_drawn: v.drawn.triangles, aims_drawn: v.drawn.aims, forecasts: forecasts.length }));
-await browser.close();
+await closeBrowser();

@@ -57,6 +57,18 @@ if diff:
 PY
 }
 
+# Starts despin-console on a free port with the given flags, output to $WORK/NAME.json and
+# NAME.err: sets CONSOLE (its pid, also in PIDS) and CONSOLE_PORT (its HTTP and WebSocket port).
+start_console() {
+  local name=$1; shift
+  "$BIN/despin-console" --port 0 "$@" >"$WORK/$name.json" 2>"$WORK/$name.err" &
+  CONSOLE=$!
+  PIDS+=("$CONSOLE")
+  for _ in $(seq 100); do grep -q "operator page" "$WORK/$name.err" && break; sleep 0.1; done
+  CONSOLE_PORT="$(sed -n 's|.*ws://127.0.0.1:\([0-9]*\)/.*|\1|p' "$WORK/$name.err")"
+  [[ -n "$CONSOLE_PORT" ]] || { cat "$WORK/$name.err" >&2; fail "despin-console $* did not start"; }
+}
+
 # Waits until the supervisor writing stderr to $1 reports the run started; fails after $2 s.
 wait_started() {
   local i=0

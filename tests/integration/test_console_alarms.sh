@@ -18,12 +18,8 @@ N=3000  # long enough to freeze the tracer after 20 pulses at any speed
 TOKEN="$WORK/console.token"
 ID="service_silent/despin-tracer"
 
-"$BIN/despin-console" --port 0 --token-file "$TOKEN" >"$WORK/console.json" 2>"$WORK/console.err" &
-CONSOLE=$!
-PIDS+=("$CONSOLE")
-for _ in $(seq 100); do grep -q "operator page" "$WORK/console.err" && break; sleep 0.1; done
-port="$(sed -n 's|.*http://127.0.0.1:\([0-9]*\)/.*|\1|p' "$WORK/console.err")"
-[[ -n "$port" ]] || { cat "$WORK/console.err" >&2; fail "despin-console did not start"; }
+start_console console --token-file "$TOKEN"
+port=$CONSOLE_PORT
 api="http://127.0.0.1:$port/api/alarm/acknowledge"
 ack() { curl -s -o "$WORK/answer.json" -D "$WORK/headers.txt" -w '%{http_code}' -X POST "$@" "$api"; }
 [[ "$(ack -d "{\"alarm_id\":\"$ID\",\"operator\":\"x\"}")" == 401 ]] || fail "no token: not 401"

@@ -27,12 +27,8 @@ grep -q "mode 0644 lets others read or write it; allowed: 0600" "$WORK/open.err"
 "$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses $N --no-plots --out "$WORK/ref" --mode inproc >/dev/null 2>"$WORK/ref.err" \
   || { cat "$WORK/ref.err" >&2; fail "in-process reference run"; }
 
-"$BIN/despin-console" --port 0 --token-file "$TOKEN" >"$WORK/console.json" 2>"$WORK/console.err" &
-CONSOLE=$!
-PIDS+=("$CONSOLE")
-for _ in $(seq 100); do grep -q "operator page" "$WORK/console.err" && break; sleep 0.1; done
-port="$(sed -n 's|.*http://127.0.0.1:\([0-9]*\)/.*|\1|p' "$WORK/console.err")"
-[[ -n "$port" ]] || { cat "$WORK/console.err" >&2; fail "despin-console did not start"; }
+start_console console --token-file "$TOKEN"
+port=$CONSOLE_PORT
 grep -q "command token in $TOKEN (made now, mode 0600" "$WORK/console.err" || { cat "$WORK/console.err" >&2; fail "token path not printed"; }
 [[ "$(stat -c %a "$TOKEN")" == 600 ]] || fail "token file mode $(stat -c %a "$TOKEN")"
 api="http://127.0.0.1:$port/api/command"

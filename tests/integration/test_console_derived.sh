@@ -19,12 +19,8 @@ triangles="$("$BIN/despin" inspect-mesh "$mesh" --json | python3 -c 'import json
 
 # A 1 s history: the client below subscribes before the run (live samples need no history), and a
 # client joining 2 s after the run must still get the latched mesh, and nothing else.
-"$BIN/despin-console" --port 0 --history 1 --token-file "$WORK/console.token" >"$WORK/console.json" 2>"$WORK/console.err" &
-CONSOLE=$!
-PIDS+=("$CONSOLE")
-for _ in $(seq 100); do grep -q "operator page" "$WORK/console.err" && break; sleep 0.1; done
-port="$(sed -n 's|.*ws://127.0.0.1:\([0-9]*\)/.*|\1|p' "$WORK/console.err")"
-[[ -n "$port" ]] || { cat "$WORK/console.err" >&2; fail "despin-console did not start"; }
+start_console console --history 1 --token-file "$WORK/console.token"
+port=$CONSOLE_PORT
 
 $DESPIN_CONSOLE_NODE "$SRC/tests/console/check-derived.mjs" "ws://127.0.0.1:$port/" "$WORK/run/run.mcap" "$WORK/done" \
   "$triangles" >"$WORK/derived.json" 2>"$WORK/derived.err" &
@@ -55,12 +51,8 @@ PY
 
 # Playback of the recording: play, pause, seek and rate through the protocol's parameters
 # (tests/console/check-playback.mjs): after a seek the data are the recording's from there.
-"$BIN/despin-console" --mcap "$WORK/run/run.mcap" --paused --port 0 >"$WORK/pb.json" 2>"$WORK/pb.err" &
-PB=$!
-PIDS+=("$PB")
-for _ in $(seq 100); do grep -q "operator page" "$WORK/pb.err" && break; sleep 0.1; done
-pbport="$(sed -n 's|.*ws://127.0.0.1:\([0-9]*\)/.*|\1|p' "$WORK/pb.err")"
-[[ -n "$pbport" ]] || { cat "$WORK/pb.err" >&2; fail "despin-console --mcap did not start"; }
+start_console pb --mcap "$WORK/run/run.mcap" --paused
+PB=$CONSOLE pbport=$CONSOLE_PORT
 $DESPIN_CONSOLE_NODE "$SRC/tests/console/check-playback.mjs" "ws://127.0.0.1:$pbport/" "$WORK/run/run.mcap" || fail "playback control"
 # The page on the same console (its history: the recording from the last seek on): the
 # laser's-eye view at the last FrameTransform with every aim, the forecast panel, the

@@ -9,12 +9,8 @@
 source "$(dirname "$0")/lib.sh"
 : "${DESPIN_CONSOLE_NODE:?ctest sets DESPIN_CONSOLE_NODE (node and tests/console/node_modules)}"
 N=40
-"$BIN/despin-console" --port 0 --token-file "$WORK/console.token" >"$WORK/console.json" 2>"$WORK/console.err" &
-CONSOLE=$!
-PIDS+=("$CONSOLE")
-for _ in $(seq 100); do grep -q "operator page" "$WORK/console.err" && break; sleep 0.1; done
-port="$(sed -n 's|.*ws://127.0.0.1:\([0-9]*\)/.*|\1|p' "$WORK/console.err")"
-[[ -n "$port" ]] || { cat "$WORK/console.err" >&2; fail "despin-console did not start"; }
+start_console console --token-file "$WORK/console.token"
+port=$CONSOLE_PORT
 
 # Bad input to the running console is refused with a status and costs it nothing (its run
 # below must still be forwarded completely).

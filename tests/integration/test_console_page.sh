@@ -9,12 +9,8 @@ source "$(dirname "$0")/lib.sh"
 [[ -s "$SRC/services/console/page/vendor/despin-deps.js" ]] || fail "no page bundle: run deploy/install-deps.sh"
 SHOTS="${DESPIN_CONSOLE_SHOTS:-$WORK}"
 N=1500  # long enough to freeze a service in the middle
-"$BIN/despin-console" --port 0 --token-file "$WORK/console.token" >"$WORK/console.json" 2>"$WORK/console.err" &
-CONSOLE=$!
-PIDS+=("$CONSOLE")
-for _ in $(seq 100); do grep -q "operator page" "$WORK/console.err" && break; sleep 0.1; done
-port="$(sed -n 's|.*http://127.0.0.1:\([0-9]*\)/.*|\1|p' "$WORK/console.err")"
-[[ -n "$port" ]] || { cat "$WORK/console.err" >&2; fail "despin-console did not start"; }
+start_console console --token-file "$WORK/console.token"
+port=$CONSOLE_PORT
 
 $DESPIN_CONSOLE_NODE "$SRC/tests/console/check-page.mjs" "http://127.0.0.1:$port/" "$WORK/run" "$WORK/done" \
   "$SHOTS/console" "$WORK" >"$WORK/page.json" 2>"$WORK/page.err" &
