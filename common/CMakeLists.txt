@@ -1,5 +1,6 @@
 add_subdirectory(paths)
 add_subdirectory(log)
+add_subdirectory(realtime)
 add_subdirectory(topology)
 add_subdirectory(physics)
 add_subdirectory(scenario)

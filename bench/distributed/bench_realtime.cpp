@@ -5,10 +5,16 @@
 // inside deploy/hosts/netns-hosts.sh run, else skipped; one profile file per process, so run
 // /0 and /1 as two invocations: --benchmark_filter=BM_Realtime100Hz/0, then inside the rig
 // --benchmark_filter=BM_Realtime100Hz/1). Counters: deadline misses (goal 0) and
-// the p50/p99/max of state-to-result (goal p99 < 5 ms); the baseline of the same run is the
-// 10 ms slot: p99 / slot is printed, and split / one-host p99 when both ran.
+// the p50/p99/max of state-to-result (goal p99 < 5 ms); the baselines of the same run are the
+// 10 ms slot (p99 / slot is printed, and split / one-host p99 when both ran) and the machine's
+// own wakeup latency, measured beside the run by the latency probe (despin run --latency-probe,
+// services/supervisor/machine_latency.hpp): probe_max_ms, probe_over_5ms / _10ms (stalls of a
+// SCHED_FIFO 20 thread per CPU sleeping 1 ms), and the misses split into misses_coincident
+// (the slot overlaps a machine stall) and misses_own (the software's own; goal 0). Each
+// stall and the misses' classes are printed after the table.
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include <benchmark/benchmark.h>
@@ -20,13 +26,22 @@ namespace {
 
 using namespace despin;
 
+std::string load_average() {
+  std::ifstream f("/proc/loadavg");
+  std::string a, b, c;
+  f >> a >> b >> c;
+  return a + " " + b + " " + c;
+}
+
 double g_p99_ms[2] = {0.0, 0.0};
+nlohmann::json g_probe[2];  // machine_latency of each run, printed at the end
 
 void BM_Realtime100Hz(benchmark::State& st) {
   const int split = static_cast<int>(st.range(0));
   services::DistributedOptions opt;
   opt.service_dir = DESPIN_BIN_DIR;
   opt.rt_priority = 20;
+  opt.latency_probe = true;
   if (split) {
     const char* rig = std::getenv("DESPIN_HOSTS_FILE");
     if (rig == nullptr) {
@@ -60,12 +75,32 @@ void BM_Realtime100Hz(benchmark::State& st) {
     st.counters["p99_ms"] = g_p99_ms[split] = lat["p99_ms"].get<double>();
     st.counters["max_ms"] = lat["max_ms"].get<double>();
     st.counters["p99_per_slot"] = g_p99_ms[split] / 10.0;
+    const auto& m = r["machine_latency"];
+    st.counters["misses_coincident"] = m["misses_coincident"].get<double>();
+    st.counters["misses_own"] = m["misses_own"].get<double>();
+    st.counters["probe_max_ms"] = m["max_ms"].get<double>();
+    st.counters["probe_over_5ms"] = m["stalls_over_5ms"].get<double>();
+    st.counters["probe_over_10ms"] = m["stalls_over_10ms"].get<double>();
+    g_probe[split] = m;
   }
   std::filesystem::remove_all(dir);
 }
 
 struct PrintRatio {
   ~PrintRatio() {
+    for (int split = 0; split < 2; ++split) {
+      if (g_probe[split].is_null()) continue;
+      const auto& m = g_probe[split];
+      std::cout << "100 Hz " << (split ? "split" : "one host") << ": deadline misses " << m["misses"] << " = "
+                << m["misses_coincident"] << " coincident with a machine stall + " << m["misses_own"]
+                << " the software's own " << m["own_miss_seqs"].dump() << "; load " << load_average() << "\n";
+      for (const auto& c : m["cpus"])
+        std::cout << "  probe cpu " << c["cpu"] << ": max " << c["max_late_ms"] << " ms, mean " << c["mean_late_us"]
+                  << " us, > 2 / 5 / 10 ms: " << c["over_2ms"] << " / " << c["over_5ms"] << " / " << c["over_10ms"]
+                  << (c["priority_applied"].get<bool>() ? "" : " (SCHED_FIFO not applied)") << "\n";
+      for (const auto& s : m["stalls"])
+        std::cout << "  stall cpu " << s["cpu"] << " at " << s["t_s"] << " s: " << s["late_ms"] << " ms\n";
+    }
     if (g_p99_ms[0] > 0 && g_p99_ms[1] > 0)
       std::cout << "100 Hz p99 state-to-result: split / one host = " << g_p99_ms[1] << " / " << g_p99_ms[0]
                 << " ms = " << g_p99_ms[1] / g_p99_ms[0] << std::endl;

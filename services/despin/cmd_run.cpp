@@ -269,6 +269,10 @@ void add_run_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--rt-priority", a->distributed.rt_priority,
                   "distributed: SCHED_FIFO priority 1..99 for the supervisor and the services (0: normal; needs CAP_SYS_NICE)")
       ->check(CLI::Range(0, 99));
+  cmd->add_flag("--latency-probe", a->distributed.latency_probe,
+                "distributed, real time: measure the machine's own wakeup latency beside the run (one SCHED_FIFO "
+                "thread per CPU at --rt-priority, 1 ms) and class each deadline miss as coincident with a machine "
+                "stall or the software's own (summary.json distributed.machine_latency; docs/hil.md)");
   cmd->add_option("--pid-file", a->distributed.pid_file, "distributed: write 'name pid' of every service here");
   cmd->add_option("--hosts", a->distributed.hosts_file,
                   "distributed: rig file of deploy/hosts/netns-hosts.sh: every process runs in its host's network "

@@ -12,6 +12,7 @@
 #include "mission/cores/target_model.hpp"
 #include "mission/estimation/estimator_config.hpp"
 #include "host_placement.hpp"
+#include "machine_latency.hpp"
 #include "process_group.hpp"
 #include "console_process.hpp"
 #include "operator_stop.hpp"
@@ -79,6 +80,7 @@ class DistributedRun {
       // Once more for the recorder (belt and braces since the transient-local fix of
       // docs/mcap.md); the services read only the first.
       if (recording_.on()) monitor_.announce();
+      if (options_.latency_probe && !lockstep()) probe_.emplace(options_.rt_priority);
       monitor_.command(despin::RUN_START);
       monitor_.start_clock();
       t_start_ = Clock::now();
@@ -87,6 +89,7 @@ class DistributedRun {
                 << stop_.max_pulses << " pulses at most)" << std::endl;
       collect(progress);
       const double wall_s = seconds_since(t_start_);
+      if (probe_) probe_->stop();
       end_at_operator_stop(monitor_);
       stop_all();
       complete_unless_stopped(monitor_, recording_);
@@ -225,6 +228,11 @@ class DistributedRun {
     });
   }
 
+  double slot_s() const {  // the twin's slot in real time / scaled pacing
+    const auto& r = scn_.proto.run();
+    return 1.0 / (scn_.rep_rate_hz * (r.pacing() == scenario::PACING_SCALED ? r.time_scale() : 1.0));
+  }
+
   bool lockstep() const { return scn_.proto.run().pacing() == scenario::PACING_LOCKSTEP; }
 
   void collect(const mission::ProgressFn& progress) {
@@ -303,6 +311,7 @@ class DistributedRun {
     out.report = to_json(f);
     if (recording_.on()) out.report["recording"] = recording_.report();
     if (console_) out.report["console"] = console_->report();
+    if (probe_) out.report["machine_latency"] = probe_->report(j.missed_seqs, monitor_.arrivals(), monitor_.clock_start(), slot_s());
     const auto& op = monitor_.operator_state();
     if (op.commands > 0) out.report["operator"] = {{"commands", op.commands}, {"stopped", op.stopped}};
     return out;
@@ -321,6 +330,7 @@ class DistributedRun {
   RunMonitor monitor_;
   RunRecording recording_;
   std::optional<ConsoleProcess> console_;
+  std::optional<MachineLatency> probe_;  // --latency-probe, real time
   std::vector<std::string> dead_;
   bool started_ = false;
   bool console_started_ = false;  // a secure run starts it after the services' first heartbeats

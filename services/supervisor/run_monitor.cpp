@@ -345,6 +345,7 @@ RunMonitor::Joined RunMonitor::join() const {
   Joined out;
   mission::PulseJoiner::Joined twin = join_.join();
   out.deadline_misses = twin.deadline_misses;
+  out.missed_seqs = twin.missed_seqs;
   if (!run_.closed_loop) {
     out.pulses = std::move(twin);
     return out;

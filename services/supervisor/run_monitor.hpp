@@ -65,6 +65,8 @@ class RunMonitor {
   std::string not_ready(const std::vector<std::string>& names) const;
 
   void start_clock();
+  // The moment of start_clock(): arrivals() are ns since then.
+  std::chrono::steady_clock::time_point clock_start() const { return t_start_; }
   bool take_samples();  // true if anything arrived
   // After the run, with the recorder stopped: the samples the supervisor's readers missed (it
   // was frozen or starved while the run went on further than the writers' history of 1024
@@ -89,6 +91,7 @@ class RunMonitor {
   struct Joined {
     mission::PulseJoiner::Joined pulses;
     uint64_t deadline_misses = 0;      // of the twin (realtime)
+    std::vector<uint64_t> missed_seqs;  // their seqs
     std::vector<mission::ResyncRecord> resync;
     double true_coupling_scale = 1.0;
   };

@@ -37,6 +37,9 @@ struct DistributedOptions {
   // despin-plant --journal (closed lockstep loop).
   std::string twin_checkpoint;
   std::string plant_journal;
+  // Real time: the machine's own wakeup latency beside the run, each miss classified as
+  // coincident with a machine stall or the software's own (machine_latency.hpp, docs/hil.md).
+  bool latency_probe = false;
   SupervisorTimeouts timeouts;
 };
 

@@ -116,7 +116,10 @@ PulseJoiner::Joined PulseJoiner::join() const {
       aim.aim_point_B_m = p.aim->aim_point_B_m;
     }
     const trace::PulseOutput* r = (applied && !p.held) ? &*p.result : nullptr;
-    if (!applied) ++out.deadline_misses;
+    if (!applied) {
+      ++out.deadline_misses;
+      out.missed_seqs.push_back(k);
+    }
     out.records.push_back(make_record(*p.state, aim, r));
   }
   out.first = *slots_[0].state;

@@ -70,6 +70,7 @@ class PulseJoiner {
     std::vector<PulseRecord> records;  // seq 0 .. end-1
     TwinState first, last;             // state 0 and the end state
     uint64_t deadline_misses = 0;      // pulses the twin did not apply (real time only)
+    std::vector<uint64_t> missed_seqs;  // their seqs
     bool truncated = false;            // no end_of_run state: ends at the last state
   };
   // Throws PulseJoinError naming the first gap.

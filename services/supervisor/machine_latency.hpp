@@ -1,0 +1,37 @@
+// `despin run --latency-probe` (docs/hil.md, "100 Hz real time"): the machine's own wakeup
+// latency measured beside the run (common/realtime/latency_probe.hpp, one thread per CPU at the
+// services' priority, 1 ms period), and each deadline miss put beside it: coincident with a
+// stall of the machine, or the software's own. summary.json "distributed" "machine_latency".
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "realtime/latency_probe.hpp"
+#include "run_report.hpp"
+
+namespace despin::services {
+
+class MachineLatency {
+ public:
+  // Starts the probe threads (SCHED_FIFO `priority`; 0: normal scheduling).
+  explicit MachineLatency(int priority);
+  // Stops the probe (once; later calls keep the first figures).
+  void stop();
+  // The figures, with the run's misses classified: arrivals are ns since clock_start
+  // (RunMonitor), period_s the slot. Says the summary on stderr too.
+  nlohmann::json report(const std::vector<uint64_t>& missed_seqs, const std::vector<PulseArrival>& arrivals,
+                        std::chrono::steady_clock::time_point clock_start, double period_s);
+
+ private:
+  int priority_;
+  std::chrono::steady_clock::time_point started_;
+  std::optional<realtime::LatencyProbe> probe_;
+  std::vector<realtime::CpuLatency> cpus_;
+};
+
+}  // namespace despin::services

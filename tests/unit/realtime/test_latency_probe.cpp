@@ -1,0 +1,70 @@
+// The latency probe (real threads, normal scheduling: no CAP_SYS_NICE needed) and the pure
+// classing of deadline misses against its stalls.
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "realtime/latency_probe.hpp"
+#include "realtime/stall_coincidence.hpp"
+
+using namespace despin::realtime;
+
+namespace {
+constexpr int64_t kMs = 1'000'000;
+constexpr int64_t kSlot = 10 * kMs;  // 100 Hz
+}  // namespace
+
+TEST(LatencyProbe, OneThreadPerCpuWakesEveryPeriodAndKeepsOnlyStalls) {
+  ProbeOptions o;
+  o.stall_ns = 0;  // every late wakeup is a "stall": the list is filled and bounded
+  o.max_stalls = 5;
+  LatencyProbe probe(o);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const auto cpus = probe.stop();
+  ASSERT_EQ(cpus.size(), online_cpus().size());
+  for (const auto& c : cpus) {
+    // 1 ms absolute sleeps for 200 ms: at most ~200 wakeups (a stall only removes some).
+    EXPECT_GE(c.wakeups, 1u);
+    EXPECT_LE(c.wakeups, 201u);
+    EXPECT_FALSE(c.priority_applied);  // priority 0: normal scheduling was asked for
+    EXPECT_LE(c.stalls.size(), 5u);
+    EXPECT_GE(c.max_late_ms, 0.0);
+    EXPECT_LE(c.over_10ms, c.over_5ms);
+    EXPECT_LE(c.over_5ms, c.over_2ms);
+    for (const auto& s : c.stalls) {
+      EXPECT_EQ(s.cpu, c.cpu);
+      EXPECT_GE(s.late_ns, 0);
+      EXPECT_LE(s.due_ns, monotonic_ns());
+    }
+  }
+  EXPECT_TRUE(probe.stop().size() == cpus.size());  // a second stop returns the same threads' figures
+}
+
+TEST(StallCoincidence, GridStartIsTheEarliestStateLessItsSlots) {
+  // States at t0 + k·P plus delivery; state 2 late by a stall; state 3 not seen.
+  const int64_t t0 = 5'000 * kMs;
+  const std::vector<int64_t> arr{t0 + 300'000, t0 + kSlot + 80'000, t0 + 2 * kSlot + 30 * kMs, -1,
+                                 t0 + 4 * kSlot + 120'000};
+  EXPECT_EQ(slot_grid_start(arr, kSlot), t0 + 80'000);
+  EXPECT_FALSE(slot_grid_start({-1, -1}, kSlot).has_value());
+}
+
+TEST(StallCoincidence, AMissIsTheMachinesOnlyWhenItsSlotOverlapsAStall) {
+  const int64_t t0 = 1'000 * kMs;
+  // A 36 ms stall on CPU 1 from 3 ms into slot 100, and a 3 ms one on CPU 0 in slot 500.
+  const std::vector<Stall> stalls{{1, t0 + 100 * kSlot + 3 * kMs, 36 * kMs}, {0, t0 + 500 * kSlot + 4 * kMs, 3 * kMs}};
+  // Slots 100..103 end inside the first stall; 104 begins 1 ms after it; 300 is far from both.
+  const MissCoincidence m = classify_misses({100, 101, 102, 103, 300, 500}, 6000, t0, kSlot, stalls, kMs);
+  EXPECT_EQ(m.misses, 6u);
+  EXPECT_EQ(m.coincident, 5u);
+  EXPECT_EQ(m.own_seqs, (std::vector<uint64_t>{300}));
+  // Slots overlapping a stall with the 1 ms margin: 100..103 (99 ends 3 ms before the first
+  // stall, 104 begins as it ends) and 500.
+  EXPECT_EQ(m.slots, 6000u);
+  EXPECT_EQ(m.slots_with_stall, 5u);
+  // The margin: the slot after the stall ends (at +39 ms = 9 ms into slot 103) is not touched,
+  // slot 104 begins 1 ms after; a miss there is the software's own with a margin under 1 ms.
+  EXPECT_EQ(classify_misses({104}, 6000, t0, kSlot, stalls, kMs / 2).own_seqs, (std::vector<uint64_t>{104}));
+  EXPECT_EQ(classify_misses({104}, 6000, t0, kSlot, stalls, 2 * kMs).coincident, 1u);
+  EXPECT_EQ(classify_misses({}, 6000, t0, kSlot, stalls, kMs).misses, 0u);
+}
