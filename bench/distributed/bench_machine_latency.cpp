@@ -1,6 +1,6 @@
 // bench/distributed, the machine alone: the latency probe of the 100 Hz runs
 // (common/realtime/latency_probe.hpp) for 60 s with nothing of despin running — one SCHED_FIFO
-// 20 thread per CPU, mlocked, sleeping to absolute CLOCK_MONOTONIC times 1 ms apart. Its
+// 21 thread per CPU (as beside the runs: one above the services' 20), mlocked, sleeping to absolute CLOCK_MONOTONIC times 1 ms apart. Its
 // figures are the floor under BM_Realtime100Hz: a stall of this host longer than the 10 ms slot
 // is a deadline miss that no process design removes (docs/hil.md, "100 Hz real time").
 // Counters per CPU: max wakeup latency, mean, wakeups later than 2 / 5 / 10 ms.
@@ -21,7 +21,7 @@ void BM_MachineLatency(benchmark::State& st) {
   std::cout << std::fixed << std::setprecision(3);
   for (auto _ : st) {
     despin::realtime::ProbeOptions o;
-    o.priority = 20;
+    o.priority = 21;
     despin::realtime::LatencyProbe probe(o);
     std::this_thread::sleep_for(std::chrono::seconds(st.range(0)));
     for (const auto& c : probe.stop()) {

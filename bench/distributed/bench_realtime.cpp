@@ -8,10 +8,10 @@
 // the p50/p99/max of state-to-result (goal p99 < 5 ms); the baselines of the same run are the
 // 10 ms slot (p99 / slot is printed, and split / one-host p99 when both ran) and the machine's
 // own wakeup latency, measured beside the run by the latency probe (despin run --latency-probe,
-// services/supervisor/machine_latency.hpp): probe_max_ms, probe_over_5ms / _10ms (stalls of a
-// SCHED_FIFO 20 thread per CPU sleeping 1 ms), and the misses split into misses_coincident
-// (the slot overlaps a machine stall) and misses_own (the software's own; goal 0). Each
-// stall and the misses' classes are printed after the table.
+// services/supervisor/machine_latency.hpp): probe_max_ms, probe_over_5ms / _10ms (stalls of
+// a SCHED_FIFO 21 thread per CPU sleeping 1 ms, one level above the services), and the misses
+// split into misses_coincident (the slot overlaps a machine stall) and misses_own (the
+// software's own; goal 0). Each stall and the misses' classes are printed after the table.
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -93,11 +93,13 @@ struct PrintRatio {
       const auto& m = g_probe[split];
       std::cout << "100 Hz " << (split ? "split" : "one host") << ": deadline misses " << m["misses"] << " = "
                 << m["misses_coincident"] << " coincident with a machine stall + " << m["misses_own"]
-                << " the software's own " << m["own_miss_seqs"].dump() << "; load " << load_average() << "\n";
+                << " the software's own; load " << load_average() << "; stalls' t_s from CLOCK_MONOTONIC "
+                << m["start_monotonic_s"] << " s\n";
       for (const auto& c : m["cpus"])
         std::cout << "  probe cpu " << c["cpu"] << ": max " << c["max_late_ms"] << " ms, mean " << c["mean_late_us"]
                   << " us, > 2 / 5 / 10 ms: " << c["over_2ms"] << " / " << c["over_5ms"] << " / " << c["over_10ms"]
                   << (c["priority_applied"].get<bool>() ? "" : " (SCHED_FIFO not applied)") << "\n";
+      for (const auto& o : m["own_misses"]) std::cout << "  own miss " << o.dump() << "\n";
       for (const auto& s : m["stalls"])
         std::cout << "  stall cpu " << s["cpu"] << " at " << s["t_s"] << " s: " << s["late_ms"] << " ms\n";
     }

@@ -17,9 +17,11 @@ constexpr size_t kListed = 100;  // stalls and own misses listed in summary.json
 constexpr int64_t kMarginNs = 1'000'000;
 }  // namespace
 
-MachineLatency::MachineLatency(int priority) : priority_(priority), started_(std::chrono::steady_clock::now()) {
+MachineLatency::MachineLatency(int services_priority)
+    : priority_(services_priority > 0 ? std::min(services_priority + 1, 99) : 0),
+      started_(std::chrono::steady_clock::now()) {
   realtime::ProbeOptions o;
-  o.priority = priority;
+  o.priority = priority_;
   probe_.emplace(o);
 }
 
@@ -61,13 +63,26 @@ nlohmann::json MachineLatency::report(const std::vector<uint64_t>& missed_seqs,
   for (size_t i = 0; i < stalls.size() && i < kListed; ++i)
     listed.push_back({{"cpu", stalls[i].cpu}, {"t_s", static_cast<double>(stalls[i].due_ns - start_ns) * 1e-9},
                       {"late_ms", static_cast<double>(stalls[i].late_ns) * 1e-6}});
-  std::vector<uint64_t> own(m.own_seqs.begin(), m.own_seqs.begin() + std::min(m.own_seqs.size(), kListed));
+  // Each own miss with the arrival of its samples at the supervisor, ms into its slot (-1: not
+  // seen): the stage that was late.
+  nlohmann::json own = nlohmann::json::array();
+  const int64_t t0_ns = t0.value_or(start_ns);
+  for (size_t i = 0; i < m.own_seqs.size() && i < kListed; ++i) {
+    const uint64_t k = m.own_seqs[i];
+    const int64_t slot_ns = t0_ns + static_cast<int64_t>(k) * period_ns - start_ns;
+    const auto at = [&](int64_t t) { return t < 0 ? -1.0 : static_cast<double>(t - slot_ns) * 1e-6; };
+    const PulseArrival a = k < arrivals.size() ? arrivals[k] : PulseArrival{};
+    own.push_back({{"seq", k}, {"state_ms", at(a.state)}, {"disturbance_ms", at(a.disturbance)},
+                   {"aim_ms", at(a.aim)}, {"result_ms", at(a.result)},
+                   {"next_state_ms", k + 1 < arrivals.size() ? at(arrivals[k + 1].state) : -1.0}});
+  }
   std::cerr << "despin run: machine latency probe (" << cpus_.size() << " CPUs, SCHED_FIFO " << priority_
             << (priority_applied ? "" : " NOT applied") << ", 1 ms): max " << max_ms << " ms, " << stalls.size()
             << " stalls > 2 ms, " << over5 << " > 5 ms, " << over10 << " > 10 ms; deadline misses " << m.misses
             << ": " << m.coincident << " coincident with a stall, " << m.own_seqs.size() << " the software's own ("
             << m.slots_with_stall << " of " << m.slots << " slots overlap a stall)" << std::endl;
   return {{"period_ms", 1.0},
+          {"start_monotonic_s", static_cast<double>(start_ns) * 1e-9},  // the stalls' t_s are since then
           {"stall_threshold_ms", 2.0},
           {"priority", priority_},
           {"priority_applied", priority_applied},
@@ -84,7 +99,7 @@ nlohmann::json MachineLatency::report(const std::vector<uint64_t>& missed_seqs,
           {"misses_own", m.own_seqs.size()},
           {"slots", m.slots},
           {"slots_with_stall", m.slots_with_stall},
-          {"own_miss_seqs", own}};
+          {"own_misses", own}};
 }
 
 }  // namespace despin::services

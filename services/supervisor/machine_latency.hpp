@@ -1,7 +1,12 @@
 // `despin run --latency-probe` (docs/hil.md, "100 Hz real time"): the machine's own wakeup
-// latency measured beside the run (common/realtime/latency_probe.hpp, one thread per CPU at the
-// services' priority, 1 ms period), and each deadline miss put beside it: coincident with a
-// stall of the machine, or the software's own. summary.json "distributed" "machine_latency".
+// latency measured beside the run (common/realtime/latency_probe.hpp, one thread per CPU,
+// 1 ms period), and each deadline miss put beside it: coincident with a stall of the machine,
+// or the software's own. summary.json "distributed" "machine_latency".
+// The probe runs one SCHED_FIFO level above the services: at their level a service thread
+// busy for milliseconds on the probe's CPU would delay the probe too (threads of one FIFO
+// level do not preempt each other), and a miss the software caused would be put down to the
+// machine. One level up, what delays the probe is only what delays any thread of the
+// services' priority or higher: the kernel and the hypervisor.
 #pragma once
 
 #include <chrono>
@@ -18,8 +23,9 @@ namespace despin::services {
 
 class MachineLatency {
  public:
-  // Starts the probe threads (SCHED_FIFO `priority`; 0: normal scheduling).
-  explicit MachineLatency(int priority);
+  // Starts the probe threads at SCHED_FIFO services_priority + 1 (services_priority 0:
+  // normal scheduling, as the services).
+  explicit MachineLatency(int services_priority);
   // Stops the probe (once; later calls keep the first figures).
   void stop();
   // The figures, with the run's misses classified: arrivals are ns since clock_start

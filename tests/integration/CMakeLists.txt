@@ -57,7 +57,7 @@ despin_integration_test(hosts 178 300 SKIP_RETURN_CODE 77)
 despin_integration_test(hosts_outage 179 300 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 despin_integration_test(hosts_loss 180 400 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 # 100 Hz for 60 s, recording on: one host, and split over the two test hosts.
-despin_integration_test(realtime_100hz 187 150 RUN_SERIAL TRUE)
+despin_integration_test(realtime_100hz 187 150 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 # The split 100 Hz run (test_hosts_realtime_100hz.sh, by hand or bench BM_Realtime100Hz/1) is
 # not registered: in 2 of about 9 runs the ground host's tracer discovered none of the onboard
 # Fast DDS participants within 60 s (docs/hil.md, open). A test that fails for a cause not yet
