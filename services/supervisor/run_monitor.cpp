@@ -3,7 +3,6 @@
 #include <fastdds/dds/publisher/DataWriter.hpp>
 
 #include <algorithm>
-
 #include <iomanip>
 #include <iostream>
 #include <thread>
@@ -34,6 +33,19 @@ RunMonitor::RunMonitor(dds::Participant& p, Wakeup& wakeup, const scenario::Load
       truth_join_({.lockstep = true, .max_seq = max_pulses + 1}) {
   target_id_ = scn.proto.target().name().empty() ? scn.proto.name() : scn.proto.target().name();
   if (run_.closed_loop) truth_in_.emplace(p);
+  // Real time: the per-seq tables never grow inside a slot (a reallocation copies the run so
+  // far; docs/hil.md, 100 Hz): room for the run's pulses, at most 2^18 (43 min at 100 Hz).
+  // Address space only; pages are touched as slots fill.
+  if (scn.proto.run().pacing() != scenario::PACING_LOCKSTEP) {
+    const uint64_t n = std::min<uint64_t>(max_pulses + 2, uint64_t{1} << 18);
+    join_.reserve(n);
+    arrivals_.reserve(n);
+    if (run_.closed_loop) {
+      truth_join_.reserve(n);
+      twin_side_.reserve(n);
+      truth_states_.reserve(n);
+    }
+  }
   // Every sample of the run only from its publisher in the topology.
   accept_topology_writers(state_in_);
   accept_topology_writers(disturbance_in_);

@@ -29,6 +29,7 @@ class PulseArrivals {
   void aim(uint64_t seq, int64_t t_ns) { first(at(seq).aim, t_ns); }
   void result(uint64_t seq, int64_t t_ns) { first(at(seq).result, t_ns); }
   const std::vector<PulseArrival>& all() const { return slots_; }
+  void reserve(uint64_t n) { slots_.reserve(n); }
 
  private:
   PulseArrival& at(uint64_t seq) {

@@ -49,6 +49,9 @@ struct PulseJoinOptions {
 class PulseJoiner {
  public:
   explicit PulseJoiner(PulseJoinOptions options = {});
+  // Room for seqs 0 .. n-1 up front: a real-time observer then never reallocates (and copies
+  // the whole run so far) inside a slot. Address space only until a slot is filled.
+  void reserve(uint64_t n) { slots_.reserve(n); }
   // From now on a stream without an end_of_run state ends at its last state (a failed run).
   void allow_truncated() { options_.allow_truncated = true; }
 
