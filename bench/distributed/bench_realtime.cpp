@@ -10,8 +10,9 @@
 // own wakeup latency, measured beside the run by the latency probe (despin run --latency-probe,
 // services/supervisor/machine_latency.hpp): probe_max_ms, probe_over_5ms / _10ms (stalls of
 // a SCHED_FIFO 21 thread per CPU sleeping 1 ms, one level above the services), and the misses
-// split into misses_coincident (the slot overlaps a machine stall) and misses_own (the
-// software's own; goal 0). Each stall and the misses' classes are printed after the table.
+// split into misses_coincident (the slot overlaps a machine stall), misses_contention (a CPU
+// held by another real-time process at the services' priority: another engineer's run) and
+// misses_own (the software's own; goal 0). Each stall and the misses' classes are printed after the table.
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -77,6 +78,7 @@ void BM_Realtime100Hz(benchmark::State& st) {
     st.counters["p99_per_slot"] = g_p99_ms[split] / 10.0;
     const auto& m = r["machine_latency"];
     st.counters["misses_coincident"] = m["misses_coincident"].get<double>();
+    st.counters["misses_contention"] = m["misses_contention"].get<double>();
     st.counters["misses_own"] = m["misses_own"].get<double>();
     st.counters["probe_max_ms"] = m["max_ms"].get<double>();
     st.counters["probe_over_5ms"] = m["stalls_over_5ms"].get<double>();
@@ -92,7 +94,9 @@ struct PrintRatio {
       if (g_probe[split].is_null()) continue;
       const auto& m = g_probe[split];
       std::cout << "100 Hz " << (split ? "split" : "one host") << ": deadline misses " << m["misses"] << " = "
-                << m["misses_coincident"] << " coincident with a machine stall + " << m["misses_own"]
+                << m["misses_coincident"] << " coincident with a machine stall + " << m["misses_contention"]
+                << " contention with other real-time processes " << m["other_rt_processes"].dump() << " + "
+                << m["misses_own"]
                 << " the software's own; load " << load_average() << "; stalls' t_s from CLOCK_MONOTONIC "
                 << m["start_monotonic_s"] << " s\n";
       for (const auto& c : m["cpus"])

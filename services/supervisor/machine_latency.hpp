@@ -9,9 +9,13 @@
 // services' priority or higher: the kernel and the hypervisor.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <map>
 #include <optional>
+#include <string>
+#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -26,6 +30,7 @@ class MachineLatency {
   // Starts the probe threads at SCHED_FIFO services_priority + 1 (services_priority 0:
   // normal scheduling, as the services).
   explicit MachineLatency(int services_priority);
+  ~MachineLatency();
   // Stops the probe (once; later calls keep the first figures).
   void stop();
   // The figures, with the run's misses classified: arrivals are ns since clock_start
@@ -34,10 +39,15 @@ class MachineLatency {
                         std::chrono::steady_clock::time_point clock_start, double period_s);
 
  private:
-  int priority_;
+  void watch_others();  // the thread listing other real-time processes
+
+  int priority_, services_priority_;
   std::chrono::steady_clock::time_point started_;
-  std::optional<realtime::LatencyProbe> probe_;
-  std::vector<realtime::CpuLatency> cpus_;
+  std::optional<realtime::LatencyProbe> probe_, level_probe_;
+  std::vector<realtime::CpuLatency> cpus_, level_cpus_;
+  std::atomic<bool> stop_watch_{false};
+  std::map<int, std::string> others_;  // pid -> "comm (FIFO n)", written by watcher_ until stop()
+  std::thread watcher_;
 };
 
 }  // namespace despin::services

@@ -3,7 +3,8 @@
 # beside the machine latency probe (--latency-probe: one SCHED_FIFO 21 thread per CPU, 1 ms
 # absolute sleeps): every deadline miss is either coincident with a stall of the machine (its
 # slot overlaps a wakeup of the probe more than 2 ms late: nothing of the services' priority
-# could run then) or the software's own. Asserted (docs/hil.md, "The test's bound"): at most
+# could run then), contention (a probe at the services' own level was late while another
+# real-time process ran: another engineer's run on this shared machine) or the software's own. Asserted (docs/hil.md, "The test's bound"): at most
 # OWN_MAX (1) misses of the software's own, p99 of state-to-result below 5 ms, 60 s of wall time
 # within one slot, every pulse recorded. The coincident misses are reported, not bounded: this
 # VM stalls a top-priority thread for 10-150 ms now and then, more under load.
@@ -44,8 +45,9 @@ grep '^despin run: machine latency probe' "$WORK/rt.log" || true
 json "$S" "'\\n'.join('  probe cpu %d: max %.2f ms, mean %.0f us, stalls > 2 / 5 / 10 ms: %d / %d / %d' % (c['cpu'],
   c['max_late_ms'], c['mean_late_us'], c['over_2ms'], c['over_5ms'], c['over_10ms']) for c in $M['cpus'])"
 own=$(json "$S" "$M['misses_own']")
-echo "deadline misses: $misses = $(json "$S" "$M['misses_coincident']") coincident with a machine stall + $own the" \
-     "software's own; $(json "$S" "$M['slots_with_stall']") of 6000 slots overlap a stall"
+echo "deadline misses: $misses = $(json "$S" "$M['misses_coincident']") coincident with a machine stall +" \
+     "$(json "$S" "$M['misses_contention']") contention with other real-time processes $(json "$S" "$M['other_rt_processes']")" \
+     "+ $own the software's own; $(json "$S" "$M['slots_with_stall']") of 6000 slots overlap a stall"
 json "$S" "'\\n'.join('  own miss %d: state %.2f, disturbance %.2f, aim %.2f, result %.2f, next state %.2f ms into its slot'
   % (o['seq'], o['state_ms'], o['disturbance_ms'], o['aim_ms'], o['result_ms'], o['next_state_ms']) for o in $M['own_misses'])"
 if [[ "$(json "$S" "$M['priority_applied']")" != True ]]; then

@@ -1,10 +1,17 @@
-// The latency probe (real threads, normal scheduling: no CAP_SYS_NICE needed) and the pure
-// classing of deadline misses against its stalls.
+// The latency probe (real threads, normal scheduling: no CAP_SYS_NICE needed), the pure
+// classing of deadline misses against its stalls, and the list of other real-time processes.
 #include <gtest/gtest.h>
 
+#include <sched.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <thread>
 
 #include "realtime/latency_probe.hpp"
+#include "realtime/rt_processes.hpp"
 #include "realtime/stall_coincidence.hpp"
 
 using namespace despin::realtime;
@@ -67,4 +74,34 @@ TEST(StallCoincidence, AMissIsTheMachinesOnlyWhenItsSlotOverlapsAStall) {
   EXPECT_EQ(classify_misses({104}, 6000, t0, kSlot, stalls, kMs / 2).own_seqs, (std::vector<uint64_t>{104}));
   EXPECT_EQ(classify_misses({104}, 6000, t0, kSlot, stalls, 2 * kMs).coincident, 1u);
   EXPECT_EQ(classify_misses({}, 6000, t0, kSlot, stalls, kMs).misses, 0u);
+}
+
+TEST(RealtimeProcesses, ListsAnotherProcessAtTheLevelButNotOurOwnChildren) {
+  int ready[2];
+  ASSERT_EQ(pipe(ready), 0);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {  // SCHED_FIFO 3 if permitted, then wait to be killed
+    sched_param p{};
+    p.sched_priority = 3;
+    const char ok = sched_setscheduler(0, SCHED_FIFO, &p) == 0 ? 'y' : 'n';
+    (void)!write(ready[1], &ok, 1);
+    pause();
+    _exit(0);
+  }
+  char ok = 'n';
+  (void)!read(ready[0], &ok, 1);
+  const auto listed = [&](int min_priority, pid_t self) {
+    const auto all = realtime_processes(min_priority, self);
+    return std::any_of(all.begin(), all.end(), [&](const RtProcess& r) { return r.pid == child; });
+  };
+  const bool as_other = listed(3, 1);      // seen from another process: listed
+  const bool above = listed(4, 1);         // priority 3 is below the level 4
+  const bool as_parent = listed(1, getpid());  // our own child: never listed
+  kill(child, SIGKILL);
+  waitpid(child, nullptr, 0);
+  if (ok != 'y') GTEST_SKIP() << "SCHED_FIFO not permitted here (needs CAP_SYS_NICE)";
+  EXPECT_TRUE(as_other);
+  EXPECT_FALSE(above);
+  EXPECT_FALSE(as_parent);
 }
