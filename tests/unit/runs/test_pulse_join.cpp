@@ -164,6 +164,7 @@ TEST(PulseJoin, ASkippedPulseIsAnErrorInLockstepAndADeadlineMissInRealTime) {
     const auto out = j.join();
     ASSERT_EQ(out.records.size(), 3u);
     EXPECT_EQ(out.deadline_misses, 1u);
+    EXPECT_EQ(out.missed_seqs, (std::vector<uint64_t>{1}));  // which one (docs/hil.md, machine latency)
     EXPECT_FALSE(out.records[0].held);
     EXPECT_TRUE(out.records[1].held);
     EXPECT_EQ(out.records[1].delta_L_N_kgm2_s, Vec3::Zero());
