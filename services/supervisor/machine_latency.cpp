@@ -50,6 +50,7 @@ void MachineLatency::watch_others() {
 void MachineLatency::stop() {
   if (!probe_) return;
   cpus_ = probe_->stop();
+  probe_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
   probe_.reset();
   if (level_probe_) level_cpus_ = level_probe_->stop();
   level_probe_.reset();
@@ -132,7 +133,7 @@ nlohmann::json MachineLatency::report(const std::vector<uint64_t>& missed_seqs,
           {"stall_threshold_ms", 2.0},
           {"priority", priority_},
           {"priority_applied", priority_applied},
-          {"probe_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count()},
+          {"probe_s", probe_s_},
           {"cpus", cpus},
           {"max_ms", max_ms},
           {"stalls_over_2ms", stalls.size()},

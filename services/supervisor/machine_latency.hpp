@@ -43,6 +43,7 @@ class MachineLatency {
 
   int priority_, services_priority_;
   std::chrono::steady_clock::time_point started_;
+  double probe_s_ = 0.0;  // how long the probe ran
   std::optional<realtime::LatencyProbe> probe_, level_probe_;
   std::vector<realtime::CpuLatency> cpus_, level_cpus_;
   std::atomic<bool> stop_watch_{false};
