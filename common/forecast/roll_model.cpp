@@ -78,7 +78,8 @@ const ResponseGrid& RollModel::cell(int k, int j) {
   const std::pair<int, int> key = uniform_ ? std::pair{0, 0} : std::pair{wrap(k), j};
   auto it = cells_.find(key);
   if (it == cells_.end()) {
-    it = cells_.emplace(key, make_(key.first, key.second, key.first * step_, key.second * el_step_)).first;
+    it = cells_.emplace(key, make_(key.first, key.second, cell_roll_rad(key.first), cell_elevation_rad(key.second)))
+             .first;
   }
   return it->second;
 }
@@ -104,6 +105,16 @@ void RollModel::note(const ViewAngles& a) {
   el_max_ = std::max(el_max_, el);
 }
 
+std::pair<int, int> RollModel::nearest_cell(double roll_rad, double elevation_rad, size_t which) const {
+  const Lattice& l = lattices_.at(which);
+  // Node i of the lattice is centred at (i · units + ½) units; floor(· + ½) so that a point
+  // halfway (e.g. the aligned attitude on the unit lattice) takes the node above.
+  const auto node = [](double x_units, int units) {
+    return static_cast<int>(std::floor((x_units - 0.5) / units + 0.5)) * units;
+  };
+  return {node(roll_rad / step_, l.roll_units), node(elevation_rad / el_step_, l.elevation_units)};
+}
+
 PulseResponse RollModel::at_cell(const ViewAngles& a, int k, int j, size_t which) {
   note(a);
   ++lookups_.at(which);
@@ -116,11 +127,12 @@ PulseResponse RollModel::at(const ViewAngles& a, size_t which) {
   note(a);
   const double roll = a.roll_rad, el = a.elevation_rad;
   if (uniform_) return cell(0, 0).at(a.view_B);
-  const double x = roll / (step_ * l.roll_units), y = el / (el_step_ * l.elevation_units);
   if (!l.interpolate) {
-    return cell(static_cast<int>(std::lround(x)) * l.roll_units, static_cast<int>(std::lround(y)) * l.elevation_units)
-        .at(a.view_B);
+    const auto [k, j] = nearest_cell(roll, el, which);
+    return cell(k, j).at(a.view_B);
   }
+  // Node i of the lattice is centred at (i · units + ½) units.
+  const double x = (roll / step_ - 0.5) / l.roll_units, y = (el / el_step_ - 0.5) / l.elevation_units;
   const auto [k0, fr] = lattice_point(x);
   const auto [j0, fe] = lattice_point(y);
   // Cells at a zero weight are not needed (and not built).

@@ -1,7 +1,9 @@
 // The response model over the whole attitude (docs/forecast.md): cells on a lattice of the
-// target's roll about the line of sight (k · roll_unit) and of the view's elevation in B
-// (j · elevation_unit), each a ResponseGrid over the view's azimuth at that roll and
-// elevation, built when a pulse first needs it. The roll matters although the laser sees the
+// target's roll about the line of sight ((k + ½) · roll_unit) and of the view's elevation in B
+// ((j + ½) · elevation_unit), each a ResponseGrid over the view's azimuth at that roll and
+// elevation, built when a pulse first needs it. Cells sit half a unit off the lattice's lines
+// so that none is posed at the aligned attitude (roll 0, elevation 0), where mirror-image aims
+// tie and rounding picks one (docs/forecast.md, "The model's honesty"). The roll matters although the laser sees the
 // same body from the same direction: the optimiser's merit map has its pixel grid fixed in N
 // (the beam frame), and on DMSP a 3° roll doubles the exact ΔL_z per revolution. The
 // elevation matters as soon as L tilts toward the laser: 0.36° moves DMSP's ΔL_z by 5 %.
@@ -40,9 +42,9 @@ struct ViewAngles {
 
 class RollModel {
  public:
-  // make_cell(k, j, roll_rad, elevation_rad) returns the grid at roll k · roll_unit_rad
-  // (k in (−n/2, n/2], n = round(2π / roll_unit_rad)) and view elevation j · elevation_unit_rad;
-  // called once per cell, in the order pulses need them.
+  // make_cell(k, j, roll_rad, elevation_rad) returns the grid at roll (k + ½) · roll_unit_rad
+  // (k in (−n/2, n/2], n = round(2π / roll_unit_rad)) and view elevation (j + ½) ·
+  // elevation_unit_rad; called once per cell, in the order pulses need them.
   using CellMaker = std::function<ResponseGrid(int k, int j, double roll_rad, double elevation_rad)>;
   // lattices[i] is lookup lattice i (at least one, min_sweep_rad ascending; at(q) uses lattice 0).
   // Throws std::invalid_argument for a unit out of range, an empty list or a lattice under 1 unit.
@@ -62,6 +64,11 @@ class RollModel {
   // mean over a revolution.
   PulseResponse at_cell(const ViewAngles& a, int k, int j, size_t lattice);
   size_t lattices() const { return lattices_.size(); }
+  // Centre of cell k (roll) and j (elevation), in rad.
+  double cell_roll_rad(int k) const { return (k + 0.5) * step_; }
+  double cell_elevation_rad(int j) const { return (j + 0.5) * el_step_; }
+  // The cell of `lattice` whose centre is nearest (roll, elevation), in units (k, j).
+  std::pair<int, int> nearest_cell(double roll_rad, double elevation_rad, size_t lattice) const;
   // The lattice for an attitude that swept `sweep_rad` of roll or elevation (the larger) over the
   // last revolution: the last one whose min_sweep_rad ≤ sweep_rad (0 if none).
   size_t for_sweep(double sweep_rad) const;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "physics/rigid_body.hpp"
 
@@ -49,12 +50,11 @@ void ModelPulseSource::pin(const TwinState& state) {
   const forecast::ViewAngles c = model_.angles(Quat::FromTwoVectors(Vec3::UnitZ(), L));
   const double mean_roll_rad = c.roll_rad, mean_el_rad = c.elevation_rad;
   const double step_r = l.roll_units * model_.roll_unit_rad(), step_e = l.elevation_units * model_.elevation_unit_rad();
-  if (pinned_ && std::abs(mean_roll_rad - pin_k_ * model_.roll_unit_rad()) <= 0.6 * step_r &&
-      std::abs(mean_el_rad - pin_j_ * model_.elevation_unit_rad()) <= 0.6 * step_e) {
+  if (pinned_ && std::abs(mean_roll_rad - model_.cell_roll_rad(pin_k_)) <= 0.6 * step_r &&
+      std::abs(mean_el_rad - model_.cell_elevation_rad(pin_j_)) <= 0.6 * step_e) {
     return;  // still near enough the pinned cell
   }
-  pin_k_ = static_cast<int>(std::lround(mean_roll_rad / step_r)) * l.roll_units;
-  pin_j_ = static_cast<int>(std::lround(mean_el_rad / step_e)) * l.elevation_units;
+  std::tie(pin_k_, pin_j_) = model_.nearest_cell(mean_roll_rad, mean_el_rad, lattice_);
   pinned_ = true;
 }
 

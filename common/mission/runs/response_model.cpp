@@ -61,7 +61,7 @@ forecast::CacheKey response_cache_key(const scenario::LoadedScenario& scn, const
 }
 
 forecast::ResponseGridSpec response_cell_spec(const ResponseModelOptions& o, int j) {
-  const double el = j * o.elevation_step_rad;
+  const double el = (j + 0.5) * o.elevation_step_rad;  // RollModel::cell_elevation_rad
   return {o.azimuth_nodes, 1, el, el};
 }
 
@@ -110,7 +110,7 @@ ResponseModel open_response_model(const scenario::LoadedScenario& scn, const Tar
       if (read.status != forecast::CacheStatus::kMissing) note(read.message + "; rebuilding");
     }
     char what[160];
-    std::snprintf(what, sizeof what, "response model: building the cell at roll %+.2f deg, elevation %+.2f deg (%d nodes)",
+    std::snprintf(what, sizeof what, "response model: building the cell at roll %+.4f deg, elevation %+.4f deg (%d nodes)",
                   roll_rad * 180.0 / M_PI, el_rad * 180.0 / M_PI, o.azimuth_nodes);
     note(what);
     const auto t0 = std::chrono::steady_clock::now();

@@ -25,16 +25,20 @@ namespace despin::mission {
 struct ResponseModelOptions {
   std::string cache_dir;  // empty: no cache (build every cell)
   // 1021 azimuth nodes (0.35°, incommensurate with common pulse counts per revolution); cells on
-  // a 0.05° lattice of roll and view elevation (docs/forecast.md, "The adaptive lattice").
+  // a 0.001° lattice of roll and view elevation, centred half a unit off its lines (docs/forecast.md,
+  // "The adaptive lattice" and "The model's honesty": DMSP's transverse ΔL per revolution moves by
+  // up to 0.8 % of |ΔL| per 0.001° of attitude).
   int azimuth_nodes = 1021;
-  double roll_step_rad = 0.05 * M_PI / 180.0;
-  double elevation_step_rad = 0.05 * M_PI / 180.0;
+  double roll_step_rad = 0.001 * M_PI / 180.0;
+  double elevation_step_rad = 0.001 * M_PI / 180.0;
   // The lookup lattices, by the attitude's sweep over the last revolution: while it holds still
-  // (roll and elevation within 0.1°) the nearest 0.05° cell, which reads within 0.01 % of the
-  // exact cycle on DMSP where bilinear 0.5° × 0.25° cells read 2 % low; while it nutates, bilinear
-  // 0.5° roll × 0.25° elevation cells, which the sweep averages over (a 0.05° lattice over a
-  // ±1.5° nutation would be thousands of cells). Not part of the cache key: the cells are the same.
-  std::vector<forecast::Lattice> lattices = {{1, 1, false, 0.0}, {10, 5, true, 0.1 * M_PI / 180.0}};
+  // (roll and elevation within 0.1°) the 0.001° cell nearest the revolution's centre, pinned while
+  // that centre stays within 0.0006° (every component of ΔL per revolution within 1 % of |ΔL| at
+  // DMSP's start and halved spin, where the nearest 0.05° cell was 8 % off across); while it
+  // nutates, bilinear 0.5° roll × 0.25° elevation cells, which the sweep averages over (a fine
+  // lattice over a ±1.5° nutation would be thousands of cells). Not part of the cache key: the
+  // cells are the same.
+  std::vector<forecast::Lattice> lattices = {{1, 1, false, 0.0}, {500, 250, true, 0.1 * M_PI / 180.0}};
   int build_threads = 0;  // optimisers building a cell in parallel; 0: one per hardware thread
   std::function<void(uint64_t done, uint64_t total)> progress;  // while a cell builds
   std::function<void(const std::string&)> note;                 // cache messages for the user
@@ -57,7 +61,7 @@ struct ResponseModel {
 std::string default_response_cache_dir();
 
 forecast::CacheKey response_cache_key(const scenario::LoadedScenario& scn, const ResponseModelOptions& options);
-// The grid shape of cell j (one elevation node at j · elevation_step_rad).
+// The grid shape of cell j (one elevation node at its centre, (j + ½) · elevation_step_rad).
 forecast::ResponseGridSpec response_cell_spec(const ResponseModelOptions& options, int j);
 // The file of cell (k, j).
 std::string response_cell_path(const scenario::LoadedScenario& scn, const ResponseModelOptions& options, int k, int j);

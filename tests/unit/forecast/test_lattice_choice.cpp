@@ -22,7 +22,8 @@ constexpr double kDeg = M_PI / 180.0;
 struct Recorder {
   std::set<std::pair<int, int>> made;
   forecast::RollModel model(const std::vector<forecast::Lattice>& lattices) {
-    return forecast::RollModel(0.05 * kDeg, 0.05 * kDeg, {-80.0, 0.0, 0.0},
+    const mission::ResponseModelOptions o;  // the run's unit lattice (0.001°)
+    return forecast::RollModel(o.roll_step_rad, o.elevation_step_rad, {-80.0, 0.0, 0.0},
                                [this](int k, int j, double, double) {
                                  made.insert({k, j});
                                  return forecast::ResponseGrid({8, 1, 0.0, 0.0});
@@ -52,7 +53,8 @@ TEST(LatticeChoice, HoldStillReadsTheNearestFineCellNutatingReadsTheCoarseCells)
   const mission::TwinConfig cfg = mission::twin_config(scn, target);
   ASSERT_EQ(kDefault.size(), 2u);
   {
-    // A flat spin: the attitude holds still (sweep ≈ 0), lattice 0 from the first pulse.
+    // A flat spin: the attitude holds still (sweep ≈ 0), lattice 0 from the first pulse; at the
+    // aligned attitude the pinned cell is the one centred above it, (0.0005°, 0.0005°).
     Recorder rec;
     forecast::RollModel m = rec.model(kDefault);
     mission::ModelPulseSource s(m, scn, &cfg);
@@ -66,7 +68,7 @@ TEST(LatticeChoice, HoldStillReadsTheNearestFineCellNutatingReadsTheCoarseCells)
     // z_B cones 1.5° about L (ω tilted off z_B): over one spin revolution (0.7 of a nutation
     // cycle: the body nutation rate is ≈ 0.7 |ω| for this inertia) roll and elevation sweep
     // between 1.5° and the cone's 3°; lattice 1 from the first pulse (the look-ahead), every
-    // cell on the coarse 10 × 5 sub-lattice.
+    // cell on the coarse 500 × 250 sub-lattice (0.5° × 0.25°).
     Recorder rec;
     forecast::RollModel m = rec.model(kDefault);
     mission::ModelPulseSource s(m, scn, &cfg);
@@ -78,13 +80,14 @@ TEST(LatticeChoice, HoldStillReadsTheNearestFineCellNutatingReadsTheCoarseCells)
     EXPECT_EQ(m.lookups(0), 0u);
     EXPECT_GT(rec.made.size(), 4u);
     for (const auto& [k, j] : rec.made) {
-      EXPECT_EQ(k % 10, 0) << k;
-      EXPECT_EQ(j % 5, 0) << j;
+      EXPECT_EQ(k % 500, 0) << k;
+      EXPECT_EQ(j % 250, 0) << j;
     }
   }
   {
     // A small nutation (0.02°, under the 0.1° sweep) about an attitude on the boundary between
-    // two fine cells (roll 0.025°): one cell for every pulse — the one pinned from the mean —
+    // two fine cells (roll 0.025°; cells are centred half a unit off: 0.0245°, 0.0255°), across
+    // forty of them: one cell for every pulse — the one pinned from the mean —
     // never the two the instantaneous attitude alternates between.
     Recorder rec;
     forecast::RollModel m = rec.model(kDefault);
@@ -127,8 +130,36 @@ TEST(LatticeChoice, SweepThresholdsPickTheLastLatticeReached) {
   EXPECT_EQ(m.for_sweep(0.1 * kDeg), 1u);
   EXPECT_EQ(m.for_sweep(3.0 * kDeg), 2u);
   EXPECT_THROW(rec.model({{1, 1, false, 0.1}, {2, 2, true, 0.0}}), std::invalid_argument);
-  EXPECT_THROW(rec.model({{7, 1, false, 0.0}}), std::invalid_argument);  // 7 does not divide 7200
+  EXPECT_THROW(rec.model({{7, 1, false, 0.0}}), std::invalid_argument);  // 7 does not divide 360 000
   EXPECT_THROW(rec.model({}), std::invalid_argument);
+}
+
+// Cells are centred half a unit off the lattice's lines, so none is posed at the aligned
+// attitude (roll 0, elevation 0: mirror-image aims tie there, docs/forecast.md); the aligned
+// attitude reads the cell above it, an attitude just below reads the one below.
+TEST(LatticeChoice, CellsAreCentredHalfAUnitOffTheAlignedAttitude) {
+  Recorder rec;
+  forecast::RollModel m = rec.model(kDefault);
+  const double u = m.roll_unit_rad();
+  EXPECT_DOUBLE_EQ(m.cell_roll_rad(0), 0.5 * u);
+  EXPECT_DOUBLE_EQ(m.cell_roll_rad(-1), -0.5 * u);
+  EXPECT_DOUBLE_EQ(m.cell_elevation_rad(2), 2.5 * m.elevation_unit_rad());
+  EXPECT_EQ(m.nearest_cell(0.0, 0.0, 0), (std::pair<int, int>{0, 0}));
+  EXPECT_EQ(m.nearest_cell(-0.1 * u, 0.3 * u, 0), (std::pair<int, int>{-1, 0}));
+  EXPECT_EQ(m.nearest_cell(2.9 * u, -1.2 * u, 0), (std::pair<int, int>{2, -2}));
+  // Coarse lattice 1 (500 × 250 units): its nodes sit at (500 k + ½) and (250 j + ½) units.
+  EXPECT_EQ(m.nearest_cell(260.0 * u, 120.0 * u, 1), (std::pair<int, int>{500, 0}));
+  std::pair<int, int> made;
+  forecast::RollModel probe(u, m.elevation_unit_rad(), {-80.0, 0.0, 0.0},
+                            [&](int k, int j, double roll, double el) {
+                              made = {k, j};
+                              EXPECT_DOUBLE_EQ(roll, (k + 0.5) * u);
+                              EXPECT_DOUBLE_EQ(el, (j + 0.5) * u);
+                              return forecast::ResponseGrid({8, 1, el, el});
+                            },
+                            kDefault);
+  probe.at(forecast::ViewAngles{Vec3::UnitX(), 0.0, 0.0}, 0);
+  EXPECT_EQ(made, (std::pair<int, int>{0, 0}));
 }
 
 TEST(LatticeChoice, ACellBuiltOnTwoThreadsEqualsOneBuiltOnOne) {

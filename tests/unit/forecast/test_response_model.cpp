@@ -20,6 +20,10 @@ mission::ResponseModelOptions small(const std::string& dir, std::vector<std::str
   mission::ResponseModelOptions o;
   o.cache_dir = dir;
   o.azimuth_nodes = 16;
+  // A 0.05° unit lattice (cells a few units apart then differ at 16 nodes), its coarse lattice
+  // 10 × 5 units.
+  o.roll_step_rad = o.elevation_step_rad = 0.05 * M_PI / 180.0;
+  o.lattices = {{1, 1, false, 0.0}, {10, 5, true, 0.1 * M_PI / 180.0}};
   o.note = [notes](const std::string& s) { notes->push_back(s); };
   return o;
 }
@@ -34,7 +38,7 @@ TEST(ResponseModel, BuiltOnceThenLoadedStaleAndCorruptCachesAreRebuilt) {
   std::vector<std::string> notes;
   const auto o = small(dir, &notes);
 
-  // Cell (2, 1) (roll +0.1°, elevation +0.05°): built, then written.
+  // Cell (2, 1) (centred at roll +0.125°, elevation +0.075°): built, then written.
   struct Got {
     forecast::ResponseGrid grid;
     mission::ResponseModelStats stats;
@@ -56,7 +60,7 @@ TEST(ResponseModel, BuiltOnceThenLoadedStaleAndCorruptCachesAreRebuilt) {
   for (int i = 0; i < 16; ++i) {
     EXPECT_EQ(loaded.grid.node(i, 0).delta_L_B_kgm2_s, built.grid.node(i, 0).delta_L_B_kgm2_s);
   }
-  EXPECT_DOUBLE_EQ(built.grid.spec().elevation_min_rad, 0.05 * M_PI / 180.0);
+  EXPECT_DOUBLE_EQ(built.grid.spec().elevation_min_rad, 1.5 * 0.05 * M_PI / 180.0);
   // Roll and elevation are part of the pose: cell (2, 1) is neither (0, 1) nor (2, 0).
   mission::ResponseModel m0 = mission::open_response_model(scn, model, o);
   double differ_roll = 0.0, differ_el = 0.0;
