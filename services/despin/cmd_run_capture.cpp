@@ -141,10 +141,12 @@ int run_capture(const scenario::LoadedScenario& scn, const CaptureArgs& a) {
       windows.push_back(mission::run_exact_window(scn, model, *rm->model, s,
                                                   {a.window_samples, scn.proto.run().seed()}));
       const auto& w = windows.back();
-      std::fprintf(stderr, "\rdespin run: exact window at day %.2f (%.2f deg/s, elevation %.2f deg, roll %.2f deg, sweep %.2f deg, "
-                   "lattice %d, %d x %llu pulses): model axial error %+.3f %%, exact phase spread %.2f %%\n",
+      std::fprintf(stderr, "\rdespin run: exact window at day %.2f (%.2f deg/s, elevation %.4f deg, roll %.4f deg, sweep %.2f deg, "
+                   "lattice %d, %d x %llu pulses): model error per component of |dL| x %+.2f %% y %+.2f %% z %+.2f %% "
+                   "(axial %+.3f %%), exact phase spread %.2f %%\n",
                    w.start_t_s / 86400.0, w.rate_deg_s, w.view_elevation_deg, w.roll_deg, w.sweep_deg, w.model_lattice,
-                   w.phases, static_cast<unsigned long long>(w.pulses_per_phase), 100.0 * w.axial_error,
+                   w.phases, static_cast<unsigned long long>(w.pulses_per_phase), 100.0 * w.component_error_N.x(),
+                   100.0 * w.component_error_N.y(), 100.0 * w.component_error_N.z(), 100.0 * w.axial_error,
                    100.0 * w.phase_spread);
     };
   }

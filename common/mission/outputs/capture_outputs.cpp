@@ -101,6 +101,7 @@ nlohmann::json forecast_error_json(const std::vector<ExactWindow>& windows) {
   nlohmann::json j;
   j["windows"] = nlohmann::json::array();
   double max_axial = 0.0, max_trans = 0.0, max_spread = 0.0, sum_axial = 0.0;
+  Vec3 max_component = Vec3::Zero(), max_sem = Vec3::Zero();
   for (const ExactWindow& w : windows) {
     j["windows"].push_back({{"start_seq", w.start_seq}, {"start_t_days", w.start_t_s / kDay_s},
                             {"rate_deg_s", w.rate_deg_s}, {"view_elevation_deg", w.view_elevation_deg},
@@ -115,11 +116,14 @@ nlohmann::json forecast_error_json(const std::vector<ExactWindow>& windows) {
                             {"axial_error", w.axial_error}, {"transverse_error", w.transverse_error},
                             {"component_error_N", vec_json(w.component_error_N)},
                             {"exact_phase_spread", w.phase_spread},
+                            {"exact_phase_sem_N", vec_json(w.exact_phase_sem_N)},
                             {"exact_energy_on_target_per_rev_J", w.exact_energy_on_target_per_rev_J},
                             {"model_energy_on_target_per_rev_J", w.model_energy_on_target_per_rev_J},
                             {"wall_s", w.wall_s}});
     max_axial = std::max(max_axial, std::abs(w.axial_error));
     max_trans = std::max(max_trans, w.transverse_error);
+    max_component = max_component.cwiseMax(w.component_error_N.cwiseAbs());
+    max_sem = max_sem.cwiseMax(w.exact_phase_sem_N);
     max_spread = std::max(max_spread, w.phase_spread);
     sum_axial += w.axial_error;
   }
@@ -127,19 +131,24 @@ nlohmann::json forecast_error_json(const std::vector<ExactWindow>& windows) {
   j["max_abs_axial_error"] = max_axial;
   j["mean_axial_error"] = windows.empty() ? 0.0 : sum_axial / windows.size();
   j["max_transverse_error"] = max_trans;
+  // Per component of N, the largest |model − exact| / |exact ΔL| over the windows, and the
+  // largest uncertainty of an exact mean (docs/forecast.md, "The error").
+  j["max_abs_component_error_N"] = vec_json(max_component);
+  j["max_abs_component_error"] = max_component.maxCoeff();
+  j["max_exact_phase_sem_N"] = vec_json(max_sem);
   j["max_exact_phase_spread"] = max_spread;
   return j;
 }
 
 void write_despin_curve_plot(const CaptureResult& r, const std::vector<ExactWindow>& windows,
                              const std::string& path) {
-  double worst = 0.0;
-  for (const auto& w : windows) worst = std::max(worst, std::abs(w.axial_error));
+  double worst = 0.0;  // the largest component error of ΔL per revolution
+  for (const auto& w : windows) worst = std::max(worst, w.component_error_N.cwiseAbs().maxCoeff());
   char title[200];
   if (windows.empty()) {
     std::snprintf(title, sizeof title, "De-spin curve (%s)", r.stop_reason.c_str());
   } else {
-    std::snprintf(title, sizeof title, "De-spin curve (%s); model error on %zu exact windows: max |dLz| %.2f %%",
+    std::snprintf(title, sizeof title, "De-spin curve (%s); model error on %zu exact windows: max per component %.2f %% of |dL|",
                   r.stop_reason.c_str(), windows.size(), 100.0 * worst);
   }
   plot::LinePlot p{title, "time [days]", "rate [deg/s]", {}, 1000, 600};

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "forecast/response_builder.hpp"
 #include "mission/runs/pulse_sources.hpp"
@@ -60,6 +61,7 @@ ExactWindow run_exact_window(const scenario::LoadedScenario& scn, const TargetMo
   ExactPulseSource exact_source(scn, model, o.seed, start.seq);
   PhaseSums exact, modelled;
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  std::vector<Vec3> per_phase;
   for (int p = 0; p < w.phases; ++p) {
     // The start moved on by p/P of a pulse interval, torque-free.
     physics::RigidBody rb({cfg.inertia_B_kgm2, cfg.max_step_angle_rad});
@@ -79,6 +81,7 @@ ExactWindow run_exact_window(const scenario::LoadedScenario& scn, const TargetMo
     exact.energy_on_target_J += e.energy_on_target_J;
     modelled.dL_N += m.dL_N;
     modelled.energy_on_target_J += m.energy_on_target_J;
+    per_phase.push_back(e.dL_N);
     const double axial = e.dL_N.dot(w.axis_N);
     lo = std::min(lo, axial);
     hi = std::max(hi, axial);
@@ -89,12 +92,23 @@ ExactWindow run_exact_window(const scenario::LoadedScenario& scn, const TargetMo
   w.exact_axial_per_rev_kgm2_s = w.exact_dL_per_rev_N_kgm2_s.dot(w.axis_N);
   w.model_axial_per_rev_kgm2_s = w.model_dL_per_rev_N_kgm2_s.dot(w.axis_N);
   const double scale = std::abs(w.exact_axial_per_rev_kgm2_s);
+  const double norm = w.exact_dL_per_rev_N_kgm2_s.norm();
   const Vec3 diff = w.model_dL_per_rev_N_kgm2_s - w.exact_dL_per_rev_N_kgm2_s;
   if (scale > 0.0) {
     w.axial_error = w.model_axial_per_rev_kgm2_s / w.exact_axial_per_rev_kgm2_s - 1.0;
-    w.transverse_error = (diff - diff.dot(w.axis_N) * w.axis_N).norm() / scale;
-    w.component_error_N = diff / scale;
     w.phase_spread = (hi - lo) / (scale * w.revolutions / w.phases);
+  }
+  if (norm > 0.0) {
+    w.transverse_error = (diff - diff.dot(w.axis_N) * w.axis_N).norm() / norm;
+    w.component_error_N = diff / norm;
+    if (w.phases > 1) {
+      // Per phase, ΔL per revolution: sum / (revolutions per phase).
+      const double revs_per_phase = w.revolutions / w.phases;
+      Vec3 var = Vec3::Zero();
+      for (const Vec3& e : per_phase) var += (e / revs_per_phase - w.exact_dL_per_rev_N_kgm2_s).cwiseAbs2();
+      var /= (w.phases - 1.0);
+      w.exact_phase_sem_N = var.cwiseSqrt() / std::sqrt(static_cast<double>(w.phases)) / norm;
+    }
   }
   w.exact_energy_on_target_per_rev_J = exact.energy_on_target_J / w.revolutions;
   w.model_energy_on_target_per_rev_J = modelled.energy_on_target_J / w.revolutions;

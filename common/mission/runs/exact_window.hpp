@@ -36,9 +36,14 @@ struct ExactWindow {
   double exact_axial_per_rev_kgm2_s = 0.0;  // along axis_N
   double model_axial_per_rev_kgm2_s = 0.0;
   double axial_error = 0.0;       // model / exact − 1 along the axis
-  double transverse_error = 0.0;  // |transverse(model − exact)| / |exact axial|
-  Vec3 component_error_N = Vec3::Zero();  // (model − exact) per component / |exact axial|
+  // The error of the vector ΔL per revolution, both means over the same P phase-shifted starts
+  // (identical pulse times), as fractions of |exact ΔL per revolution| (docs/forecast.md):
+  Vec3 component_error_N = Vec3::Zero();  // (model − exact) per component of N
+  double transverse_error = 0.0;          // |part of (model − exact) across axis_N|
   double phase_spread = 0.0;      // (max − min) of the phases' exact axial ΔL / |mean|
+  // The exact mean's own uncertainty per component: the standard deviation of the P phases'
+  // exact ΔL / √P, as a fraction of |exact ΔL| (0 with one phase).
+  Vec3 exact_phase_sem_N = Vec3::Zero();
   double exact_energy_on_target_per_rev_J = 0.0, model_energy_on_target_per_rev_J = 0.0;
   double wall_s = 0.0;
 };
