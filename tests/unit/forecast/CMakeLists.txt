@@ -3,9 +3,9 @@ despin_add_test(NAME test_forecast
   SOURCES test_response_grid.cpp test_response_builder.cpp test_response_cache.cpp
           test_capture_run.cpp test_response_model.cpp test_lattice_choice.cpp
   LIBS despin_forecast despin_runs despin_outputs)
-# The model's error against exact windows on DMSP at the start, halved and near capture:
-# ≈ 80 s of CPU (30 cells of 1 021 exact pulses, 8 000 exact pulses); 7.5 min of wall time at
-# load 13 on the 2 cores, hence the longer timeout.
+# The model's error per component against exact windows on DMSP at the start, halved and near
+# capture: ≈ 100 s of CPU (28 cells of 1 021 exact pulses, 13 000 exact pulses); minutes of wall
+# time under load on the 2 cores, hence the longer timeout.
 despin_add_test(NAME test_forecast_error
   SOURCES test_forecast_error.cpp
   LIBS despin_forecast despin_runs despin_outputs

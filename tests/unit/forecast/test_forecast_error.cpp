@@ -1,12 +1,16 @@
-// The response model's honesty (docs/forecast.md): on DMSP, the model that a whole de-spin uses
-// (the default lattices, built from the real optimiser and tracer with the mission's fast cycle,
-// no cache) against exact windows of the same cycle, at states the full DMSP run passes through:
-// the start; |L| halved (day 25.8), a flat spin with the view elevation and roll the run's
-// window reported there (off every cell of the coarse lattice); near capture (day 50.35,
-// 5.30 °/s), with the run's ω in B (nutating by 1.5° about L) and its L direction in N. ΔL_z per
-// revolution within 1 %, energy on target within 1 %, transverse ΔL within 2 % of |ΔL_z|. The
-// model must pick its lattice itself: the nearest 0.05° cell where the attitude holds still
-// (start, halved), the bilinear coarse cells where it nutates (near capture).
+// The response model's honesty (docs/forecast.md, "The error"): on DMSP, the model that a whole
+// de-spin uses (the default lattices, built from the real optimiser and tracer with the
+// mission's fast cycle, no cache) against exact windows of the same cycle over the same pulse
+// phases, at states the full DMSP run passes through: the start; |L| halved (day 25.8), a flat
+// spin with the view elevation and roll the run's window reported there; near capture (day
+// 50.35, 5.30 °/s), with the run's ω in B (nutating by 1.5° about L) and its L direction in N.
+// Every component of ΔL per revolution within 1 % of |ΔL|, the exact means resolved to 0.5 %,
+// energy on target within 1 %. The start is taken 0.0001° off the aligned attitude (roll 0,
+// elevation 0), on its diagonal: at the aligned attitude itself mirror-image aims tie and
+// rounding picks one, so only its ΔL_z is defined (asserted; its transverse part flips sign
+// between attitudes 1e-6° apart). The model must pick its lattice itself: the pinned 0.001°
+// cell where the attitude holds still (start, halved), the bilinear coarse cells where it
+// nutates (near capture).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -65,36 +69,47 @@ std::vector<scenario::Override> near_capture() {
 struct State {
   const char* what;
   std::vector<scenario::Override> overrides;
-  int lattice;  // the lookup lattice the model must choose
+  int lattice;       // the lookup lattice the model must choose
+  bool transverse;   // the transverse part is defined (not a tie)
 };
 
 }  // namespace
 
-TEST(ForecastError, DmspModelWithinOnePercentAtTheStartHalfwayAndNearCapture) {
+TEST(ForecastError, DmspModelWithinOnePercentPerComponentAtTheStartHalfwayAndNearCapture) {
   const auto base = scenario::load_scenario(kDmsp, flat_spin(7.6, 0.0, 0.0));
   const mission::TargetModel model(base);
   const mission::ResponseModelOptions options;  // what the run uses, without a cache
   mission::ResponseModel rm = mission::open_response_model(base, model, options);
-  for (const State& c : {State{"start", flat_spin(7.6, 0.0, 0.0), 0},
-                         State{"halved", flat_spin(13.673, 0.2044, 0.2708), 0},
-                         State{"near capture", near_capture(), 1}}) {
+  for (const State& c : {State{"aligned start", flat_spin(7.6, 0.0, 0.0), 0, false},
+                         State{"start", flat_spin(7.6, 1e-4, 1e-4), 0, true},
+                         State{"halved", flat_spin(13.673, 0.2044, 0.2708), 0, true},
+                         State{"near capture", near_capture(), 1, true}}) {
     const auto scn = scenario::load_scenario(kDmsp, c.overrides);
     ASSERT_EQ(mission::response_cache_key(scn, options).scenario_hash, rm.key.scenario_hash);
     const mission::TwinState start = mission::TwinCore(mission::twin_config(scn, model)).state();
-    const mission::ExactWindow w = mission::run_exact_window(scn, model, *rm.model, start, {1520, 1});
-    std::printf("%s: %.2f deg/s, elevation %.3f deg, roll %.3f deg, sweep %.3f deg, lattice %d: %d x %llu pulses, "
-                "exact dLz/rev %.6e, model %.6e, axial error %+.3f %%, transverse %.3f %%, exact phase spread "
-                "%.2f %%, energy on target/rev exact %.2f J model %.2f J; %zu cells so far\n",
+    const mission::ExactWindow w = mission::run_exact_window(scn, model, *rm.model, start, {3040, 1});
+    const Vec3 e = 100.0 * w.component_error_N, sem = 100.0 * w.exact_phase_sem_N;
+    std::printf("%s: %.2f deg/s, elevation %.4f deg, roll %.4f deg, sweep %.3f deg, lattice %d: %d x %llu pulses, "
+                "exact dL/rev %+.6e %+.6e %+.6e, model %+.6e %+.6e %+.6e; error per component of |dL| x %+.3f %% "
+                "y %+.3f %% z %+.3f %% (exact mean +- %.2f %.2f %.2f %%), axial %+.3f %%, transverse %.3f %%, "
+                "energy on target/rev exact %.2f J model %.2f J; %zu cells so far\n",
                 c.what, w.rate_deg_s, w.view_elevation_deg, w.roll_deg, w.sweep_deg, w.model_lattice, w.phases,
-                static_cast<unsigned long long>(w.pulses_per_phase), w.exact_axial_per_rev_kgm2_s,
-                w.model_axial_per_rev_kgm2_s, 100 * w.axial_error, 100 * w.transverse_error, 100 * w.phase_spread,
-                w.exact_energy_on_target_per_rev_J, w.model_energy_on_target_per_rev_J, rm.model->cells());
+                static_cast<unsigned long long>(w.pulses_per_phase), w.exact_dL_per_rev_N_kgm2_s.x(),
+                w.exact_dL_per_rev_N_kgm2_s.y(), w.exact_dL_per_rev_N_kgm2_s.z(), w.model_dL_per_rev_N_kgm2_s.x(),
+                w.model_dL_per_rev_N_kgm2_s.y(), w.model_dL_per_rev_N_kgm2_s.z(), e.x(), e.y(), e.z(), sem.x(), sem.y(),
+                sem.z(), 100 * w.axial_error, 100 * w.transverse_error, w.exact_energy_on_target_per_rev_J,
+                w.model_energy_on_target_per_rev_J, rm.model->cells());
     RecordProperty(std::string("axial_error_") + c.what, std::to_string(w.axial_error));
     EXPECT_EQ(w.model_lattice, c.lattice) << c.what;
-    EXPECT_GE(w.phases * w.pulses_per_phase, 1520u);
+    EXPECT_GE(w.phases * w.pulses_per_phase, 3040u);
     EXPECT_LT(w.exact_axial_per_rev_kgm2_s, 0.0);  // the spin decreases
-    EXPECT_LE(std::abs(w.axial_error), 0.01) << c.what;
-    EXPECT_LE(w.transverse_error, 0.02) << c.what;
+    EXPECT_LE(std::abs(w.component_error_N.z()), 0.01) << c.what;
+    EXPECT_LE(w.exact_phase_sem_N.z(), 0.005) << c.what;
+    if (c.transverse) {
+      EXPECT_LE(std::abs(w.component_error_N.x()), 0.01) << c.what;
+      EXPECT_LE(std::abs(w.component_error_N.y()), 0.01) << c.what;
+      EXPECT_LE(w.exact_phase_sem_N.maxCoeff(), 0.005) << c.what;
+    }
     EXPECT_NEAR(w.model_energy_on_target_per_rev_J, w.exact_energy_on_target_per_rev_J,
                 0.01 * w.exact_energy_on_target_per_rev_J);
   }
