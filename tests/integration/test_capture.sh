@@ -48,7 +48,10 @@ new_b=$(( $(ls "$CACHE"/*.grid | wc -l) - built_a ))
 [[ -s "$WORK/b/pulses.csv" && ! -e "$WORK/b/pulses.csv.partial" ]] || fail "pulses.csv of what ran"
 
 # 3. A damaged cache file: named, rebuilt, the run goes on.
-f=$(head -1 <<<"$cells_a")  # run c's first minute needs run a's first cell
+# Run c's first minute needs the cell of the start (the aligned attitude: cell 0, 0, centred
+# half a unit above it), which run a built first.
+f=$(grep -e '-roll0-el0\.grid$' <<<"$cells_a")
+[[ -n "$f" ]] || fail "no cell of the start in: $cells_a"
 printf 'garbage' | dd of="$f" bs=1 seek=300 conv=notrunc status=none
 "$DESPIN" run "$SCENARIO" --until-capture --set run.max_duration_s=60 --exact-windows 0 \
   --model-cache "$CACHE" --out "$WORK/c" >"$WORK/c.out" 2>"$WORK/c.err" || fail "damaged cache: $(cat "$WORK/c.err")"
