@@ -4,8 +4,8 @@ despin_add_test(NAME test_forecast
           test_capture_run.cpp test_response_model.cpp test_lattice_choice.cpp
   LIBS despin_forecast despin_runs despin_outputs)
 # The model's error per component against exact windows on DMSP at the start, halved and near
-# capture: ≈ 100 s of CPU (28 cells of 1 021 exact pulses, 13 000 exact pulses); minutes of wall
-# time under load on the 2 cores, hence the longer timeout.
+# capture: ≈ 90 s of CPU (28 cells of 1 021 exact pulses, 13 000 exact pulses); 7.7 min of wall
+# time at load 10 on the 2 cores, hence the longer timeout.
 despin_add_test(NAME test_forecast_error
   SOURCES test_forecast_error.cpp
   LIBS despin_forecast despin_runs despin_outputs
