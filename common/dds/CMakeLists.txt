@@ -11,6 +11,7 @@ target_link_libraries(despin_dds_types PUBLIC despin_idl_fastdds fastrtps fastcd
 
 add_library(despin_dds STATIC
   endpoint.cpp
+  interface_ready.cpp
   loopback_guard.cpp
   participant.cpp
   test_loss.cpp

@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <iostream>
 #include <map>
 #include <mutex>
 
@@ -12,6 +13,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "dds/interface_ready.hpp"
 #include "dds/test_loss.hpp"
 #include "security/identity_files.hpp"
 
@@ -104,6 +106,16 @@ ParticipantCore::ParticipantCore(const ParticipantOptions& options)
   }
   fdds::DomainParticipantQos qos = load_participant_qos(profile, options.participant_profile);
   if (!options.allow_non_loopback) check_loopback_only(qos, options.participant_profile);
+  // Fast DDS takes the interfaces it binds to once, now: the profile's must be running.
+  const std::string who = options.name.empty() ? "despin" : options.name;
+  if (const auto waited = wait_for_interfaces(qos, who, options.participant_profile + "' of '" + profile.path,
+                                              options.interface_timeout);
+      waited.count() > 0) {
+    std::string names;
+    for (const auto& e : whitelist_entries(qos)) names += (names.empty() ? "" : ", ") + e;
+    std::cerr << who << ": waited " << waited.count() << " ms for the DDS interface " << names
+              << " to be running before creating the participant (docs/hil.md)" << std::endl;
+  }
   if (const int drop = test_drop_percent(); drop > 0) {
     if (!options.allow_non_loopback)
       throw LoopbackGuardError("DESPIN_TEST_DROP_PERCENT: the lossy test transport listens on every interface; "

@@ -7,6 +7,7 @@
 // participant by the core) whatever order the C++ objects go out of scope in.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -45,6 +46,9 @@ struct ParticipantOptions {
   // `security_identity` (a topology process; empty: `name`). Empty: no security.
   std::string security_dir;
   std::string security_identity;
+  // How long to wait for the profile's interfaces to be RUNNING before creating the
+  // participant (dds/interface_ready.hpp); then DdsError.
+  std::chrono::milliseconds interface_timeout{10000};
 };
 
 namespace detail {
