@@ -52,6 +52,21 @@ cmd_link() {
   esac
 }
 
+# wait_running NS DEV: until DEV in NS is operationally up (IFF_RUNNING; ip link: state UP).
+# A veth end is UP with carrier at once, but RUNNING only when the kernel's link watch has
+# run, measured 0.15-0.85 s later; a Fast DDS 2.9 participant started meanwhile leaves the
+# interface out and never sends or hears anything (docs/hil.md). COMMAND starts on running links.
+wait_running() {
+  local ns=$1 dev=$2 i state=""
+  for ((i = 0; i < 100; i++)); do
+    state=$(ip -n "$ns" -o link show dev "$dev" | grep -o 'state [A-Z]*' || true)
+    [[ $state == "state UP" || $state == "state UNKNOWN" ]] && return 0
+    sleep 0.05
+  done
+  echo "netns-hosts: $dev in $ns is not running after 5 s ($state)" >&2
+  return 1
+}
+
 # Per-host profiles: the LAN templates with their placeholder addresses replaced.
 write_profiles() {  # write_profiles DIR HOST SELF PEER
   local dir=$1 host=$2 self=$3 peer=$4
@@ -93,6 +108,8 @@ cmd_run() {
   for ns in "$ns_onboard" "$ns_ground"; do ip -n "$ns" link set lo up; done
   ip -n "$ns_onboard" link set "$VETH_ONBOARD" up
   ip -n "$ns_ground" link set "$VETH_GROUND" up
+  wait_running "$ns_onboard" "$VETH_ONBOARD"
+  wait_running "$ns_ground" "$VETH_GROUND"
   write_profiles "$work" onboard "$net.1" "$net.2"
   write_profiles "$work" ground "$net.2" "$net.1"
   {
