@@ -58,12 +58,12 @@ despin_integration_test(hosts_outage 179 300 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE
 despin_integration_test(hosts_loss 180 400 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 # 100 Hz for 60 s, recording on: one host, and split over the two test hosts.
 despin_integration_test(realtime_100hz 187 150 RUN_SERIAL TRUE)
-# The split 100 Hz run (test_hosts_realtime_100hz.sh, by hand or bench BM_Realtime100Hz/1) is
-# not registered: in 2 of about 9 runs the ground host's tracer discovered none of the onboard
-# Fast DDS participants within 60 s (docs/hil.md, open). A test that fails for a cause not yet
-# found is a bug to fix, not a check to keep in the suite. (Session 5: 27 of 27 full runs
-# passed since the descriptor-inheritance fix, at load up to 28 — then the lead's first run on a
-# quiet machine failed the same way: not fixed.)
+# Split: the tracer and the recorder on the ground host. It was kept out while its ground tracer
+# sometimes discovered nobody: a Fast DDS participant started before its veth end was RUNNING
+# has no socket (docs/hil.md); the rig now starts on running links and a participant waits.
+despin_integration_test(hosts_realtime_100hz 188 200 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+# That cause, forced: the tracer started on a ground interface without carrier for 2 s.
+despin_integration_test(hosts_late_interface 193 120 SKIP_RETURN_CODE 77)
 # The operator console (docs/console.md): its Foxglove WebSocket feed equals the recording.
 if(DESPIN_CONSOLE_NODE_TESTS)
   despin_integration_test(console_feed 185 300)
