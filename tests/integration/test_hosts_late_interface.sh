@@ -10,12 +10,23 @@ source "$(dirname "$0")/hosts_lib.sh"
 in_rig "$@"
 ons=$(awk '$1 == "host" && $2 == "onboard" { for (i = 3; i <= NF; i++) if ($i ~ /^netns=/) print substr($i, 7) }' "$DESPIN_HOSTS_FILE")
 # The services of this run: the built ones, the tracer behind a wrapper that (inside the ground
-# host) takes the onboard end of the veth down, starts the tracer, and brings it up 2 s later.
+# host) waits until the onboard services have made their participants (three UDP sockets each:
+# two bound ports and the sending one; a link going down while one is being made would cut
+# that one off instead), takes the onboard end of the veth down, starts the tracer, and brings
+# the link up 2 s later.
 mkdir "$WORK/bin"
 for f in "$BIN"/despin-*; do ln -s "$f" "$WORK/bin/"; done
 rm "$WORK/bin/despin-tracer"
 cat >"$WORK/bin/despin-tracer" <<WRAPPER
 #!/usr/bin/env bash
+for i in \$(seq 300); do
+  n=0
+  for s in '"despin-twin"' '"despin-jitter"' '"despin-optimise'; do
+    [[ \$(ip netns exec $ons ss -uapn | grep -c "\$s") -ge 3 ]] && n=\$((n + 1))
+  done
+  [[ \$n == 3 ]] && break
+  sleep 0.1
+done
 ip -n $ons link set dsp-onboard down
 (sleep 2; ip -n $ons link set dsp-onboard up) &
 exec "$BIN/despin-tracer" "\$@"
