@@ -12,8 +12,8 @@ ons=$(awk '$1 == "host" && $2 == "onboard" { for (i = 3; i <= NF; i++) if ($i ~ 
 # The services of this run: the built ones, the tracer behind a wrapper that (inside the ground
 # host) waits until the onboard services have made their participants (three UDP sockets each:
 # two bound ports and the sending one; a link going down while one is being made would cut
-# that one off instead), takes the onboard end of the veth down, starts the tracer, and brings
-# the link up 2 s later.
+# that one off instead), takes the onboard end of the veth down, waits until the ground end is
+# no longer RUNNING, starts the tracer, and brings the link up 2 s later.
 mkdir "$WORK/bin"
 for f in "$BIN"/despin-*; do ln -s "$f" "$WORK/bin/"; done
 rm "$WORK/bin/despin-tracer"
@@ -28,6 +28,8 @@ for i in \$(seq 300); do
   sleep 0.1
 done
 ip -n $ons link set dsp-onboard down
+# The ground end loses RUNNING through the kernel's link watch too, a moment later.
+for i in \$(seq 250); do ip -o link show dev dsp-ground | grep -q 'state UP' || break; sleep 0.02; done
 (sleep 2; ip -n $ons link set dsp-onboard up) &
 exec "$BIN/despin-tracer" "\$@"
 WRAPPER
