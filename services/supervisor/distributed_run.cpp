@@ -46,8 +46,9 @@ const char* pacing_name(scenario::Pacing p) {
 class DistributedRun {
  public:
   DistributedRun(dds::Participant& p, Wakeup& wakeup, const scenario::LoadedScenario& scn,
-                 const mission::StopRule& stop, const DistributedOptions& options, const HostPlacement& hosts)
-      : participant_(p), wakeup_(wakeup), scn_(scn), stop_(stop), options_(options), t_(options.timeouts),
+                 const mission::StopRule& stop, const DistributedOptions& options, const HostPlacement& hosts,
+                 Clock::time_point begun)
+      : t_begin_(begun), participant_(p), wakeup_(wakeup), scn_(scn), stop_(stop), options_(options), t_(options.timeouts),
         run_(run_set(scn, options)), dir_(service_dir(options.service_dir)), hosts_(hosts),
         services_(dir_, services_for(scn)), monitor_(p, wakeup, scn, stop.max_pulses, run_),
         recording_(dir_, options.record_path, options.security_dir, t_.discovery_s, t_.recorder_stop_s, launcher()) {
@@ -82,13 +83,16 @@ class DistributedRun {
       monitor_.command(despin::RUN_START);
       monitor_.start_clock();
       t_start_ = Clock::now();
+      startup_s_ = std::chrono::duration<double>(t_start_ - t_begin_).count();
       std::cerr << "despin run: services ready on domain " << participant_.domain_id() << " ("
                 << topology::names(topology::services_to_launch(run_)) << "), run started ("
                 << stop_.max_pulses << " pulses at most)" << std::endl;
       collect(progress);
       const double wall_s = seconds_since(t_start_);
       end_at_operator_stop(monitor_);
+      const Clock::time_point t_end = Clock::now();
       stop_all();
+      stop_s_ = seconds_since(t_end);
       complete_unless_stopped(monitor_, recording_);
       return result(wall_s);
     } catch (const Interrupted&) {
@@ -296,6 +300,8 @@ class DistributedRun {
     f.domain_id = participant_.domain_id();
     f.pulses = r.records.size();
     f.wall_time_s = wall_s;
+    f.startup_s = startup_s_;
+    f.stop_s = stop_s_;
     f.deadline_misses = j.deadline_misses;
     f.services_replaced = dead_.size();
     f.latency = stage_latencies(monitor_.arrivals(), f.pulses);
@@ -308,6 +314,7 @@ class DistributedRun {
     return out;
   }
 
+  Clock::time_point t_begin_;  // run_distributed() was called
   dds::Participant& participant_;
   Wakeup& wakeup_;
   const scenario::LoadedScenario& scn_;
@@ -325,6 +332,7 @@ class DistributedRun {
   bool started_ = false;
   bool console_started_ = false;  // a secure run starts it after the services' first heartbeats
   Clock::time_point t_start_ = Clock::now();
+  double startup_s_ = 0.0, stop_s_ = 0.0;
 };
 
 }  // namespace
@@ -338,6 +346,7 @@ std::vector<std::string> services_for(const scenario::LoadedScenario& scn) {
 
 DistributedResult run_distributed(const scenario::LoadedScenario& scn, const mission::StopRule& stop,
                                   const DistributedOptions& options, const mission::ProgressFn& progress) {
+  const Clock::time_point begun = Clock::now();
   // On a rig the supervisor joins its own host's namespace first (before any thread exists).
   const HostPlacement hosts = options.hosts_file.empty() ? HostPlacement() : HostPlacement(options.hosts_file, options.place);
   hosts.enter("despin");
@@ -359,7 +368,7 @@ DistributedResult run_distributed(const scenario::LoadedScenario& scn, const mis
   po.name = "despin";  // its process in the topology: services take RunControl only from it
   po.security_dir = options.security_dir;
   dds::Participant participant(po);
-  DistributedRun run(participant, wakeup, scn, stop, options, hosts);
+  DistributedRun run(participant, wakeup, scn, stop, options, hosts, begun);
   return run.run(progress);
 }
 

@@ -39,6 +39,8 @@ nlohmann::json to_json(const RunFigures& f) {
           {"pulses", f.pulses},
           {"wall_time_s", f.wall_time_s},
           {"pulses_per_s", f.wall_time_s > 0 ? static_cast<double>(f.pulses) / f.wall_time_s : 0.0},
+          {"startup_s", f.startup_s},
+          {"stop_s", f.stop_s},
           {"deadline_misses", f.deadline_misses},
           {"services_replaced", f.services_replaced},
           {"latency_ms", {{"state_to_disturbance", to_json(f.latency.state_to_disturbance)},

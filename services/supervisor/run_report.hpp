@@ -60,6 +60,9 @@ struct RunFigures {
   int domain_id = 0;
   uint64_t pulses = 0;
   double wall_time_s = 0.0;
+  // The supervisor's start to RunControl START (children, discovery, readiness), and the end
+  // of the pulses to every child stopped: the whole run is startup_s + wall_time_s + stop_s.
+  double startup_s = 0.0, stop_s = 0.0;
   uint64_t deadline_misses = 0;
   uint64_t services_replaced = 0;
   StageLatencies latency;
