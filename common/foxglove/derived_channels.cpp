@@ -31,11 +31,12 @@ std::vector<DerivedMessage> DerivedChannels::on_sample(std::string_view topic, B
     } else if (topic == "despin_AimCommand") {
       const AimFields a = decode_aim(cdr);
       aims_[a.seq] = a;
-      while (aims_.size() > 64) aims_.erase(aims_.begin());
+      trim_waiting();
       emit_ready(out);
     } else if (topic == "despin_PulseResult") {
       const ResultFields r = decode_result(cdr);
-      if (scene_) results_[r.seq] = r;  // nothing to place the marks in before the scene
+      results_[r.seq] = r;
+      trim_waiting();
       emit_ready(out);
     } else if (topic == "despin_ScenarioAnnouncement") {
       on_scenario(cdr, log_ns, out);
@@ -64,7 +65,9 @@ void DerivedChannels::on_scenario(Bytes cdr, std::uint64_t log_ns, std::vector<D
   if (scenario_hash_ == s.scenario_hash) return;  // re-announced unchanged: the mesh stands
   scenario_hash_ = s.scenario_hash;
   hits_.clear();
-  results_.clear();
+  // A scene before this one: what still waits belongs to that run. None: the pulses that came
+  // before their announcement (a reader that matched the scenario's writer late) are this run's.
+  if (scene_) results_.clear();
   pulse_scenes_ = 0;
   try {
     scene_ = loader_(s.scenario_text);
@@ -78,9 +81,19 @@ void DerivedChannels::on_scenario(Bytes cdr, std::uint64_t log_ns, std::vector<D
       "scenario announced: target " + s.target_id + ", mesh of " + std::to_string(scene_->triangles.size()) + " triangles, " +
           std::to_string(scene_->material_names.size()) + " materials",
       "despin");
+  emit_ready(out);  // the pulses that waited for the scene
+}
+
+void DerivedChannels::trim_waiting() {
+  // Without a scene every aim and result waits (bounded); with one, a result waits for its aim
+  // only briefly (emit_ready), so the last 64 aims are enough.
+  const std::size_t keep = scene_ ? 64 : kMaxBeforeScene;
+  while (aims_.size() > keep) aims_.erase(aims_.begin());
+  while (results_.size() > kMaxBeforeScene) results_.erase(results_.begin());
 }
 
 void DerivedChannels::emit_ready(std::vector<DerivedMessage>& out) {
+  if (!scene_) return;  // nothing to place the marks in yet: they wait (trim_waiting)
   while (!results_.empty()) {
     const auto first = results_.begin();
     const auto aim = aims_.find(first->first);

@@ -53,6 +53,9 @@ class DerivedChannels {
  public:
   static constexpr std::size_t kRecentHits = 32;
   static constexpr std::size_t kMaxWaiting = 8;  // results waiting for their aims (below)
+  // Results (and aims) kept while no scene is loaded: the pulses that arrive before their
+  // ScenarioAnnouncement (a reader matched to its writer late) are placed once it comes.
+  static constexpr std::size_t kMaxBeforeScene = 4096;
   // The recent hits go out with every kHitsEvery-th pulse scene (and the first): 32 spheres
   // are most of a pulse scene's bytes and JSON time (bench/console/bench_console_derived).
   static constexpr std::uint64_t kHitsEvery = 8;
@@ -70,6 +73,7 @@ class DerivedChannels {
  private:
   void on_scenario(Bytes cdr, std::uint64_t log_ns, std::vector<DerivedMessage>& out);
   void emit_ready(std::vector<DerivedMessage>& out);
+  void trim_waiting();
   void emit(const ResultFields& r, const AimFields* aim, std::vector<DerivedMessage>& out);
   void on_status(Bytes cdr, std::uint64_t log_ns, std::vector<DerivedMessage>& out);
   void log(std::vector<DerivedMessage>& out, std::uint64_t utc_ns, LogLevel level, const std::string& message,

@@ -183,6 +183,27 @@ TEST(DerivedChannels, AResultBeforeItsAimWaitsForItMarksInSeqOrder) {
   ASSERT_EQ(rest.size(), 1u);  // 4 aimed; 5.. still wait
 }
 
+// A reader may match the scenario's writer after the first pulses' writers (the console under
+// load): those pulses wait and are placed, in seq order and aimed, once the scene is there.
+TEST(DerivedChannels, PulsesBeforeTheScenarioArePlacedWhenItComes) {
+  auto d = with_box();
+  const std::uint64_t n = 3 * fx::DerivedChannels::kMaxWaiting;  // more than a result waits for an aim
+  for (std::uint64_t k = 1; k <= n; ++k) {
+    despin::AimCommand a;
+    a.seq(k);
+    a.aim_point_B_m({0.5, 0.0, 0.01 * k});
+    EXPECT_TRUE(on(d, "despin_AimCommand", cdr_of<despin::AimCommand, despin::AimCommandPubSubType>(a), fx::kPulseScene).empty());
+    despin::PulseResult r;
+    r.seq(k);
+    r.hits(5);
+    EXPECT_TRUE(on(d, "despin_PulseResult", cdr_of<despin::PulseResult, despin::PulseResultPubSubType>(r), fx::kPulseScene).empty());
+  }
+  const auto marks = on(d, "despin_ScenarioAnnouncement", scenario_sample(1), fx::kPulseScene);
+  ASSERT_EQ(marks.size(), n);
+  for (std::uint64_t k = 1; k <= n; ++k)
+    EXPECT_DOUBLE_EQ(marks[k - 1]["entities"][0]["spheres"][0]["pose"]["position"]["z"].get<double>(), 0.01 * k);
+}
+
 TEST(DerivedChannels, EventsAreLogged) {
   auto d = with_box();
   despin::ServiceStatus st;
