@@ -15,8 +15,9 @@ std::uint64_t now_ns() {
 constexpr std::uint32_t kBatch = 64;
 }  // namespace
 
-RawSampleReaders::RawSampleReaders(dds_entity_t participant, std::vector<const CycloneTopic*> topics, Handler on_samples)
-    : topics_(std::move(topics)), on_samples_(std::move(on_samples)) {
+RawSampleReaders::RawSampleReaders(dds_entity_t participant, std::vector<const CycloneTopic*> topics, Handler on_samples,
+                                   std::chrono::milliseconds min_take_interval)
+    : topics_(std::move(topics)), on_samples_(std::move(on_samples)), min_take_interval_(min_take_interval) {
   waitset_ = check(dds_create_waitset(participant), "dds_create_waitset");
   guard_ = check(dds_create_guardcondition(participant), "dds_create_guardcondition");
   check(dds_waitset_attach(waitset_, guard_, 0), "dds_waitset_attach(guard)");
@@ -84,7 +85,9 @@ void RawSampleReaders::take_loop() {
   while (!stop_.load()) {
     const dds_return_t n = dds_waitset_wait(waitset_, triggered.data(), triggered.size(), DDS_MSECS(200));
     if (n < 0) break;
+    const auto taken_at = std::chrono::steady_clock::now();
     for (std::size_t i = 0; i < readers_.size(); ++i) take_from(i);  // every reader: cheap, nothing waits long
+    if (min_take_interval_.count() > 0 && !stop_.load()) std::this_thread::sleep_until(taken_at + min_take_interval_);
   }
   for (std::size_t i = 0; i < readers_.size(); ++i) take_from(i);
 }

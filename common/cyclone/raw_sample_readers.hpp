@@ -8,9 +8,15 @@
 // hands each batch to the handler, on that thread, in the order DDS delivered it per topic.
 // log_time = receive time, publish_time = the sample's source timestamp (ns since the Unix
 // epoch). Readers use reader_qos() (reliable, deep history, transient-local).
+//
+// min_take_interval > 0 coalesces: after a take the thread sleeps out the rest of that
+// interval while samples wait in the readers' histories (deep enough for thousands), so it
+// wakes, takes and hands over a batch at most 1 / interval times a second instead of once per
+// sample: despin-console's CPU per pulse (docs/console.md, "Performance"). 0: take at once.
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <thread>
@@ -33,7 +39,8 @@ class RawSampleReaders {
 
   // Creates a reader per topic on `participant` (which the caller owns and deletes after
   // this object). Throws on a DDS failure. Taking starts with start().
-  RawSampleReaders(dds_entity_t participant, std::vector<const CycloneTopic*> topics, Handler on_samples);
+  RawSampleReaders(dds_entity_t participant, std::vector<const CycloneTopic*> topics, Handler on_samples,
+                   std::chrono::milliseconds min_take_interval = std::chrono::milliseconds(0));
   ~RawSampleReaders();
   RawSampleReaders(const RawSampleReaders&) = delete;
   RawSampleReaders& operator=(const RawSampleReaders&) = delete;
@@ -52,6 +59,7 @@ class RawSampleReaders {
 
   std::vector<const CycloneTopic*> topics_;
   Handler on_samples_;
+  std::chrono::milliseconds min_take_interval_;
   std::vector<dds_entity_t> readers_;   // deleted with the participant
   dds_entity_t waitset_ = 0;
   dds_entity_t guard_ = 0;

@@ -62,7 +62,8 @@ Console::Console(ConsoleOptions options) : opt_(std::move(options)) {
   derived_ = std::make_unique<DerivedFeed>(first_derived, *server_, true);
   try {
     readers_ = std::make_unique<ground::RawSampleReaders>(
-        participant_, selected, [this](std::size_t i, std::vector<ground::RawSample>&& b) { on_samples(i, std::move(b)); });
+        participant_, selected, [this](std::size_t i, std::vector<ground::RawSample>&& b) { on_samples(i, std::move(b)); },
+        opt_.take_interval);
   } catch (...) {
     alarms_->stop();
     dds_delete(participant_);
@@ -100,15 +101,26 @@ bool Console::advertised(std::uint32_t id) const {
   return id >= 1 && id <= channels_.size() && channels_[id - 1]->advertised;
 }
 
+// A take's batch of one topic goes to the I/O thread in one hand-over (raw and derived, in order).
 void Console::on_samples(std::size_t i, std::vector<ground::RawSample>&& batch) {
-  for (auto& s : batch) forward(*channels_[i], s.log_time_ns, std::move(s.data));
+  std::vector<OutgoingSample> out;
+  out.reserve(batch.size() * 2);
+  for (auto& s : batch) collect(*channels_[i], s.log_time_ns, std::move(s.data), out);
+  server_->publish(std::move(out));
 }
 
 void Console::forward(Channel& c, std::uint64_t log_time_ns, std::vector<std::uint8_t> bytes) {
+  std::vector<OutgoingSample> out;
+  collect(c, log_time_ns, std::move(bytes), out);
+  server_->publish(std::move(out));
+}
+
+void Console::collect(Channel& c, std::uint64_t log_time_ns, std::vector<std::uint8_t>&& bytes,
+                      std::vector<OutgoingSample>& out) {
   ++c.received;
-  if (derived_) derived_->on_raw(c.info.topic, bytes, log_time_ns);
+  if (derived_) derived_->on_raw(c.info.topic, bytes, log_time_ns, out);  // what it derives, then the sample
   if (!c.advertised) return;  // a late sample of a topic already gone: nobody can be subscribed
-  server_->publish(c.info.id, log_time_ns, std::make_shared<const std::vector<std::uint8_t>>(std::move(bytes)));
+  out.push_back({c.info.id, log_time_ns, std::make_shared<const std::vector<std::uint8_t>>(std::move(bytes))});
 }
 
 HttpReply Console::command(std::string_view authorization, std::string_view body) {

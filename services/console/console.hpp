@@ -12,6 +12,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -37,6 +38,9 @@ struct ConsoleOptions {
   double mcap_rate = 1.0;    // --rate: playback speed over the recorded pacing (0: as fast as possible)
   bool mcap_paused = false;  // --paused: the playback starts paused (play from the page or Foxglove)
   std::optional<CommandToken> token;  // live: the operator's command token (run_commands.hpp)
+  // live: the DDS samples are taken in batches at most this often (raw_sample_readers.hpp):
+  // one wake-up per batch instead of per sample, the console's CPU per pulse (docs/console.md).
+  std::chrono::milliseconds take_interval{20};
 };
 
 struct ChannelCounters {
@@ -79,6 +83,8 @@ class Console {
   bool advertised(std::uint32_t id) const;
   void on_samples(std::size_t i, std::vector<ground::RawSample>&& batch);
   void forward(Channel& c, std::uint64_t log_time_ns, std::vector<std::uint8_t> bytes);
+  // One sample into `out` (raw, then what it derives), for one publish per batch.
+  void collect(Channel& c, std::uint64_t log_time_ns, std::vector<std::uint8_t>&& bytes, std::vector<OutgoingSample>& out);
 
   ConsoleOptions opt_;
   std::vector<std::unique_ptr<Channel>> channels_;   // index = channel id - 1

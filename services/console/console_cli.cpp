@@ -1,7 +1,7 @@
 // despin-console: the ground station's live feed (docs/console.md).
 //   despin-console [--address 127.0.0.1] [--port 8765] [--topics A,B] [--page-dir DIR]
 //                  [--mcap FILE [--rate R] [--paused]] [--history S] [--history-mb MB] [--security-dir DIR] [--duration S]
-//                  [--token-file FILE] [--allow-remote]
+//                  [--token-file FILE] [--allow-remote] [--take-interval MS]
 // Stops on SIGINT/SIGTERM (or after --duration) and prints one JSON line of counters.
 #include "console_cli.hpp"
 
@@ -75,6 +75,10 @@ int console_main(int argc, char** argv) {
   app.add_option("--history", history_s, "ring buffer: a late subscriber first gets this many seconds [s] (0: off)")
       ->check(CLI::Range(0.0, 86400.0));
   app.add_option("--history-mb", history_mb, "ring buffer bound over all topics [MB]")->check(CLI::Range(0.0, 1e5));
+  int take_ms = static_cast<int>(o.take_interval.count());
+  app.add_option("--take-interval", take_ms,
+                 "live: take the DDS samples in batches at most every this many ms (0: each at once; default 20)")
+      ->check(CLI::Range(0, 1000));
   app.add_option("--mcap", o.mcap_path, "serve this recording (despin-recorder MCAP) instead of the live domain");
   app.add_option("--rate", o.mcap_rate, "--mcap: playback speed over the recorded pacing (0: as fast as possible)")
       ->check(CLI::Range(0.0, 1e6));
@@ -94,6 +98,7 @@ int console_main(int argc, char** argv) {
       throw std::invalid_argument("--address " + o.server.address +
                                   " is not a loopback address (127.0.0.0/8, ::1); --allow-remote permits it");
     o.server.port = static_cast<std::uint16_t>(port);
+    o.take_interval = std::chrono::milliseconds(take_ms);
     o.server.history_age = std::chrono::seconds(static_cast<long>(history_s));
     o.server.history_max_bytes = static_cast<std::size_t>(history_mb * 1e6);
     o.server.mounts = page_mounts(page_dir);

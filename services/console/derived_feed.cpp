@@ -15,14 +15,19 @@ DerivedFeed::DerivedFeed(std::uint32_t first_id, WsServer& server, bool derive)
   }
 }
 
-void DerivedFeed::on_raw(std::string_view topic, const std::vector<std::uint8_t>& cdr, std::uint64_t log_ns) {
+void DerivedFeed::on_raw(std::string_view topic, const std::vector<std::uint8_t>& cdr, std::uint64_t log_ns,
+                         std::vector<OutgoingSample>& out) {
   if (!derive_) return;
-  std::vector<foxglove::DerivedMessage> out;
+  std::vector<foxglove::DerivedMessage> derived;
   {
     std::lock_guard lock(mu_);
-    out = derived_.on_sample(topic, cdr, log_ns);
+    derived = derived_.on_sample(topic, cdr, log_ns);
   }
-  for (const auto& m : out) publish(m.channel, log_ns, m.json);
+  for (const auto& m : derived) {
+    ++published_;
+    out.push_back({first_id_ + static_cast<std::uint32_t>(m.channel), log_ns,
+                   std::make_shared<const std::vector<std::uint8_t>>(m.json.begin(), m.json.end())});
+  }
 }
 
 bool DerivedFeed::on_recorded(std::string_view topic, std::uint64_t log_ns, const std::vector<std::uint8_t>& json) {

@@ -26,8 +26,10 @@ class DerivedFeed {
 
   const std::vector<ChannelInfo>& channels() const { return channels_; }
   bool owns(std::uint32_t id) const { return id >= first_id_ && id < first_id_ + channels_.size(); }
-  // A raw sample of a despin topic, as forwarded.
-  void on_raw(std::string_view topic, const std::vector<std::uint8_t>& cdr, std::uint64_t log_time_ns);
+  // A raw sample of a despin topic, as forwarded: what it derives is appended to `out` (for
+  // the server's batch publish).
+  void on_raw(std::string_view topic, const std::vector<std::uint8_t>& cdr, std::uint64_t log_time_ns,
+              std::vector<OutgoingSample>& out);
   // A recorded message of a derived topic (--mcap); false: not a derived topic.
   bool on_recorded(std::string_view topic, std::uint64_t log_time_ns, const std::vector<std::uint8_t>& json);
   std::uint64_t published() const { return published_.load(); }

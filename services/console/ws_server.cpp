@@ -347,6 +347,16 @@ void WsServer::publish(std::uint32_t channel, std::uint64_t log_ns, std::shared_
   });
 }
 
+void WsServer::publish(std::vector<OutgoingSample> batch) {
+  if (batch.empty()) return;
+  net::post(impl_->ioc, [impl = impl_, batch = std::move(batch)] {
+    for (const OutgoingSample& o : batch) {
+      impl->history->add(o.channel_id, {o.log_time_ns, o.payload});
+      for (auto& s : impl->sessions) s->send_sample(o.channel_id, o.log_time_ns, *o.payload);
+    }
+  });
+}
+
 void WsServer::send_text_all(std::string text) {
   net::post(impl_->ioc, [impl = impl_, text = std::move(text)] {
     for (auto& s : impl->sessions) s->send_text(text);

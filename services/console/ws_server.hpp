@@ -61,6 +61,13 @@ struct ServerHooks {
   std::function<std::optional<std::vector<std::string>>(std::string_view text)> client_text;
 };
 
+// One sample for publish(batch): its channel, receive time and payload.
+struct OutgoingSample {
+  std::uint32_t channel_id;
+  std::uint64_t log_time_ns;
+  std::shared_ptr<const std::vector<std::uint8_t>> payload;
+};
+
 struct ServerStats {
   std::uint64_t clients = 0;        // WebSocket clients connected now
   std::uint64_t frames_sent = 0;    // messageData frames handed to sockets
@@ -81,6 +88,8 @@ class WsServer {
   // One sample on a channel to every client subscribed to it, and into the history (a new
   // subscription first gets its channel's history, then the live samples).
   void publish(std::uint32_t channel_id, std::uint64_t log_time_ns, std::shared_ptr<const std::vector<std::uint8_t>> payload);
+  // The same for many samples, in their order, handed to the I/O thread at once (one wake-up).
+  void publish(std::vector<OutgoingSample> batch);
   // A text message (advertise, status...) to every client.
   void send_text_all(std::string text);
   // Drops the history of every channel but the latched ones, in order with the publish()es
