@@ -3,7 +3,9 @@
 #include <fcntl.h>
 #include <linux/close_range.h>
 #include <signal.h>
+#include <sched.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -17,7 +19,7 @@
 namespace despin::services {
 
 ChildProcess::ChildProcess(std::string name, std::string path, std::vector<std::string> args,
-                           const std::string& stdout_path)
+                           const std::string& stdout_path, int nice)
     : name_(std::move(name)) {
   int out_fd = -1;
   if (!stdout_path.empty()) {
@@ -43,6 +45,14 @@ ChildProcess::ChildProcess(std::string name, std::string path, std::vector<std::
     prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (getppid() != parent) _exit(127);  // the parent died before prctl took effect
     StopSignals::unblock_in_child();
+    if (nice > 0) {  // inherited by every thread the program starts
+      const sched_param normal{};
+      if (sched_setscheduler(0, SCHED_OTHER, &normal) != 0 || setpriority(PRIO_PROCESS, 0, nice) != 0) {
+        const int err = errno;  // said by the parent like a failed exec
+        (void)!write(fds[1], &err, sizeof err);
+        _exit(127);
+      }
+    }
     if (out_fd >= 0 && dup2(out_fd, STDOUT_FILENO) < 0) _exit(127);  // dup2 clears CLOEXEC
     // Nothing but stdin, stdout and stderr crosses exec: the supervisor's DDS sockets (asio opens
     // them without SOCK_CLOEXEC) were inherited by every child, so a service on another host of

@@ -15,8 +15,10 @@ class ChildProcess {
  public:
   // Starts `path` with `args` (argv[1..]); throws naming the path if it cannot be executed.
   // A non-empty `stdout_path` receives the child's standard output (truncated first).
+  // nice > 0: the child runs below its parent, with normal (SCHED_OTHER) scheduling whatever
+  // the parent's and this nice value (an observer that must never take a core from the run).
   ChildProcess(std::string name, std::string path, std::vector<std::string> args,
-               const std::string& stdout_path = "");
+               const std::string& stdout_path = "", int nice = 0);
   ~ChildProcess();  // a child still running is killed (SIGKILL) and reaped
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;

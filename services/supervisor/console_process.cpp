@@ -13,6 +13,10 @@
 
 namespace despin::services {
 
+namespace {
+constexpr int kConsoleNice = 10;
+}  // namespace
+
 ConsoleProcess::ConsoleProcess(const std::string& dir, int port, std::string counters_path)
     : path_((std::filesystem::path(dir) / "despin-console").string()), counters_path_(std::move(counters_path)), port_(port) {
   if (access(path_.c_str(), X_OK) != 0)
@@ -26,7 +30,9 @@ void ConsoleProcess::start(int domain_id, const std::string& security_dir) {
   if (!counters_path_.empty())
     args.insert(args.end(), {"--token-file", (std::filesystem::path(counters_path_).parent_path() / "console.token").string()});
   if (!security_dir.empty()) args.insert(args.end(), {"--security-dir", security_dir});
-  child_ = std::make_unique<ChildProcess>("despin-console", path_, args, counters_path_);
+  // Below the run: the pulse cycle's processes come first on a shared machine, the console
+  // takes what CPU they leave (its readers are deep; docs/console.md, "Performance").
+  child_ = std::make_unique<ChildProcess>("despin-console", path_, args, counters_path_, kConsoleNice);
 }
 
 bool ConsoleProcess::running() { return child_ && child_->running(); }
