@@ -1,20 +1,30 @@
-// What despin-console costs a distributed lockstep run: the same DMSP run without and with a
-// console taking part (--console: the services also wait for its readers, it takes every
-// sample as raw CDR, derives the Foxglove channels and keeps the history), alternated in the
-// same process, at two settings: light (400 pulses, map 32, 2000 rays, 2 candidates, jitter
-// 40 µrad: DDS traffic is most of a pulse, the worst case) and the main job's reference DMSP
-// settings (200 pulses). Figure of merit: the ratio of their pulses/s per settings, printed
-// at the end (goal: the console costs <= 5 %, ratio >= 0.95).
+// What despin-console costs a distributed lockstep run: the whole run's wall time (the call of
+// run_distributed: children, discovery, START, the pulses, the stop, the join) with a console
+// taking part (`despin run --console`: the services also wait for its readers, it takes every
+// sample as raw CDR, derives the Foxglove channels and keeps the history) over the same run
+// without, measured in pairs in the same process, interleaved and alternating which goes first
+// (A B, B A, A B, ...), so that a drift of the machine's load falls on both. Two settings:
+// light (400 pulses, map 32, 2000 rays, 2 candidates, jitter 40 µrad: DDS traffic is most of
+// a pulse, the worst case) and the main job's reference DMSP settings (200 pulses).
+// Figure of merit, printed at the end, one line per settings: the median of the pairs' ratios
+// with / without and their spread (goal: median <= 1.05), with the phases behind it (medians
+// of startup_s, wall_time_s = START to the end, stop_s) and the CPU the run's children used.
 // No WebSocket client is connected (bench_console measures forwarding to one).
-// Needs DESPIN_DOMAIN_ID (default 191 here) and the loopback profile (set by default).
+// DESPIN_BENCH_PAIRS pairs per settings (default 7); DESPIN_DOMAIN_ID (default 191 here); the
+// loopback profiles (set by default, deploy/dds). Insecure runs, as the integration tests.
 #include <arpa/inet.h>
 #include <benchmark/benchmark.h>
 #include <netinet/in.h>
+#include <sys/resource.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
 #include <cstdlib>
-#include <iostream>
+#include <fstream>
+#include <string>
 #include <vector>
 
 #include "distributed_run.hpp"
@@ -23,8 +33,16 @@
 
 namespace {
 using namespace despin;
-// [settings][console], over every repetition of each case; settings 0 = light, 1 = reference.
-double g_pps_sum[2][2] = {{0, 0}, {0, 0}}, g_runs[2][2] = {{0, 0}, {0, 0}};
+
+struct RunFigures {
+  double whole_s, startup_s, run_s, stop_s, children_cpu_s, pulses_per_s;
+};
+struct Pairs {
+  std::vector<RunFigures> with, without;
+  std::vector<double> ratio;  // whole_s with / without, per pair
+  std::vector<double> load;   // 1-minute load average after each pair
+};
+Pairs g_pairs[2];  // 0 = light, 1 = reference
 
 // A loopback port free now (the kernel's pick for port 0).
 int free_port() {
@@ -39,51 +57,111 @@ int free_port() {
   return ntohs(a.sin_port);
 }
 
-void BM_DistributedRun(benchmark::State& st) {
-  const bool console = st.range(0) == 1;
-  // Light settings: the pulse cycle is cheap, so DDS traffic is most of a pulse (the worst case
-  // for what the console costs). Reference: the main job's DMSP settings, 200 pulses.
-  const bool reference = st.range(1) == 1;
-  const std::vector<scenario::Override> light{{"jitter.angle_1.sigma_urad", "40"}, {"jitter.angle_2.sigma_urad", "40"},
-                                              {"run.pulses", "400"}, {"optimiser.map_resolution", "32"},
-                                              {"laser.rays_per_pulse", "2000"}, {"optimiser.candidates", "2"}};
-  const std::vector<scenario::Override> ref{{"run.pulses", "200"}};
-  const auto scn = scenario::load_scenario(DESPIN_SOURCE_DIR "/deploy/scenarios/dmsp-5d2-f11.pbtxt",
-                                           reference ? ref : light);
-  const auto stop = mission::stop_rule(scn);
+double children_cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_CHILDREN, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+double load_average() {
+  std::ifstream f("/proc/loadavg");
+  double l = 0;
+  f >> l;
+  return l;
+}
+
+RunFigures one_run(const scenario::LoadedScenario& scn, const mission::StopRule& stop, bool console) {
   services::DistributedOptions opt;
   opt.service_dir = DESPIN_BIN_DIR;
   opt.console = console;
   opt.console_port = free_port();
   opt.console_counters_path = "/tmp/despin_bench_console_" + std::to_string(::getpid()) + ".json";
-  double pps = 0;
+  const double cpu0 = children_cpu_s();
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto r = services::run_distributed(scn, stop, opt);
+  const double whole = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (console && !r.report["console"]["console_exited_cleanly"].get<bool>())
+    throw std::runtime_error("despin-console did not exit cleanly");
+  return {whole, r.report["startup_s"].get<double>(), r.report["wall_time_s"].get<double>(), r.report["stop_s"].get<double>(),
+          children_cpu_s() - cpu0, r.report["pulses_per_s"].get<double>()};
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+int pairs_wanted() {
+  const char* p = std::getenv("DESPIN_BENCH_PAIRS");
+  const int n = p ? std::atoi(p) : 7;
+  return n > 0 ? n : 7;
+}
+
+void BM_ConsoleShareOfRun(benchmark::State& st) {
+  const bool reference = st.range(0) == 1;
+  const std::vector<scenario::Override> light{{"jitter.angle_1.sigma_urad", "40"}, {"jitter.angle_2.sigma_urad", "40"},
+                                              {"run.pulses", "400"}, {"optimiser.map_resolution", "32"},
+                                              {"laser.rays_per_pulse", "2000"}, {"optimiser.candidates", "2"}};
+  const std::vector<scenario::Override> ref{{"run.pulses", "200"}};
+  const auto scn = scenario::load_scenario(DESPIN_SOURCE_DIR "/deploy/scenarios/dmsp-5d2-f11.pbtxt", reference ? ref : light);
+  const auto stop = mission::stop_rule(scn);
+  Pairs& p = g_pairs[reference];
   for (auto _ : st) {
-    auto r = services::run_distributed(scn, stop, opt);
-    pps += r.report["pulses_per_s"].get<double>();  // START to end_of_run
-    g_runs[reference][console] += 1;
+    for (int k = 0; k < pairs_wanted(); ++k) {
+      const bool console_first = k % 2 == 1;  // A B, B A, A B, ...
+      const RunFigures first = one_run(scn, stop, console_first);
+      const RunFigures second = one_run(scn, stop, !console_first);
+      const RunFigures& with = console_first ? first : second;
+      const RunFigures& without = console_first ? second : first;
+      p.with.push_back(with);
+      p.without.push_back(without);
+      p.ratio.push_back(with.whole_s / without.whole_s);
+      p.load.push_back(load_average());
+    }
   }
-  g_pps_sum[reference][console] += pps;
-  st.counters["pulses_per_s"] = pps / static_cast<double>(st.iterations());
+  st.counters["median_ratio"] = median(p.ratio);
+}
+
+template <class F>
+double median_of(const std::vector<RunFigures>& runs, F field) {
+  std::vector<double> v;
+  for (const auto& r : runs) v.push_back(field(r));
+  return median(v);
+}
+
+void print_line(const char* name, const Pairs& p) {
+  if (p.ratio.empty()) return;
+  const auto [lo, hi] = std::minmax_element(p.ratio.begin(), p.ratio.end());
+  const auto m = [&](auto field) { return std::make_pair(median_of(p.with, field), median_of(p.without, field)); };
+  const auto whole = m([](const RunFigures& r) { return r.whole_s; });
+  const auto start = m([](const RunFigures& r) { return r.startup_s; });
+  const auto run = m([](const RunFigures& r) { return r.run_s; });
+  const auto stop = m([](const RunFigures& r) { return r.stop_s; });
+  const auto cpu = m([](const RunFigures& r) { return r.children_cpu_s; });
+  const auto pps = m([](const RunFigures& r) { return r.pulses_per_s; });
+  const auto [load_lo, load_hi] = std::minmax_element(p.load.begin(), p.load.end());
+  std::printf(
+      "%s: whole-run wall time with / without console: median ratio %.3f (spread %.3f..%.3f, %zu interleaved pairs; "
+      "goal <= 1.05) | medians with / without: whole %.2f / %.2f s = startup %.2f / %.2f + START..end %.2f / %.2f + "
+      "stop %.2f / %.2f; pulses/s %.0f / %.0f; children's CPU %.2f / %.2f s | load %.1f..%.1f\n",
+      name, median(p.ratio), *lo, *hi, p.ratio.size(), whole.first, whole.second, start.first, start.second, run.first,
+      run.second, stop.first, stop.second, pps.first, pps.second, cpu.first, cpu.second, *load_lo, *load_hi);
 }
 
 }  // namespace
 
-// {console, settings}: without and with alternated, light settings then the reference ones.
-BENCHMARK(BM_DistributedRun)
-    ->Args({0, 0})->Args({1, 0})->Args({0, 0})->Args({1, 0})
-    ->Args({0, 1})->Args({1, 1})->Args({0, 1})->Args({1, 1})
-    ->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+// {settings}: light, then the reference ones; each one iteration of DESPIN_BENCH_PAIRS pairs.
+BENCHMARK(BM_ConsoleShareOfRun)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 int main(int argc, char** argv) {
   if (std::getenv("DESPIN_DOMAIN_ID") == nullptr) setenv("DESPIN_DOMAIN_ID", "191", 1);
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  for (int k = 0; k < 2; ++k) {
-    if (g_runs[k][0] == 0 || g_runs[k][1] == 0) continue;
-    const double with = g_pps_sum[k][1] / g_runs[k][1], without = g_pps_sum[k][0] / g_runs[k][0];
-    std::cout << (k ? "reference settings" : "light settings") << ": with console / without: mean pulses/s = " << with
-              << " / " << without << " = " << with / without << " (goal >= 0.95)" << std::endl;
-  }
+  print_line("light settings (400 pulses, map 32, 2000 rays, 2 candidates)", g_pairs[0]);
+  print_line("reference settings (200 pulses, map 128, 8 candidates, 20000 rays)", g_pairs[1]);
+  std::fflush(stdout);
   return 0;
 }
