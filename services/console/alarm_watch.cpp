@@ -74,7 +74,11 @@ AlarmWatch::AlarmWatch(dds_entity_t participant, CommandToken token, RunCommands
 AlarmWatch::~AlarmWatch() { stop(); }  // the participant owns (and deletes) the entities
 
 void AlarmWatch::stop() {
-  stop_ = true;
+  {
+    std::lock_guard lock(wake_mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
   if (thread_.joinable()) thread_.join();
 }
 
@@ -102,7 +106,8 @@ void AlarmWatch::loop() {
         std::cerr << "despin-console: alarms: " << e.what() << "\n";
       }
     }
-    std::this_thread::sleep_for(kPeriod);
+    std::unique_lock lock(wake_mutex_);
+    wake_.wait_for(lock, kPeriod, [this] { return stop_.load(); });
   }
 }
 

@@ -12,6 +12,7 @@
 #include <dds/dds.h>
 
 #include <atomic>
+#include <condition_variable>
 #include <cstdint>
 #include <mutex>
 #include <string>
@@ -59,6 +60,8 @@ class AlarmWatch {
   std::uint64_t seq_ = 0;
   Counters counters_;
   std::atomic<bool> stop_{false};
+  std::mutex wake_mutex_;             // stop() ends the loop's wait at once (the console's exit is on
+  std::condition_variable wake_;      // the run's stop path: docs/console.md, "Performance")
   std::thread thread_;
 };
 
