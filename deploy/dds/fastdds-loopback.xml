@@ -29,6 +29,15 @@
         <userTransports><transport_id>despin_udp_loopback</transport_id></userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>
+          <!-- Participant announcements every 0.5 s (default 3 s). Fast DDS 2.9 sends a new
+               participant's first announcement before it listens, so a peer's immediate answer
+               can be lost, and the peer answers a known participant no more: the newcomer then
+               learns of it only from its next periodic announcement. Under load that cost a
+               run's start 3 s in about half the runs; now at most 0.5 s (docs/console.md,
+               "Performance"). -->
+          <discovery_config>
+            <leaseAnnouncement><sec>0</sec><nanosec>500000000</nanosec></leaseAnnouncement>
+          </discovery_config>
           <metatrafficUnicastLocatorList>
             <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
           </metatrafficUnicastLocatorList>
