@@ -91,6 +91,24 @@ TEST(ChildProcess, InheritsOnlyStdinStdoutAndStderr) {
   EXPECT_EQ(fds, (std::vector<std::string>{"0", "1", "2"}));
 }
 
+// The console's start (console_process.cpp): below the run, normal scheduling, nice 10, for
+// the program and every thread it starts.
+TEST(ChildProcess, ANiceChildRunsAtThatNiceWithNormalScheduling) {
+  const std::string out = (std::filesystem::temp_directory_path() / ("despin-nice-" + std::to_string(getpid()))).string();
+  {
+    // /proc/PID/stat field 19 (nice) and 41 (policy), counted from the state after ") ".
+    ChildProcess c("nice", "/bin/sh", {"-c", "sed 's/.*) //' /proc/$$/stat | cut -d' ' -f17,39"}, out, 10);
+    ASSERT_TRUE(c.wait_exit(std::chrono::seconds(10)));
+    EXPECT_TRUE(c.exited_cleanly());
+  }
+  std::ifstream f(out);
+  std::string nice, policy;
+  f >> nice >> policy;
+  std::filesystem::remove(out);
+  EXPECT_EQ(nice, "10");
+  EXPECT_EQ(policy, "0");  // SCHED_OTHER
+}
+
 TEST(RunReport, StageLatenciesComeFromTheArrivalTimes) {
   PulseArrivals a;
   const int64_t ms = 1'000'000;
