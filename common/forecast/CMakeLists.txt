@@ -11,7 +11,7 @@ file(GLOB_RECURSE DESPIN_MODEL_SOURCES CONFIGURE_DEPENDS
   ${DESPIN_SOURCE_DIR}/common/trace/*.cpp ${DESPIN_SOURCE_DIR}/common/trace/*.hpp
   ${DESPIN_SOURCE_DIR}/common/optimise/*.cpp ${DESPIN_SOURCE_DIR}/common/optimise/*.hpp
   ${DESPIN_SOURCE_DIR}/common/forecast/response_*.cpp ${DESPIN_SOURCE_DIR}/common/forecast/response_*.hpp
-  ${DESPIN_SOURCE_DIR}/common/forecast/roll_model.*)
+  ${DESPIN_SOURCE_DIR}/common/forecast/roll_model.* ${DESPIN_SOURCE_DIR}/common/forecast/spin_frame.*)
 list(SORT DESPIN_MODEL_SOURCES)
 set(code_version_cpp ${CMAKE_CURRENT_BINARY_DIR}/code_version.cpp)
 set(code_version_list ${CMAKE_CURRENT_BINARY_DIR}/code_version_sources.txt)
@@ -28,6 +28,7 @@ add_library(despin_forecast STATIC
   response_builder.cpp
   response_cache.cpp
   roll_model.cpp
+  spin_frame.cpp
   ${code_version_cpp}
 )
 target_include_directories(despin_forecast PUBLIC ${DESPIN_SOURCE_DIR}/common)

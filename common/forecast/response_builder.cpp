@@ -61,7 +61,7 @@ namespace {
 // Node (i, j) of `grid`: the optimiser's aim at the node's pose and the pulse it fires.
 void fill_node(optimise::AimOptimiser& optimiser, const BuildContext& ctx, ResponseGrid& grid, int i, int j,
                uint64_t seq) {
-  const Quat q_BN = pose_for_view(grid.view_B(i, j), ctx.laser_position_N_m, ctx.roll_rad);
+  const Quat q_BN = ctx.frame.attitude_BN(pose_for_view(grid.view_B(i, j), ctx.laser_position_N_m, ctx.roll_rad));
   const optimise::AimDecision aim = optimiser.step({seq, q_BN, ctx.omega_BN_B_rad_s, ctx.laser_position_N_m});
   PulseResponse& r = grid.node(i, j);
   if (aim.hold_fire) return;

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "forecast/response_grid.hpp"
+#include "forecast/spin_frame.hpp"
 #include "optimise/aim_optimiser.hpp"
 #include "trace/ablation_tracer.hpp"
 
@@ -26,6 +27,9 @@ struct BuildContext {
   Vec3 laser_position_N_m{-80.0, 0.0, 0.0};
   Vec3 omega_BN_B_rad_s = Vec3::Zero();  // body rates the merit sees (FOM terms wx, wy, wz)
   double roll_rad = 0.0;  // every node's pose turned by this about the line of sight (roll_model.hpp)
+  // The frame the grid's view directions and the pose's roll are measured in (spin_frame.hpp):
+  // the node's pose is that of S, q_SN = pose_for_view(view_S, ...); the response stays in B.
+  SpinFrame frame{};
 };
 
 // progress(done, total) after every node; may be empty.

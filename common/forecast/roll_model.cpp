@@ -83,11 +83,17 @@ const ResponseGrid& RollModel::cell(int k, int j) {
   return it->second;
 }
 
+void RollModel::set_spin_frame(const SpinFrame& frame) {
+  if (!cells_.empty()) throw std::logic_error("RollModel: the spin frame must be set before a cell is built");
+  frame_ = frame;
+}
+
 ViewAngles RollModel::angles(const Quat& q_BN) const {
   ViewAngles a;
-  a.view_B = q_BN.conjugate() * laser_N_;
-  a.elevation_rad = std::asin(std::clamp(a.view_B.normalized().z(), -1.0, 1.0));
-  a.roll_rad = uniform_ ? 0.0 : roll_about_line_of_sight(q_BN, laser_N_);
+  const Quat q_SN = frame_.attitude_SN(q_BN);
+  a.view_S = q_SN.conjugate() * laser_N_;
+  a.elevation_rad = std::asin(std::clamp(a.view_S.normalized().z(), -1.0, 1.0));
+  a.roll_rad = uniform_ ? 0.0 : roll_about_line_of_sight(q_SN, laser_N_);
   return a;
 }
 
@@ -107,7 +113,7 @@ void RollModel::note(const ViewAngles& a) {
 PulseResponse RollModel::at_cell(const ViewAngles& a, int k, int j, size_t which) {
   note(a);
   ++lookups_.at(which);
-  return cell(k, j).at(a.view_B);
+  return cell(k, j).at(a.view_S);
 }
 
 PulseResponse RollModel::at(const ViewAngles& a, size_t which) {
@@ -115,18 +121,18 @@ PulseResponse RollModel::at(const ViewAngles& a, size_t which) {
   ++lookups_[which];
   note(a);
   const double roll = a.roll_rad, el = a.elevation_rad;
-  if (uniform_) return cell(0, 0).at(a.view_B);
+  if (uniform_) return cell(0, 0).at(a.view_S);
   const double x = roll / (step_ * l.roll_units), y = el / (el_step_ * l.elevation_units);
   if (!l.interpolate) {
     return cell(static_cast<int>(std::lround(x)) * l.roll_units, static_cast<int>(std::lround(y)) * l.elevation_units)
-        .at(a.view_B);
+        .at(a.view_S);
   }
   const auto [k0, fr] = lattice_point(x);
   const auto [j0, fe] = lattice_point(y);
   // Cells at a zero weight are not needed (and not built).
   auto along_roll = [&](int j) {
-    const PulseResponse lo = cell(k0 * l.roll_units, j * l.elevation_units).at(a.view_B);
-    return fr == 0.0 ? lo : blend(lo, cell((k0 + 1) * l.roll_units, j * l.elevation_units).at(a.view_B), fr);
+    const PulseResponse lo = cell(k0 * l.roll_units, j * l.elevation_units).at(a.view_S);
+    return fr == 0.0 ? lo : blend(lo, cell((k0 + 1) * l.roll_units, j * l.elevation_units).at(a.view_S), fr);
   };
   const PulseResponse low = along_roll(j0);
   return fe == 0.0 ? low : blend(low, along_roll(j0 + 1), fe);

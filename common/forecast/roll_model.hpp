@@ -1,6 +1,7 @@
 // The response model over the whole attitude (docs/forecast.md): cells on a lattice of the
-// target's roll about the line of sight (k · roll_unit) and of the view's elevation in B
-// (j · elevation_unit), each a ResponseGrid over the view's azimuth at that roll and
+// target's roll about the line of sight (k · roll_unit) and of the view's elevation
+// (j · elevation_unit), both measured in the spin frame S (spin_frame.hpp; S = B for a spin
+// about z_B), each a ResponseGrid over the view's azimuth about z_S at that roll and
 // elevation, built when a pulse first needs it. The roll matters although the laser sees the
 // same body from the same direction: the optimiser's merit map has its pixel grid fixed in N
 // (the beam frame), and on DMSP a 3° roll doubles the exact ΔL_z per revolution. The
@@ -20,6 +21,7 @@
 #include <vector>
 
 #include "forecast/response_grid.hpp"
+#include "forecast/spin_frame.hpp"
 
 namespace despin::forecast {
 
@@ -31,11 +33,11 @@ struct Lattice {
   double min_sweep_rad = 0.0;
 };
 
-// Where a pulse's attitude is on the model's axes.
+// Where a pulse's attitude is on the model's axes, measured in the spin frame S (spin_frame.hpp).
 struct ViewAngles {
-  Vec3 view_B = Vec3::UnitX();  // laser direction seen from the target, in B (not normalised)
-  double roll_rad = 0.0;        // about the line of sight (response_builder.hpp)
-  double elevation_rad = 0.0;   // of view_B over x_B-y_B
+  Vec3 view_S = Vec3::UnitX();  // laser direction seen from the target, in S (not normalised)
+  double roll_rad = 0.0;        // of S about the line of sight (response_builder.hpp)
+  double elevation_rad = 0.0;   // of view_S over x_S-y_S
 };
 
 class RollModel {
@@ -54,6 +56,10 @@ class RollModel {
   // One grid for every roll and elevation (a model that ignores both, e.g. in tests).
   static RollModel uniform(ResponseGrid grid, Vec3 laser_position_N_m);
 
+  // The frame the angles are measured in (S = B unless set); set it before the first cell is
+  // built (throws std::logic_error after). The cells' maker must build them in the same frame.
+  void set_spin_frame(const SpinFrame& frame);
+  const SpinFrame& spin_frame() const { return frame_; }
   ViewAngles angles(const Quat& q_BN) const;
   PulseResponse at(const ViewAngles& a, size_t lattice);  // may build cells
   PulseResponse at(const Quat& q_BN) { return at(angles(q_BN), 0); }
@@ -87,6 +93,7 @@ class RollModel {
   std::vector<uint64_t> lookups_;
   std::map<std::pair<int, int>, ResponseGrid> cells_;
   bool uniform_ = false;
+  SpinFrame frame_;
   double roll_min_ = 0.0, roll_max_ = 0.0, el_min_ = 0.0, el_max_ = 0.0;
   bool seen_ = false;
 };

@@ -116,6 +116,7 @@ int run_capture(const scenario::LoadedScenario& scn, const CaptureArgs& a) {
       if (d == t && *bar) (*bar)->done();
     };
     mo.note = [](const std::string& s) { std::cerr << "\rdespin run: " << s << std::endl; };
+    mo.spin_frame = mission::response_spin_frame(scn, model);
     rm.emplace(mission::open_response_model(scn, model, mo));
     const mission::TwinConfig cfg = mission::twin_config(scn, model);
     source = std::make_unique<mission::ModelPulseSource>(*rm->model, scn, &cfg);
@@ -175,6 +176,7 @@ int run_capture(const scenario::LoadedScenario& scn, const CaptureArgs& a) {
     const auto& st = *rm->stats;
     const auto& m = *rm->model;
     constexpr double kDeg = 180.0 / M_PI;
+    const Vec3 z_S = m.spin_frame().axes_B().col(2), x_S = m.spin_frame().axes_B().col(0);
     j["model"] = {{"cache_dir", rm->cache_dir}, {"key", rm->key.scenario_hash},
                   {"code_version", rm->key.code_version}, {"azimuth_nodes", mo.azimuth_nodes},
                   {"roll_step_deg", m.roll_unit_rad() * kDeg},
@@ -184,7 +186,9 @@ int run_capture(const scenario::LoadedScenario& scn, const CaptureArgs& a) {
                   {"build_wall_s", st.build_wall_s}, {"build_threads", st.build_threads},
                   {"lattices", lattices_json(m)}, {"lattice_switches", model_switches},
                   {"roll_range_deg", {m.roll_min_rad() * kDeg, m.roll_max_rad() * kDeg}},
-                  {"view_elevation_range_deg", {m.view_elevation_min_rad() * kDeg, m.view_elevation_max_rad() * kDeg}}};
+                  {"view_elevation_range_deg", {m.view_elevation_min_rad() * kDeg, m.view_elevation_max_rad() * kDeg}},
+                  {"spin_frame_z_S_in_B", {z_S.x(), z_S.y(), z_S.z()}},
+                  {"spin_frame_x_S_in_B", {x_S.x(), x_S.y(), x_S.z()}}};
     j["forecast_error"] = mission::forecast_error_json(windows);
   } else {
     j["forecast_error"] = nullptr;  // --exact: every pulse is exact

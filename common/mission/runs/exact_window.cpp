@@ -52,9 +52,9 @@ ExactWindow run_exact_window(const scenario::LoadedScenario& scn, const TargetMo
   w.pulses_per_phase = std::max<uint64_t>(1, static_cast<uint64_t>(std::llround(period_s / dt_s)));
   w.phases = std::max(1, static_cast<int>(std::ceil(static_cast<double>(o.min_samples) / w.pulses_per_phase)));
   w.axis_N = start.L_N_kgm2_s.normalized();
-  const Vec3 view_B = (start.q_BN.conjugate() * scn.laser_position_N_m).normalized();
-  w.view_elevation_deg = std::asin(std::clamp(view_B.z(), -1.0, 1.0)) * 180.0 / M_PI;
-  w.roll_deg = forecast::roll_about_line_of_sight(start.q_BN, scn.laser_position_N_m) * 180.0 / M_PI;
+  const forecast::ViewAngles start_angles = response.angles(start.q_BN);  // in the model's spin frame
+  w.view_elevation_deg = start_angles.elevation_rad * 180.0 / M_PI;
+  w.roll_deg = start_angles.roll_rad * 180.0 / M_PI;
   const TwinConfig cfg = twin_config(scn, model);
 
   ExactPulseSource exact_source(scn, model, o.seed, start.seq);

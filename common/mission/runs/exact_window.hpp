@@ -27,7 +27,7 @@ struct ExactWindow {
   uint64_t pulses_per_phase = 0;
   double revolutions = 0.0;      // total, all phases
   Vec3 axis_N = Vec3::UnitZ();   // L direction at the start
-  double view_elevation_deg = 0.0;  // the laser's elevation over x_B-y_B at the start
+  double view_elevation_deg = 0.0;  // the laser's elevation over x_S-y_S (spin frame) at the start
   double roll_deg = 0.0;            // the attitude's roll about the line of sight at the start
   double sweep_deg = 0.0;           // roll or elevation swept over a revolution (the largest phase's)
   int model_lattice = 0;            // the model's lookup lattice (RollModel::for_sweep; the largest)

@@ -43,10 +43,12 @@ void ModelPulseSource::pin(const TwinState& state) {
     pinned_ = false;
     return;
   }
-  // The centre of the sweep: z_B cones about L, so the attitude with z_B along L (its roll and
-  // elevation depend only on where z_B points in N: response_builder.hpp).
-  const Vec3 L = state.L_N_kgm2_s.norm() > 0.0 ? Vec3(state.L_N_kgm2_s.normalized()) : Vec3(state.q_BN * Vec3::UnitZ());
-  const forecast::ViewAngles c = model_.angles(Quat::FromTwoVectors(Vec3::UnitZ(), L));
+  // The centre of the sweep: z_S (the spin frame's axis) cones about L, so the attitude with z_S
+  // along L (its roll and elevation depend only on where z_S points in N: response_builder.hpp).
+  const forecast::SpinFrame& f = model_.spin_frame();
+  const Vec3 L = state.L_N_kgm2_s.norm() > 0.0 ? Vec3(state.L_N_kgm2_s.normalized())
+                                               : Vec3(f.attitude_SN(state.q_BN) * Vec3::UnitZ());
+  const forecast::ViewAngles c = model_.angles(f.attitude_BN(Quat::FromTwoVectors(Vec3::UnitZ(), L)));
   const double mean_roll_rad = c.roll_rad, mean_el_rad = c.elevation_rad;
   const double step_r = l.roll_units * model_.roll_unit_rad(), step_e = l.elevation_units * model_.elevation_unit_rad();
   if (pinned_ && std::abs(mean_roll_rad - pin_k_ * model_.roll_unit_rad()) <= 0.6 * step_r &&

@@ -29,7 +29,8 @@ std::string shape_text(const ResponseModelOptions& o) {
   char b[200];
   std::snprintf(b, sizeof b, "azimuth %d roll_step %.17g elevation_step %.17g", o.azimuth_nodes, o.roll_step_rad,
                 o.elevation_step_rad);
-  return b;
+  const std::string frame = o.spin_frame.key_text();  // "" for S = B: those keys stay as they were
+  return frame.empty() ? std::string(b) : std::string(b) + " " + frame;
 }
 
 bool same_spec(const forecast::ResponseGridSpec& a, const forecast::ResponseGridSpec& b) {
@@ -55,7 +56,9 @@ forecast::CacheKey response_cache_key(const scenario::LoadedScenario& scn, const
     copy.proto.mutable_target()->clear_initial_attitude();
   }
   std::string text = scenario::resolved_text(copy);
-  text += "\n" + shape_text(o) + "\nmesh " + file_bytes(scn.proto.target().mesh_path());
+  text += "\n";
+  text += shape_text(o);
+  text += "\nmesh " + file_bytes(scn.proto.target().mesh_path());
   text += "\nmaterials " + file_bytes(scn.proto.material_library_path());
   return {scenario::fnv1a_64_hex(text), forecast::response_code_version()};
 }
@@ -72,6 +75,10 @@ std::string response_cell_path(const scenario::LoadedScenario& scn, const Respon
   }
   return o.cache_dir + "/" + name + "-" + response_cache_key(scn, o).scenario_hash + "-roll" + std::to_string(k) + "-el" +
          std::to_string(j) + ".grid";
+}
+
+forecast::SpinFrame response_spin_frame(const scenario::LoadedScenario& scn, const TargetModel& model) {
+  return forecast::spin_frame_for(model.inertia_B_kgm2(), scn.initial_state.omega_BN_B);
 }
 
 ResponseModel open_response_model(const scenario::LoadedScenario& scn, const TargetModel& model,
@@ -114,7 +121,8 @@ ResponseModel open_response_model(const scenario::LoadedScenario& scn, const Tar
                   roll_rad * 180.0 / M_PI, el_rad * 180.0 / M_PI, o.azimuth_nodes);
     note(what);
     const auto t0 = std::chrono::steady_clock::now();
-    forecast::BuildContext ctx{&model.tracer(), scn.laser_position_N_m, scn.initial_state.omega_BN_B, roll_rad};
+    forecast::BuildContext ctx{&model.tracer(), scn.laser_position_N_m, scn.initial_state.omega_BN_B, roll_rad,
+                               o.spin_frame};
     std::vector<optimise::AimOptimiser*> opts;
     for (const auto& p : *optimisers) opts.push_back(p.get());
     forecast::ResponseGrid grid = forecast::build_response_grid(opts, ctx, spec, o.progress);
@@ -133,6 +141,7 @@ ResponseModel open_response_model(const scenario::LoadedScenario& scn, const Tar
   };
   m.model = std::make_unique<forecast::RollModel>(o.roll_step_rad, o.elevation_step_rad, scn.laser_position_N_m, make,
                                                    o.lattices);
+  m.model->set_spin_frame(o.spin_frame);
   return m;
 }
 

@@ -35,6 +35,9 @@ struct ResponseModelOptions {
   // 0.5° roll × 0.25° elevation cells, which the sweep averages over (a 0.05° lattice over a
   // ±1.5° nutation would be thousands of cells). Not part of the cache key: the cells are the same.
   std::vector<forecast::Lattice> lattices = {{1, 1, false, 0.0}, {10, 5, true, 0.1 * M_PI / 180.0}};
+  // The frame the model measures its angles in (forecast/spin_frame.hpp; part of the cache key
+  // unless S = B): response_spin_frame(scn, model) for a scenario's own spin axis.
+  forecast::SpinFrame spin_frame;
   int build_threads = 0;  // optimisers building a cell in parallel; 0: one per hardware thread
   std::function<void(uint64_t done, uint64_t total)> progress;  // while a cell builds
   std::function<void(const std::string&)> note;                 // cache messages for the user
@@ -61,6 +64,9 @@ forecast::CacheKey response_cache_key(const scenario::LoadedScenario& scn, const
 forecast::ResponseGridSpec response_cell_spec(const ResponseModelOptions& options, int j);
 // The file of cell (k, j).
 std::string response_cell_path(const scenario::LoadedScenario& scn, const ResponseModelOptions& options, int k, int j);
+
+// The scenario's spin frame: the principal axis nearest the initial L (forecast/spin_frame.hpp).
+forecast::SpinFrame response_spin_frame(const scenario::LoadedScenario& scn, const TargetModel& model);
 
 // Keeps references to scn and model (they must outlive the result); builds nothing yet.
 ResponseModel open_response_model(const scenario::LoadedScenario& scn, const TargetModel& model,

@@ -2,6 +2,7 @@
 despin_add_test(NAME test_forecast
   SOURCES test_response_grid.cpp test_response_builder.cpp test_response_cache.cpp
           test_capture_run.cpp test_response_model.cpp test_lattice_choice.cpp
+          test_spin_frame.cpp
   LIBS despin_forecast despin_runs despin_outputs)
 # The model's error against exact windows on DMSP at the start, halved and near capture:
 # ≈ 80 s of CPU (30 cells of 1 021 exact pulses, 8 000 exact pulses); 7.5 min of wall time at
