@@ -37,7 +37,7 @@ void BM_ModelVsExact(benchmark::State& state) {
   // One real cell (its size does not change the lookup's cost), used for every roll and elevation.
   optimise::AimOptimiser opt(model.scene(), scn.materials, model.tracer(), mission::optimiser_config(scn));
   const forecast::ResponseGrid slice = forecast::build_response_grid(
-      opt, {&model.tracer(), scn.laser_position_N_m, scn.initial_state.omega_BN_B}, {128, 1, 0.0, 0.0});
+      opt, {&model.tracer(), scn.laser_position_N_m, scn.initial_state.omega_BN_B, 0.0, {}}, {128, 1, 0.0, 0.0});
   forecast::RollModel roll(0.5 * M_PI / 180.0, 0.25 * M_PI / 180.0, scn.laser_position_N_m,
                           [&](int, int, double, double) { return slice; });
   mission::ModelPulseSource model_source(roll, scn);

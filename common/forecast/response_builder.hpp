@@ -29,7 +29,7 @@ struct BuildContext {
   double roll_rad = 0.0;  // every node's pose turned by this about the line of sight (roll_model.hpp)
   // The frame the grid's view directions and the pose's roll are measured in (spin_frame.hpp):
   // the node's pose is that of S, q_SN = pose_for_view(view_S, ...); the response stays in B.
-  SpinFrame frame{};
+  SpinFrame frame;
 };
 
 // progress(done, total) after every node; may be empty.

@@ -39,10 +39,11 @@ std::string fmt(double v, int digits = 4) {
 int compare_until_capture(const CompareArgs& a, const std::vector<mission::CompareRow>& rows) {
   std::ostringstream md, csv;
   md << "| target | extrapolated (" << a.revolutions << " rev) [days] | one-revolution extrapolation [days] | "
-        "simulated [days] | stop | pulses | energy fired [MJ] | largest model error (ΔL_z) | wall [s] |\n"
-        "|---|---|---|---|---|---|---|---|---|\n";
+        "simulated [days] | stop | pulses | energy fired [MJ] | largest model error (ΔL_z) | cells built (loaded) | "
+        "wall [s] |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n";
   csv << "target,extrapolated_days,one_revolution_estimate_days,despin_time_days,stop_reason,pulses,"
-         "energy_fired_J,max_abs_axial_error,wall_s\n";
+         "energy_fired_J,max_abs_axial_error,cells_built,cells_loaded,wall_s\n";
   int status = 0;
   for (size_t i = 0; i < a.scenarios.size(); ++i) {
     std::vector<scenario::Override> ov = mission_cycle_overrides();
@@ -63,15 +64,25 @@ int compare_until_capture(const CompareArgs& a, const std::vector<mission::Compa
     const double extrapolated = rows[i].summary.despin_time_estimate_days;
     const auto& fe = j["forecast_error"];
     const double err = fe.is_object() && fe.contains("max_abs_axial_error") ? fe["max_abs_axial_error"].get<double>() : -1.0;
+    // Cells built this run (stale or corrupt ones rebuilt count too) and loaded from the cache.
+    const auto& mj = j["model"];
+    const bool has_model = mj.is_object();
+    const int built = has_model ? mj["cells_built"].get<int>() + mj["cells_rebuilt_stale"].get<int>() +
+                                      mj["cells_rebuilt_corrupt"].get<int>()
+                                : 0;
+    const int loaded = has_model ? mj["cells_loaded"].get<int>() : 0;
+    const std::string cells = has_model ? std::to_string(built) + " (" + std::to_string(loaded) + ")" : "n/a";
     const std::string days = j["despin_time_days"].is_number() ? fmt(j["despin_time_days"].get<double>()) : "";
     md << "| " << rows[i].target << " | " << fmt(extrapolated) << " | " << fmt(j["despin_time_estimate_days"].get<double>())
        << " | " << (days.empty() ? "not captured" : days) << " | " << j["stop_reason"].get<std::string>() << " | "
        << j["pulses"].get<uint64_t>() << " | " << fmt(j["energy_fired_J"].get<double>() / 1e6) << " | "
-       << (err >= 0.0 ? fmt(100.0 * err, 3) + " %" : "n/a") << " | " << fmt(j["wall_s"].get<double>()) << " |\n";
+       << (err >= 0.0 ? fmt(100.0 * err, 3) + " %" : "n/a") << " | " << cells << " | " << fmt(j["wall_s"].get<double>())
+       << " |\n";
     csv << rows[i].target << "," << std::setprecision(17) << extrapolated << ","
         << j["despin_time_estimate_days"].get<double>() << "," << days << "," << j["stop_reason"].get<std::string>()
         << "," << j["pulses"].get<uint64_t>() << "," << j["energy_fired_J"].get<double>() << ","
-        << (err >= 0.0 ? std::to_string(err) : "") << "," << j["wall_s"].get<double>() << "\n";
+        << (err >= 0.0 ? std::to_string(err) : "") << "," << (has_model ? std::to_string(built) : "") << ","
+        << (has_model ? std::to_string(loaded) : "") << "," << j["wall_s"].get<double>() << "\n";
     if (!j["complete"].get<bool>()) break;  // interrupted: what ran is written
   }
   std::ofstream(a.out + "/capture.md") << md.str();

@@ -27,7 +27,7 @@ struct Fixture {
   explicit Fixture(std::vector<scenario::Override> extra)
       : scn(scenario::load_scenario(kDmsp, with_until_capture(std::move(extra)))), model(scn), grid(forecast::ResponseGridSpec{64, 1, 0.0, 0.0}) {
     optimise::AimOptimiser opt(model.scene(), scn.materials, model.tracer(), mission::optimiser_config(scn));
-    grid = forecast::build_response_grid(opt, {&model.tracer(), scn.laser_position_N_m, scn.initial_state.omega_BN_B},
+    grid = forecast::build_response_grid(opt, {&model.tracer(), scn.laser_position_N_m, scn.initial_state.omega_BN_B, 0.0, {}},
                                          grid.spec());
   }
   mission::CaptureResult run(mission::CaptureOptions o, const forecast::ResponseGrid* g = nullptr) {

@@ -138,7 +138,7 @@ TEST(LatticeChoice, ACellBuiltOnTwoThreadsEqualsOneBuiltOnOne) {
   const mission::TargetModel model(scn);
   auto opt = [&] { return optimise::AimOptimiser(model.scene(), scn.materials, model.tracer(), mission::optimiser_config(scn)); };
   optimise::AimOptimiser a = opt(), b = opt();
-  const forecast::BuildContext ctx{&model.tracer(), scn.laser_position_N_m, scn.initial_state.omega_BN_B, 0.3 * kDeg};
+  const forecast::BuildContext ctx{&model.tracer(), scn.laser_position_N_m, scn.initial_state.omega_BN_B, 0.3 * kDeg, {}};
   const forecast::ResponseGridSpec spec{24, 1, 0.1 * kDeg, 0.1 * kDeg};
   uint64_t calls = 0, last = 0;
   const forecast::ResponseGrid one = forecast::build_response_grid(a, ctx, spec);

@@ -57,7 +57,7 @@ TEST(ResponseBuilder, DmspRevolutionFromTheGridMatchesTheExactCycle) {
   const mission::TargetModel model(scn);
   optimise::AimOptimiser opt(model.scene(), scn.materials, model.tracer(), mission::optimiser_config(scn));
   const mission::TwinState s0 = mission::TwinCore(mission::twin_config(scn, model)).state();
-  const forecast::BuildContext ctx{&model.tracer(), scn.laser_position_N_m, s0.omega_BN_B_rad_s};
+  const forecast::BuildContext ctx{&model.tracer(), scn.laser_position_N_m, s0.omega_BN_B_rad_s, 0.0, {}};
   // 331 azimuth nodes on the equator (1.09°), incommensurate with the 380 pulses per turn.
   uint64_t last = 0;
   const forecast::ResponseGrid grid = forecast::build_response_grid(
