@@ -84,11 +84,17 @@ const ResponseGrid& RollModel::cell(int k, int j) {
   return it->second;
 }
 
+void RollModel::set_spin_frame(const SpinFrame& frame) {
+  if (!cells_.empty()) throw std::logic_error("RollModel: the spin frame must be set before a cell is built");
+  frame_ = frame;
+}
+
 ViewAngles RollModel::angles(const Quat& q_BN) const {
   ViewAngles a;
-  a.view_B = q_BN.conjugate() * laser_N_;
-  a.elevation_rad = std::asin(std::clamp(a.view_B.normalized().z(), -1.0, 1.0));
-  a.roll_rad = uniform_ ? 0.0 : roll_about_line_of_sight(q_BN, laser_N_);
+  const Quat q_SN = frame_.attitude_SN(q_BN);
+  a.view_S = q_SN.conjugate() * laser_N_;
+  a.elevation_rad = std::asin(std::clamp(a.view_S.normalized().z(), -1.0, 1.0));
+  a.roll_rad = uniform_ ? 0.0 : roll_about_line_of_sight(q_SN, laser_N_);
   return a;
 }
 
@@ -118,7 +124,7 @@ std::pair<int, int> RollModel::nearest_cell(double roll_rad, double elevation_ra
 PulseResponse RollModel::at_cell(const ViewAngles& a, int k, int j, size_t which) {
   note(a);
   ++lookups_.at(which);
-  return cell(k, j).at(a.view_B);
+  return cell(k, j).at(a.view_S);
 }
 
 PulseResponse RollModel::at(const ViewAngles& a, size_t which) {
@@ -126,10 +132,10 @@ PulseResponse RollModel::at(const ViewAngles& a, size_t which) {
   ++lookups_[which];
   note(a);
   const double roll = a.roll_rad, el = a.elevation_rad;
-  if (uniform_) return cell(0, 0).at(a.view_B);
+  if (uniform_) return cell(0, 0).at(a.view_S);
   if (!l.interpolate) {
     const auto [k, j] = nearest_cell(roll, el, which);
-    return cell(k, j).at(a.view_B);
+    return cell(k, j).at(a.view_S);
   }
   // Node i of the lattice is centred at (i · units + ½) units.
   const double x = (roll / step_ - 0.5) / l.roll_units, y = (el / el_step_ - 0.5) / l.elevation_units;
@@ -137,8 +143,8 @@ PulseResponse RollModel::at(const ViewAngles& a, size_t which) {
   const auto [j0, fe] = lattice_point(y);
   // Cells at a zero weight are not needed (and not built).
   auto along_roll = [&](int j) {
-    const PulseResponse lo = cell(k0 * l.roll_units, j * l.elevation_units).at(a.view_B);
-    return fr == 0.0 ? lo : blend(lo, cell((k0 + 1) * l.roll_units, j * l.elevation_units).at(a.view_B), fr);
+    const PulseResponse lo = cell(k0 * l.roll_units, j * l.elevation_units).at(a.view_S);
+    return fr == 0.0 ? lo : blend(lo, cell((k0 + 1) * l.roll_units, j * l.elevation_units).at(a.view_S), fr);
   };
   const PulseResponse low = along_roll(j0);
   return fe == 0.0 ? low : blend(low, along_roll(j0 + 1), fe);
