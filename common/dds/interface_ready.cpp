@@ -67,10 +67,13 @@ std::chrono::milliseconds wait_for_interfaces(const eprosima::fastdds::dds::Doma
   const std::vector<std::string> whitelist = whitelist_entries(qos);
   if (whitelist.empty()) return std::chrono::milliseconds(0);
   const auto t0 = Clock::now();
+  bool first = true;
   for (;;) {
     const std::vector<std::string> missing = not_running(whitelist, ipv4_interfaces());
     const auto waited = std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - t0);
-    if (missing.empty()) return waited;
+    // Running at the first look is no wait, however long getifaddrs took under load.
+    if (missing.empty()) return first ? std::chrono::milliseconds(0) : std::max(waited, std::chrono::milliseconds(1));
+    first = false;
     if (waited >= timeout) {
       std::string what;
       for (const auto& m : missing) what += (what.empty() ? "" : ", ") + m;
