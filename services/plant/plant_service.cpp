@@ -4,6 +4,7 @@
 
 #include "closed_loop_command.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -238,8 +239,11 @@ int PlantService::run() {
             << plant_.state().seq << ", " << plant_.counters().outliers_injected << " outliers injected"
             << std::endl;
   shell_.beat(despin::SERVICE_STOPPING, counters_, {}, true);
+  // Within 5 s for both writers together (as the twin's stop: a dead supervisor never answers).
+  const auto ack_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
   measurement_out_.wait_for_acknowledgments(std::chrono::seconds(1));
-  truth_out_.wait_for_acknowledgments(std::chrono::seconds(5));  // the supervisor's records
+  truth_out_.wait_for_acknowledgments(  // the supervisor's records
+      std::max(std::chrono::steady_clock::duration::zero(), ack_deadline - std::chrono::steady_clock::now()));
   return 0;
 }
 

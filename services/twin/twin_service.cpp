@@ -343,8 +343,13 @@ int TwinService::run() {
   }
   if (const std::string m = slot_misses_.summary(); !m.empty()) std::cerr << shell_.name() << ": " << m << std::endl;
   shell_.beat(despin::SERVICE_STOPPING, counters_, {}, true);
-  state_out_.wait_for_acknowledgments(std::chrono::seconds(5));
-  forecast_out_.wait_for_acknowledgments(std::chrono::seconds(5));
+  // The last samples reach every reader, within 5 s for both writers together: after a
+  // supervisor's kill -9 its TwinState reader stays matched until its participant's lease ends
+  // and never answers, so two waits of 5 s each made the twin's stop take 10 s (docs/faults.md).
+  const auto ack_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  const auto left = [&] { return std::max(std::chrono::steady_clock::duration::zero(), ack_deadline - std::chrono::steady_clock::now()); };
+  state_out_.wait_for_acknowledgments(left());
+  forecast_out_.wait_for_acknowledgments(left());
   return 0;
 }
 
