@@ -328,6 +328,12 @@ class PlyCheck {
           // The range first: casting 4e61 to an integer is undefined (found by fuzzing).
           if (!(n >= 0 && n <= 1e9) || n != std::floor(n))
             fail("element " + e.name + " " + std::to_string(i), "list length '" + token + "' is not a count");
+          // Digits only: assimp reads a list count as an unsigned decimal and stops at a sign or a
+          // point, so "+3" was 3 to this check and something else to assimp, whose
+          // triangulation then aborted (found by fuzzing in CI).
+          if (token.find_first_not_of("0123456789") != std::string::npos)
+            fail("element " + e.name + " " + std::to_string(i), "list length '" + token +
+                 "' is not a count (digits only)");
           if (faces) check_face(e, i, static_cast<long long>(n));
           for (long long k = 0; k < static_cast<long long>(n); ++k) {
             const double v = next(e, i);
@@ -335,8 +341,9 @@ class PlyCheck {
               if (!(std::fabs(v) < 9e15))  // beyond every count, and castable
                 fail("element " + e.name + " " + std::to_string(i), "vertex index '" + token +
                      "' out of range [0, " + std::to_string(vertex_count_) + ")");
-              if (v != std::floor(v))
-                fail("element " + e.name + " " + std::to_string(i), "vertex index '" + token + "' is not an integer");
+              if (v != std::floor(v) || token.find_first_not_of("0123456789", token[0] == '-' ? 1 : 0) != std::string::npos)
+                fail("element " + e.name + " " + std::to_string(i), "vertex index '" + token +
+                     "' is not an integer (an optional '-', then digits)");
               check_index(e, i, static_cast<long long>(v));
             }
           }

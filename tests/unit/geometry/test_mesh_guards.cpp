@@ -183,6 +183,18 @@ TEST_F(PlyFiles, HugeAsciiCountsRefusedBeforeAnyCast) {
   EXPECT_EQ(refusal(p2), "mesh '" + p2 + "': PLY element face 0: vertex index '1e300' out of range [0, 4)");
 }
 
+// Found by fuzz/fuzz_mesh_ply in a CI dry run: "+3" as a face's list length was 3 to strtod
+// and not to assimp, whose triangulation then aborted. Counts are digits only; indices an
+// optional '-' and digits.
+TEST_F(PlyFiles, SignedOrDecimalCountsAndIndicesRefused) {
+  const std::string p1 = write("plus.ply", kHeader + kVertices + "3 0 2 1\n+3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+  EXPECT_EQ(refusal(p1), "mesh '" + p1 + "': PLY element face 1: list length '+3' is not a count (digits only)");
+  const std::string p2 = write("dec.ply", kHeader + kVertices + "3.0 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+  EXPECT_EQ(refusal(p2), "mesh '" + p2 + "': PLY element face 0: list length '3.0' is not a count (digits only)");
+  const std::string p3 = write("idx1.ply", kHeader + kVertices + "3 0 2 +1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+  EXPECT_EQ(refusal(p3), "mesh '" + p3 + "': PLY element face 0: vertex index '+1' is not an integer (an optional '-', then digits)");
+}
+
 TEST(MeshGuards, GltfOutOfRangeIndexRefusedNotDropped) {
   const std::string p = data("tetra_index_out_of_range.gltf");
   try {
