@@ -31,6 +31,13 @@ struct MissCoincidence {
   uint64_t slots = 0, slots_with_stall = 0;
 };
 
+// Per slot k < slots: whether [t0 + k·P − margin, t0 + (k+1)·P + margin] overlaps a stall of
+// any CPU (a stall covers [due, due + late]). The slots left false are those in which every
+// thread of the probe's priority could run within the stall threshold: the software's own
+// latency is what it shows there.
+std::vector<bool> slots_overlapping_stalls(uint64_t slots, int64_t t0_ns, int64_t period_ns,
+                                           const std::vector<Stall>& stalls, int64_t margin_ns);
+
 // missed_seqs: the pulses the twin did not apply, of `slots` slots; stalls of every CPU;
 // margin_ns widens each slot on both sides (the error of t0).
 MissCoincidence classify_misses(const std::vector<uint64_t>& missed_seqs, uint64_t slots, int64_t t0_ns,

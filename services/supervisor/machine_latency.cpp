@@ -101,6 +101,18 @@ nlohmann::json MachineLatency::report(const std::vector<uint64_t>& missed_seqs,
     level.own_seqs = m.own_seqs;
     level.coincident = 0;
   }
+  // State-to-result over the slots that overlap no stall (of the machine, or at the services'
+  // level when another real-time process ran): what the software takes when the machine lets
+  // it run. The p99 over all slots is the machine's as much as the software's (docs/hil.md).
+  std::vector<realtime::Stall> all_stalls = stalls;
+  if (!others_.empty()) all_stalls.insert(all_stalls.end(), level_stalls.begin(), level_stalls.end());
+  const std::vector<bool> stalled =
+      realtime::slots_overlapping_stalls(slots, t0.value_or(start_ns), period_ns, all_stalls, kMarginNs);
+  std::vector<double> stall_free_ms;
+  for (uint64_t k = 0; k < slots; ++k)
+    if (!stalled[k] && arrivals[k].state >= 0 && arrivals[k].result >= 0)
+      stall_free_ms.push_back(static_cast<double>(arrivals[k].result - arrivals[k].state) * 1e-6);
+  const LatencyFigures stall_free = latency_figures(stall_free_ms);
   nlohmann::json others = nlohmann::json::array();
   for (const auto& [pid, what] : others_)
     if (others.size() < 20) others.push_back(std::to_string(pid) + " " + what);
@@ -127,7 +139,8 @@ nlohmann::json MachineLatency::report(const std::vector<uint64_t>& missed_seqs,
             << ": " << m.coincident << " coincident with a stall, " << level.coincident
             << " contention with another real-time process, " << level.own_seqs.size() << " the software's own ("
             << m.slots_with_stall << " of " << m.slots << " slots overlap a stall; " << others_.size()
-            << " other real-time processes ran)" << std::endl;
+            << " other real-time processes ran); state-to-result over the " << stall_free.count
+            << " slots without a stall: p50 " << stall_free.p50_ms << " p99 " << stall_free.p99_ms << " ms" << std::endl;
   return {{"period_ms", 1.0},
           {"start_monotonic_s", static_cast<double>(start_ns) * 1e-9},  // the stalls' t_s are since then
           {"stall_threshold_ms", 2.0},
@@ -150,6 +163,7 @@ nlohmann::json MachineLatency::report(const std::vector<uint64_t>& missed_seqs,
           {"services_level_cpus", level_json},
           {"slots", m.slots},
           {"slots_with_stall", m.slots_with_stall},
+          {"state_to_result_stall_free_ms", to_json(stall_free)},
           {"own_misses", own}};
 }
 

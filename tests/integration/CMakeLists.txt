@@ -34,7 +34,7 @@ despin_integration_test(identity_pointing 175 300)
 despin_integration_test(identity_fast 177 300)
 despin_integration_test(record_report 176 300)
 # Wall-clock paced: alone on the machine (RUN_SERIAL) so other tests do not steal its slots.
-despin_integration_test(realtime 172 120 RUN_SERIAL TRUE)
+despin_integration_test(realtime 172 120 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 despin_integration_test(tracer_restart 173 300)
 despin_integration_test(failures 174 180)
 # Ground segment (Cyclone DDS recorder/replay, MCAP) tests.

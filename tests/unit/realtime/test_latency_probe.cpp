@@ -76,6 +76,42 @@ TEST(StallCoincidence, AMissIsTheMachinesOnlyWhenItsSlotOverlapsAStall) {
   EXPECT_EQ(classify_misses({}, 6000, t0, kSlot, stalls, kMs).misses, 0u);
 }
 
+TEST(StallCoincidence, TheStalledSlotMaskIsTheOverlapRuleForEverySlot) {
+  // Stalls at every phase of a slot, touching its ends to the nanosecond, longer than a slot,
+  // before t0 and past the last slot: the mask must be, slot by slot, "[begin - margin,
+  // end + margin] overlaps [due, due + late]" with strict ends, as classify_misses judges.
+  const int64_t t0 = 7 * kMs + 123;
+  const uint64_t slots = 400;
+  std::vector<Stall> stalls{{0, t0 - 5 * kMs, 3 * kMs},                 // ends 1 ms before slot 0 - margin
+                            {1, t0 + 10 * kSlot - 2 * kMs, kMs},        // ends exactly at begin_10 - margin
+                            {0, t0 + 20 * kSlot + kMs, 1},              // 1 ns long
+                            {1, t0 + 30 * kSlot + 3 * kMs, 45 * kMs},   // spans five slots
+                            {0, t0 + 399 * kSlot + 8 * kMs, 30 * kMs}};  // runs past the last slot
+  // Those five alone: slot 9 (not 10: the stall ends exactly at its widened begin), 20 (not 19:
+  // its widened end is exactly the stall's start), 30..34, 399; nothing before t0.
+  std::vector<bool> expected(slots, false);
+  for (uint64_t k : {9, 20, 30, 31, 32, 33, 34, 399}) expected[k] = true;
+  EXPECT_TRUE(slots_overlapping_stalls(slots, t0, kSlot, stalls, kMs) == expected);
+  uint64_t state = 12345;
+  for (int i = 0; i < 200; ++i) {  // and pseudo-random ones over the whole run
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    const int64_t due = t0 - 20 * kMs + static_cast<int64_t>(state >> 20) % (static_cast<int64_t>(slots) * kSlot);
+    stalls.push_back({static_cast<int>(i % 2), due, 2 * kMs + static_cast<int64_t>(state >> 44) % (30 * kMs)});
+  }
+  const std::vector<bool> mask = slots_overlapping_stalls(slots, t0, kSlot, stalls, kMs);
+  ASSERT_EQ(mask.size(), slots);
+  uint64_t with_stall = 0;
+  for (uint64_t k = 0; k < slots; ++k) {
+    const int64_t begin = t0 + static_cast<int64_t>(k) * kSlot - kMs, end = begin + kSlot + 2 * kMs;
+    const bool overlap = std::any_of(stalls.begin(), stalls.end(),
+                                     [&](const Stall& s) { return s.due_ns < end && s.due_ns + s.late_ns > begin; });
+    EXPECT_EQ(mask[k], overlap) << "slot " << k;
+    with_stall += overlap ? 1 : 0;
+  }
+  EXPECT_EQ(classify_misses({}, slots, t0, kSlot, stalls, kMs).slots_with_stall, with_stall);
+  EXPECT_TRUE(slots_overlapping_stalls(slots, t0, kSlot, {}, kMs) == std::vector<bool>(slots, false));
+}
+
 TEST(RealtimeProcesses, ListsAnotherProcessAtTheLevelButNotOurOwnChildren) {
   int ready[2];
   ASSERT_EQ(pipe(ready), 0);
