@@ -118,6 +118,11 @@ bool WriterBase::wait_for_acknowledgments(std::chrono::nanoseconds timeout) cons
   return writer_->wait_for_acknowledgments(to_duration(timeout)) == ReturnCode_t::RETCODE_OK;
 }
 
+bool WriterBase::wait_for_acknowledgments_until(std::chrono::steady_clock::time_point deadline) const {
+  return wait_for_acknowledgments(
+      std::max(std::chrono::steady_clock::duration::zero(), deadline - std::chrono::steady_clock::now()));
+}
+
 std::vector<std::string> WriterBase::matched_reader_names() const {
   std::vector<GuidPrefix> prefixes;
   {

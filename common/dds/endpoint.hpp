@@ -38,6 +38,10 @@ class WriterBase {
   bool wait_for_readers(int n, std::chrono::nanoseconds timeout) const;
   // Waits until every matched reliable reader acknowledged every sample; false on timeout.
   bool wait_for_acknowledgments(std::chrono::nanoseconds timeout) const;
+  // The same until a deadline shared by several writers (a service's stop: a reader that never
+  // answers, e.g. a kill -9'd peer's, matched until its lease ends, costs the deadline once, not
+  // once per writer); false at once when the deadline has passed and a sample is unacknowledged.
+  bool wait_for_acknowledgments_until(std::chrono::steady_clock::time_point deadline) const;
   // The participant names of the readers matched now (one entry per reader; "" when its
   // participant's name is not known yet).
   std::vector<std::string> matched_reader_names() const;

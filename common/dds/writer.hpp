@@ -27,6 +27,9 @@ class Writer {
   bool wait_for_acknowledgments(std::chrono::nanoseconds timeout) const {
     return base_.wait_for_acknowledgments(timeout);
   }
+  bool wait_for_acknowledgments_until(std::chrono::steady_clock::time_point deadline) const {
+    return base_.wait_for_acknowledgments_until(deadline);
+  }
   std::vector<std::string> matched_reader_names() const { return base_.matched_reader_names(); }
   WriterStatus status() const { return base_.status(); }
   const std::string& topic_name() const { return base_.topic_name(); }

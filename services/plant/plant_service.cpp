@@ -242,8 +242,7 @@ int PlantService::run() {
   // Within 5 s for both writers together (as the twin's stop: a dead supervisor never answers).
   const auto ack_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
   measurement_out_.wait_for_acknowledgments(std::chrono::seconds(1));
-  truth_out_.wait_for_acknowledgments(  // the supervisor's records
-      std::max(std::chrono::steady_clock::duration::zero(), ack_deadline - std::chrono::steady_clock::now()));
+  truth_out_.wait_for_acknowledgments_until(ack_deadline);  // the supervisor's records
   return 0;
 }
 

@@ -347,9 +347,8 @@ int TwinService::run() {
   // supervisor's kill -9 its TwinState reader stays matched until its participant's lease ends
   // and never answers, so two waits of 5 s each made the twin's stop take 10 s (docs/faults.md).
   const auto ack_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-  const auto left = [&] { return std::max(std::chrono::steady_clock::duration::zero(), ack_deadline - std::chrono::steady_clock::now()); };
-  state_out_.wait_for_acknowledgments(left());
-  forecast_out_.wait_for_acknowledgments(left());
+  state_out_.wait_for_acknowledgments_until(ack_deadline);
+  forecast_out_.wait_for_acknowledgments_until(ack_deadline);
   return 0;
 }
 

@@ -69,6 +69,29 @@ start_console() {
   [[ -n "$CONSOLE_PORT" ]] || { cat "$WORK/$name.err" >&2; fail "despin-console $* did not start"; }
 }
 
+# The console page tests' common start (test_console_page.sh, test_console_alarms.sh): the page
+# check tests/console/$1 (its arguments after the pulse count) goes live, a distributed lockstep
+# run of $2 pulses into $WORK/run starts attached to the console, and when the page has drawn
+# pulses (it touches $WORK/freeze-now) despin-tracer is frozen with SIGSTOP. Sets PAGE, RUN and
+# TRACER (the frozen tracer's pid); the page's stdout and stderr are $WORK/page.json, page.err.
+start_page_run_and_freeze_tracer() {
+  local check=$1 pulses=$2; shift 2
+  $DESPIN_CONSOLE_NODE "$SRC/tests/console/$check" "$@" >"$WORK/page.json" 2>"$WORK/page.err" &
+  PAGE=$!
+  PIDS+=("$PAGE")
+  for _ in $(seq 300); do grep -q "page live" "$WORK/page.err" && break; kill -0 $PAGE 2>/dev/null || break; sleep 0.1; done
+  grep -q "page live" "$WORK/page.err" || { cat "$WORK/page.json" "$WORK/page.err" >&2; fail "the page did not go live"; }
+  "$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses "$pulses" --no-plots --out "$WORK/run" --mode distributed \
+    --insecure --pacing lockstep --console-attached --pid-file "$WORK/services.pid" >/dev/null 2>"$WORK/run.err" &
+  RUN=$!
+  PIDS+=("$RUN")
+  for _ in $(seq 600); do [[ -e "$WORK/freeze-now" ]] && break; kill -0 $PAGE 2>/dev/null || break; sleep 0.1; done
+  [[ -e "$WORK/freeze-now" ]] || { cat "$WORK/page.json" "$WORK/page.err" >&2; fail "the page drew no pulses"; }
+  TRACER="$(awk '$1 == "despin-tracer" {print $2}' "$WORK/services.pid")"
+  [[ -n "$TRACER" ]] || fail "no despin-tracer in the pid file"
+  kill -STOP "$TRACER"
+}
+
 # Waits until the supervisor writing stderr to $1 reports the run started; fails after $2 s.
 wait_started() {
   local i=0

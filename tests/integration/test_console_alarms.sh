@@ -26,32 +26,18 @@ ack() { curl -s -o "$WORK/answer.json" -D "$WORK/headers.txt" -w '%{http_code}' 
 grep -qi '^WWW-Authenticate: Bearer' "$WORK/headers.txt" || fail "401 without WWW-Authenticate"
 [[ "$(ack -H "Authorization: Bearer $(cat "$TOKEN")" -d '{"alarm_id":"x"}')" == 400 ]] || fail "no operator: not 400"
 
-$DESPIN_CONSOLE_NODE "$SRC/tests/console/check-alarms.mjs" "http://127.0.0.1:$port/" "$WORK" "$WORK/done" \
-  "$SHOTS/console" "$TOKEN" >"$WORK/page.json" 2>"$WORK/page.err" &
-PAGE=$!
-PIDS+=("$PAGE")
-for _ in $(seq 300); do grep -q "page live" "$WORK/page.err" && break; kill -0 $PAGE 2>/dev/null || break; sleep 0.1; done
-grep -q "page live" "$WORK/page.err" || { cat "$WORK/page.json" "$WORK/page.err" >&2; fail "the page did not go live"; }
-
-"$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses $N --no-plots --out "$WORK/run" --mode distributed --insecure \
-  --pacing lockstep --console-attached --pid-file "$WORK/services.pid" >/dev/null 2>"$WORK/run.err" &
-RUN=$!
-PIDS+=("$RUN")
-for _ in $(seq 600); do [[ -e "$WORK/freeze-now" ]] && break; kill -0 $PAGE 2>/dev/null || break; sleep 0.1; done
-[[ -e "$WORK/freeze-now" ]] || { cat "$WORK/page.json" "$WORK/page.err" >&2; fail "the page drew no pulses"; }
-tracer="$(awk '$1 == "despin-tracer" {print $2}' "$WORK/services.pid")"
-[[ -n "$tracer" ]] || fail "no despin-tracer in the pid file"
-kill -STOP "$tracer"
+start_page_run_and_freeze_tracer check-alarms.mjs $N "http://127.0.0.1:$port/" "$WORK" "$WORK/done" \
+  "$SHOTS/console" "$TOKEN"
 for _ in $(seq 600); do [[ -e "$WORK/acked" ]] && break; kill -0 $PAGE 2>/dev/null || break; sleep 0.1; done
 if [[ ! -e "$WORK/acked" ]]; then
-  kill -CONT "$tracer"
+  kill -CONT "$TRACER"
   cat "$WORK/page.json" "$WORK/page.err" "$WORK/console.err" >&2
   fail "the frozen tracer's alarm was not raised and acknowledged on the page"
 fi
 [[ "$(ack -H "Authorization: Bearer $(cat "$TOKEN")" -d "{\"alarm_id\":\"$ID\",\"operator\":\"bob\"}")" == 409 ]] \
   || { cat "$WORK/answer.json" >&2; fail "a second acknowledgement: not 409"; }
 grep -q "acknowledged already (by alice)" "$WORK/answer.json" || fail "409 without the reason: $(cat "$WORK/answer.json")"
-kill -CONT "$tracer"
+kill -CONT "$TRACER"
 wait $RUN || { cat "$WORK/run.err" >&2; fail "the run did not survive the frozen tracer"; }
 touch "$WORK/done"
 wait $PAGE || { cat "$WORK/page.json" "$WORK/page.err" "$WORK/console.err" >&2; fail "the page's alarm checks"; }

@@ -12,25 +12,11 @@ N=1500  # long enough to freeze a service in the middle
 start_console console --token-file "$WORK/console.token"
 port=$CONSOLE_PORT
 
-$DESPIN_CONSOLE_NODE "$SRC/tests/console/check-page.mjs" "http://127.0.0.1:$port/" "$WORK/run" "$WORK/done" \
-  "$SHOTS/console" "$WORK" >"$WORK/page.json" 2>"$WORK/page.err" &
-PAGE=$!
-PIDS+=("$PAGE")
-for _ in $(seq 300); do grep -q "page live" "$WORK/page.err" && break; kill -0 $PAGE 2>/dev/null || break; sleep 0.1; done
-grep -q "page live" "$WORK/page.err" || { cat "$WORK/page.json" "$WORK/page.err" >&2; fail "the page did not go live"; }
-
-"$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses $N --no-plots --out "$WORK/run" --mode distributed --insecure \
-  --pacing lockstep --console-attached --pid-file "$WORK/services.pid" >/dev/null 2>"$WORK/run.err" &
-RUN=$!
-PIDS+=("$RUN")
 # A frozen service (SIGSTOP) is flagged on the page; the run resumes after SIGCONT.
-for _ in $(seq 600); do [[ -e "$WORK/freeze-now" ]] && break; kill -0 $PAGE 2>/dev/null || break; sleep 0.1; done
-[[ -e "$WORK/freeze-now" ]] || { cat "$WORK/page.json" "$WORK/page.err" >&2; fail "the page drew no pulses"; }
-tracer="$(awk '$1 == "despin-tracer" {print $2}' "$WORK/services.pid")"
-[[ -n "$tracer" ]] || fail "no despin-tracer in the pid file"
-kill -STOP "$tracer"
+start_page_run_and_freeze_tracer check-page.mjs $N "http://127.0.0.1:$port/" "$WORK/run" "$WORK/done" \
+  "$SHOTS/console" "$WORK"
 for _ in $(seq 300); do [[ -e "$WORK/alarm-seen" ]] && break; kill -0 $PAGE 2>/dev/null || break; sleep 0.1; done
-kill -CONT "$tracer"
+kill -CONT "$TRACER"
 [[ -e "$WORK/alarm-seen" ]] || { cat "$WORK/page.json" "$WORK/page.err" >&2; fail "the frozen tracer was not flagged"; }
 wait $RUN || { cat "$WORK/run.err" >&2; fail "the run did not survive the frozen tracer"; }
 touch "$WORK/done"
