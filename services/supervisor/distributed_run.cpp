@@ -286,7 +286,7 @@ class DistributedRun {
       }
       for (const auto& what : services_.stop(t_.stop_s, t_.terminate_s))
         if (started_) std::cerr << "despin run: " << what << " while stopping" << std::endl;
-      monitor_.take_status();  // the services' last heartbeats (final counters)
+      monitor_.take_final_status(services_.names(), std::chrono::seconds(1));  // final counters
     }
     recording_.stop();
     if (console_) console_->stop(t_.stop_s);

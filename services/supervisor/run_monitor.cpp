@@ -183,6 +183,20 @@ void RunMonitor::take_status() {
   }
 }
 
+void RunMonitor::take_final_status(const std::vector<std::string>& names, std::chrono::milliseconds timeout) {
+  const auto until = Clock::now() + timeout;
+  const auto final_seen = [&](const std::string& name) {
+    const auto it = status_.find(name);
+    return it != status_.end() &&
+           (it->second.state() == despin::SERVICE_STOPPING || it->second.state() == despin::SERVICE_FAILED);
+  };
+  for (;;) {
+    take_status();
+    if (std::all_of(names.begin(), names.end(), final_seen) || Clock::now() >= until) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
 std::string RunMonitor::not_ready(const std::vector<std::string>& names) const {
   std::string waiting;
   for (const auto& name : names) {

@@ -51,6 +51,11 @@ class RunMonitor {
   bool wait_for_new_recorder(const LatchedMatches& before, std::chrono::milliseconds timeout);
 
   void take_status();
+  // After the services exited: takes heartbeats until each of `names` has sent its last one
+  // (SERVICE_STOPPING or FAILED, with the final counters) or `timeout` passes. A service writes
+  // that beat just before it exits; the sample can still be on its way to our reader when the
+  // exit is seen (seen: the tracer's final counters missing, 16 pulses short, at 100 Hz).
+  void take_final_status(const std::vector<std::string>& names, std::chrono::milliseconds timeout);
   // The operator's commands through despin-console (docs/console.md): PAUSE suspends the stall
   // watch, RESUME restarts it, STOP ends the run (what ran is the result).
   struct OperatorState {
