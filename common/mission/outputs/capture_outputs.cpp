@@ -104,7 +104,10 @@ nlohmann::json forecast_error_json(const std::vector<ExactWindow>& windows) {
   Vec3 max_component = Vec3::Zero(), max_sem = Vec3::Zero();
   for (const ExactWindow& w : windows) {
     j["windows"].push_back({{"start_seq", w.start_seq}, {"start_t_days", w.start_t_s / kDay_s},
-                            {"rate_deg_s", w.rate_deg_s}, {"view_elevation_deg", w.view_elevation_deg},
+                            {"rate_deg_s", w.rate_deg_s},
+                            {"start_q_BN", nlohmann::json::array({w.start_q_BN.w(), w.start_q_BN.x(), w.start_q_BN.y(), w.start_q_BN.z()})},
+                            {"start_omega_BN_B_rad_s", vec_json(w.start_omega_BN_B_rad_s)},
+                            {"nutation_deg", w.nutation_deg}, {"view_elevation_deg", w.view_elevation_deg},
                             {"roll_deg", w.roll_deg}, {"sweep_deg", w.sweep_deg},
                             {"model_lattice", w.model_lattice}, {"phases", w.phases},
                             {"pulses_per_phase", w.pulses_per_phase}, {"revolutions", w.revolutions},

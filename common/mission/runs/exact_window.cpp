@@ -45,6 +45,8 @@ ExactWindow run_exact_window(const scenario::LoadedScenario& scn, const TargetMo
   ExactWindow w;
   w.start_seq = start.seq;
   w.start_t_s = start.t_s;
+  w.start_q_BN = start.q_BN;
+  w.start_omega_BN_B_rad_s = start.omega_BN_B_rad_s;
   const double rate = start.omega_BN_B_rad_s.norm();
   w.rate_deg_s = rate * 180.0 / M_PI;
   if (!(rate > 0.0)) return w;
@@ -56,6 +58,8 @@ ExactWindow run_exact_window(const scenario::LoadedScenario& scn, const TargetMo
   const forecast::ViewAngles start_angles = response.angles(start.q_BN);  // in the model's spin frame
   w.view_elevation_deg = start_angles.elevation_rad * 180.0 / M_PI;
   w.roll_deg = start_angles.roll_rad * 180.0 / M_PI;
+  const Vec3 z_S_N = response.spin_frame().attitude_SN(start.q_BN) * Vec3::UnitZ();
+  w.nutation_deg = std::atan2(z_S_N.cross(w.axis_N).norm(), z_S_N.dot(w.axis_N)) * 180.0 / M_PI;
   const TwinConfig cfg = twin_config(scn, model);
 
   ExactPulseSource exact_source(scn, model, o.seed, start.seq);

@@ -23,6 +23,10 @@ struct ExactWindow {
   uint64_t start_seq = 0;
   double start_t_s = 0.0;
   double rate_deg_s = 0.0;       // |ω| at the start
+  // The start state itself, so that a window can be re-run from it (e.g. with --set):
+  Quat start_q_BN = Quat::Identity();
+  Vec3 start_omega_BN_B_rad_s = Vec3::Zero();
+  double nutation_deg = 0.0;        // angle between L and z_S (the spin frame's axis) at the start
   int phases = 0;
   uint64_t pulses_per_phase = 0;
   double revolutions = 0.0;      // total, all phases
