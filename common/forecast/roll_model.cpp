@@ -85,8 +85,57 @@ const ResponseGrid& RollModel::cell(int k, int j) {
 }
 
 void RollModel::set_spin_frame(const SpinFrame& frame) {
-  if (!cells_.empty()) throw std::logic_error("RollModel: the spin frame must be set before a cell is built");
+  if (!cells_.empty() || !tie_cells_.empty()) {
+    throw std::logic_error("RollModel: the spin frame must be set before a cell is built");
+  }
   frame_ = frame;
+}
+
+void RollModel::set_tie_sectors(const TieSectors& tie, TieCellMaker make_tie_cell) {
+  if (!cells_.empty() || !tie_cells_.empty()) {
+    throw std::logic_error("RollModel: tie sectors must be set before a cell is built");
+  }
+  if (tie.sectors != 0) {
+    if (tie.sectors < 4 || tie.sectors > 1024 || tie.sectors % 4 != 0) {
+      throw std::invalid_argument("RollModel: tie sectors = " + std::to_string(tie.sectors) +
+                                  ": must be 0 (off) or a multiple of 4 in [4, 1024]");
+    }
+    if (!(tie.read_radius_rad > 0.0) || !(tie.pose_radius_rad > 0.0) || tie.pose_radius_rad > tie.read_radius_rad) {
+      throw std::invalid_argument("RollModel: tie sectors need 0 < pose radius <= read radius");
+    }
+    if (!make_tie_cell) throw std::invalid_argument("RollModel: tie sectors need a cell maker");
+  }
+  tie_ = tie;
+  make_tie_ = std::move(make_tie_cell);
+}
+
+bool RollModel::near_tie(const ViewAngles& a) const {
+  return tie_.sectors > 0 && !uniform_ && std::hypot(a.roll_rad, a.elevation_rad) <= tie_.read_radius_rad;
+}
+
+int RollModel::tie_sector(const ViewAngles& a) const {
+  const double width = 2.0 * units::kPi / tie_.sectors;
+  double theta = std::atan2(a.elevation_rad, a.roll_rad);  // (−π, π]
+  if (theta < 0.0) theta += 2.0 * units::kPi;
+  return std::min(tie_.sectors - 1, static_cast<int>(std::floor(theta / width)));
+}
+
+std::pair<double, double> RollModel::tie_pose_rad(int m) const {
+  const double theta = (m + 0.5) * 2.0 * units::kPi / tie_.sectors;
+  return {tie_.pose_radius_rad * std::cos(theta), tie_.pose_radius_rad * std::sin(theta)};
+}
+
+PulseResponse RollModel::at_tie(const ViewAngles& a, size_t which) {
+  note(a);
+  ++lookups_.at(which);
+  ++tie_lookups_;
+  const int m = tie_sector(a);
+  auto it = tie_cells_.find(m);
+  if (it == tie_cells_.end()) {
+    const auto [roll, el] = tie_pose_rad(m);
+    it = tie_cells_.emplace(m, make_tie_(m, tie_.sectors, roll, el)).first;
+  }
+  return it->second.at(a.view_S);
 }
 
 ViewAngles RollModel::angles(const Quat& q_BN) const {

@@ -35,6 +35,19 @@ struct Lattice {
   double min_sweep_rad = 0.0;
 };
 
+// Near the aligned attitude (roll 0, elevation 0) mirror-image aims tie, and a hair off it the
+// optimiser's choice at each azimuth follows the DIRECTION of the attitude's offset from
+// alignment, not its size: the response is constant on sectors around it, with boundaries that
+// differ from one azimuth to the next (docs/forecast.md, "Near alignment"). So within read_radius_rad
+// of alignment a pulse reads the tie cell of its own offset's sector: sector m of `sectors`
+// covers the directions atan2(elevation, roll) in [m, m + 1) · 2π / sectors, and its cell is
+// posed at pose_radius_rad along the sector's middle direction.
+struct TieSectors {
+  int sectors = 0;                // 0: off; else [4, 1024], a multiple of 4
+  double pose_radius_rad = 0.0;   // (0, read_radius_rad]
+  double read_radius_rad = 0.0;   // > 0
+};
+
 // Where a pulse's attitude is on the model's axes, measured in the spin frame S (spin_frame.hpp).
 struct ViewAngles {
   Vec3 view_S = Vec3::UnitX();  // laser direction seen from the target, in S (not normalised)
@@ -48,6 +61,8 @@ class RollModel {
   // (k in (−n/2, n/2], n = round(2π / roll_unit_rad)) and view elevation (j + ½) ·
   // elevation_unit_rad; called once per cell, in the order pulses need them.
   using CellMaker = std::function<ResponseGrid(int k, int j, double roll_rad, double elevation_rad)>;
+  // make_tie_cell(m, sectors, roll_rad, elevation_rad) returns tie sector m's cell, posed there.
+  using TieCellMaker = std::function<ResponseGrid(int m, int sectors, double roll_rad, double elevation_rad)>;
   // lattices[i] is lookup lattice i (at least one, min_sweep_rad ascending; at(q) uses lattice 0).
   // Throws std::invalid_argument for a unit out of range, an empty list or a lattice under 1 unit.
   RollModel(double roll_unit_rad, double elevation_unit_rad, Vec3 laser_position_N_m, CellMaker make_cell,
@@ -63,6 +78,18 @@ class RollModel {
   void set_spin_frame(const SpinFrame& frame);
   const SpinFrame& spin_frame() const { return frame_; }
   ViewAngles angles(const Quat& q_BN) const;
+  // Tie sectors (above); set before the first cell is built (std::logic_error after).
+  // Throws std::invalid_argument for sectors or radii out of range or a missing maker.
+  void set_tie_sectors(const TieSectors& tie, TieCellMaker make_tie_cell);
+  const TieSectors& tie_sectors() const { return tie_; }
+  bool near_tie(const ViewAngles& a) const;  // within the read radius (false when off)
+  int tie_sector(const ViewAngles& a) const;  // the sector of a's offset direction
+  // The pose of tie sector m's cell: (roll, elevation) in rad.
+  std::pair<double, double> tie_pose_rad(int m) const;
+  // The tie cell of a's own sector, counted as a lookup of `lattice` (call where near_tie(a)).
+  PulseResponse at_tie(const ViewAngles& a, size_t lattice);
+  size_t tie_cells() const { return tie_cells_.size(); }  // built so far
+  uint64_t tie_lookups() const { return tie_lookups_; }
   PulseResponse at(const ViewAngles& a, size_t lattice);  // may build cells
   PulseResponse at(const Quat& q_BN) { return at(angles(q_BN), 0); }
   // Cell (k, j) alone (units), whatever a's roll and elevation (they still count in the ranges
@@ -99,6 +126,10 @@ class RollModel {
   std::vector<Lattice> lattices_;
   std::vector<uint64_t> lookups_;
   std::map<std::pair<int, int>, ResponseGrid> cells_;
+  TieSectors tie_;
+  TieCellMaker make_tie_;
+  std::map<int, ResponseGrid> tie_cells_;
+  uint64_t tie_lookups_ = 0;
   bool uniform_ = false;
   SpinFrame frame_;
   double roll_min_ = 0.0, roll_max_ = 0.0, el_min_ = 0.0, el_max_ = 0.0;

@@ -98,8 +98,12 @@ PulseRecord ModelPulseSource::pulse(const TwinState& state) {
   el_lo_ = std::min(el_lo_, a.elevation_rad);
   el_hi_ = std::max(el_hi_, a.elevation_rad);
   angle_rad_ += rate * dt_s_;
-  const forecast::PulseResponse p =
-      pinned_ ? model_.at_cell(a, pin_k_, pin_j_, lattice_) : model_.at(a, lattice_);
+  // Near the aligned attitude the response follows the sector of this pulse's own offset
+  // (forecast::TieSectors); elsewhere on a hold lattice, the pinned cell.
+  const bool tie = !model_.lattice(lattice_).interpolate && model_.near_tie(a);
+  const forecast::PulseResponse p = tie       ? model_.at_tie(a, lattice_)
+                                    : pinned_ ? model_.at_cell(a, pin_k_, pin_j_, lattice_)
+                                              : model_.at(a, lattice_);
   if (angle_rad_ >= 2.0 * M_PI) {  // a revolution has passed: its sweep picks the next lattice
     angle_rad_ -= 2.0 * M_PI;
     choose(std::max(roll_hi_ - roll_lo_, el_hi_ - el_lo_));

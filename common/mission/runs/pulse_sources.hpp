@@ -33,7 +33,10 @@ class PulseSource {
 // centre of the attitude's sweep (z_B along L: L_N gives its roll and elevation), chosen at the
 // revolution's start and kept until that centre is 0.6 of a step away. (A per-pulse nearest
 // cell switches at the nutation frequency where the attitude sits on a cell boundary, and that
-// forcing pumped DMSP's nutation by 0.03° a day: docs/forecast.md.)
+// forcing pumped DMSP's nutation by 0.03° a day: docs/forecast.md.) Within the model's tie
+// radius of the aligned attitude (forecast::TieSectors) a pulse on a hold lattice reads instead
+// the tie cell of its own attitude's offset direction: there the exact response changes with
+// that direction pulse by pulse (and the exact cycle pumps the nutation, as the tie cells do).
 class ModelPulseSource : public PulseSource {
  public:
   // Keeps a reference to the model: it must outlive the source.

@@ -68,13 +68,25 @@ forecast::ResponseGridSpec response_cell_spec(const ResponseModelOptions& o, int
   return {o.azimuth_nodes, 1, el, el};
 }
 
-std::string response_cell_path(const scenario::LoadedScenario& scn, const ResponseModelOptions& o, int k, int j) {
+namespace {
+
+std::string response_cell_file(const scenario::LoadedScenario& scn, const ResponseModelOptions& o,
+                               const std::string& cell_name) {
   std::string name = scn.proto.name().empty() ? "scenario" : scn.proto.name();
   for (char& c : name) {
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
   }
-  return o.cache_dir + "/" + name + "-" + response_cache_key(scn, o).scenario_hash + "-roll" + std::to_string(k) + "-el" +
-         std::to_string(j) + ".grid";
+  return o.cache_dir + "/" + name + "-" + response_cache_key(scn, o).scenario_hash + "-" + cell_name + ".grid";
+}
+
+}  // namespace
+
+std::string response_cell_path(const scenario::LoadedScenario& scn, const ResponseModelOptions& o, int k, int j) {
+  return response_cell_file(scn, o, "roll" + std::to_string(k) + "-el" + std::to_string(j));
+}
+
+std::string response_tie_cell_name(int m, int sectors) {
+  return "tie" + std::to_string(m) + "of" + std::to_string(sectors);
 }
 
 forecast::SpinFrame response_spin_frame(const scenario::LoadedScenario& scn, const TargetModel& model) {
@@ -97,14 +109,16 @@ ResponseModel open_response_model(const scenario::LoadedScenario& scn, const Tar
   auto stats = m.stats;
   stats->build_threads = static_cast<int>(threads);
   const forecast::CacheKey key = m.key;
-  auto make = [&scn, &model, o, optimisers, stats, key](int k, int j, double roll_rad, double el_rad) {
+  // A cell named `name` (its file: <scenario name>-<key>-<name>.grid, its key the scenario's +
+  // "-<name><key_extra>"), posed at roll_rad and el_rad: loaded from the cache or built and stored.
+  auto load_or_build = [&scn, &model, o, optimisers, stats, key](const std::string& name, const std::string& key_extra,
+                                                                 double roll_rad, double el_rad) {
     auto note = [&](const std::string& s) {
       if (o.note) o.note(s);
     };
-    const std::string path = o.cache_dir.empty() ? "" : response_cell_path(scn, o, k, j);
-    const forecast::CacheKey cell_key{key.scenario_hash + "-roll" + std::to_string(k) + "-el" + std::to_string(j),
-                                       key.code_version};
-    const forecast::ResponseGridSpec spec = response_cell_spec(o, j);
+    const std::string path = o.cache_dir.empty() ? "" : response_cell_file(scn, o, name);
+    const forecast::CacheKey cell_key{key.scenario_hash + "-" + name + key_extra, key.code_version};
+    const forecast::ResponseGridSpec spec{o.azimuth_nodes, 1, el_rad, el_rad};
     int* count = &stats->built;
     if (!path.empty()) {
       forecast::CacheRead read = forecast::read_response_cache(path, cell_key);
@@ -116,9 +130,9 @@ ResponseModel open_response_model(const scenario::LoadedScenario& scn, const Tar
       if (read.status == forecast::CacheStatus::kCorrupt) count = &stats->rebuilt_corrupt;
       if (read.status != forecast::CacheStatus::kMissing) note(read.message + "; rebuilding");
     }
-    char what[160];
-    std::snprintf(what, sizeof what, "response model: building the cell at roll %+.4f deg, elevation %+.4f deg (%d nodes)",
-                  roll_rad * 180.0 / M_PI, el_rad * 180.0 / M_PI, o.azimuth_nodes);
+    char what[200];
+    std::snprintf(what, sizeof what, "response model: building the cell %s at roll %+.4f deg, elevation %+.4f deg (%d nodes)",
+                  name.c_str(), roll_rad * 180.0 / M_PI, el_rad * 180.0 / M_PI, o.azimuth_nodes);
     note(what);
     const auto t0 = std::chrono::steady_clock::now();
     forecast::BuildContext ctx{&model.tracer(), scn.laser_position_N_m, scn.initial_state.omega_BN_B, roll_rad,
@@ -139,9 +153,19 @@ ResponseModel open_response_model(const scenario::LoadedScenario& scn, const Tar
     }
     return grid;
   };
+  auto make = [load_or_build](int k, int j, double roll_rad, double el_rad) {
+    return load_or_build("roll" + std::to_string(k) + "-el" + std::to_string(j), "", roll_rad, el_rad);
+  };
+  // A tie cell's pose radius is in its key (a cell posed elsewhere is stale), not in its name.
+  auto make_tie = [load_or_build, o](int mm, int sectors, double roll_rad, double el_rad) {
+    char r[48];
+    std::snprintf(r, sizeof r, "-r%.17g", o.tie.pose_radius_rad);
+    return load_or_build(response_tie_cell_name(mm, sectors), r, roll_rad, el_rad);
+  };
   m.model = std::make_unique<forecast::RollModel>(o.roll_step_rad, o.elevation_step_rad, scn.laser_position_N_m, make,
                                                    o.lattices);
   m.model->set_spin_frame(o.spin_frame);
+  m.model->set_tie_sectors(o.tie, make_tie);
   return m;
 }
 

@@ -39,6 +39,13 @@ struct ResponseModelOptions {
   // lattice over a ±1.5° nutation would be thousands of cells). Not part of the cache key: the
   // cells are the same.
   std::vector<forecast::Lattice> lattices = {{1, 1, false, 0.0}, {500, 250, true, 0.1 * M_PI / 180.0}};
+  // Within 0.001° of the aligned attitude a pulse on a hold lattice reads the cell of its own
+  // offset's direction, one of 16 sectors, each posed 0.0005° out along the sector's middle
+  // (forecast::TieSectors; docs/forecast.md, "Near alignment"). The cells answer within 0.3 % of
+  // |ΔL| per component out to 0.019° (DMSP's exact windows), but a larger read radius costs
+  // lattice cells in a whole run (the nutation and L settle on its edge). The pose radius and
+  // the sectors are part of each tie cell's key; the read radius is not (the cells are the same).
+  forecast::TieSectors tie = {16, 0.0005 * M_PI / 180.0, 0.001 * M_PI / 180.0};
   // The frame the model measures its angles in (forecast/spin_frame.hpp; part of the cache key
   // unless S = B): response_spin_frame(scn, model) for a scenario's own spin axis.
   forecast::SpinFrame spin_frame;
@@ -48,7 +55,7 @@ struct ResponseModelOptions {
 };
 
 struct ResponseModelStats {
-  int loaded = 0, built = 0, rebuilt_stale = 0, rebuilt_corrupt = 0;
+  int loaded = 0, built = 0, rebuilt_stale = 0, rebuilt_corrupt = 0;  // lattice and tie cells
   double build_wall_s = 0.0;
   int build_threads = 1;
 };
@@ -68,6 +75,8 @@ forecast::CacheKey response_cache_key(const scenario::LoadedScenario& scn, const
 forecast::ResponseGridSpec response_cell_spec(const ResponseModelOptions& options, int j);
 // The file of cell (k, j).
 std::string response_cell_path(const scenario::LoadedScenario& scn, const ResponseModelOptions& options, int k, int j);
+// The name of tie sector m's cell in its file and key: "tie<m>of<sectors>".
+std::string response_tie_cell_name(int m, int sectors);
 
 // The scenario's spin frame: the principal axis nearest the initial L (forecast/spin_frame.hpp).
 forecast::SpinFrame response_spin_frame(const scenario::LoadedScenario& scn, const TargetModel& model);

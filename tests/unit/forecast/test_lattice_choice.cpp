@@ -189,3 +189,60 @@ TEST(LatticeChoice, ACellBuiltOnTwoThreadsEqualsOneBuiltOnOne) {
   }
   EXPECT_GT(fired, 12);
 }
+
+// Tie sectors (forecast::TieSectors, docs/forecast.md "Near alignment"): within the read radius
+// (0.001°) of the aligned attitude a pulse reads the cell of its own offset's direction (16
+// sectors of 22.5°, each cell posed 0.0005° out along its sector's middle), pulse by pulse;
+// outside it, the lattices as before. Tie cells are not lattice cells.
+TEST(LatticeChoice, NearAlignmentAPulseReadsTheTieCellOfItsOwnOffsetDirection) {
+  const auto scn = scenario::load_scenario(kDmsp);
+  const mission::TargetModel target(scn);
+  const mission::TwinConfig cfg = mission::twin_config(scn, target);
+  const forecast::TieSectors tie = mission::ResponseModelOptions{}.tie;
+  ASSERT_EQ(tie.sectors, 16);
+  Recorder rec;
+  forecast::RollModel m = rec.model(kDefault);
+  std::set<int> tie_made;
+  m.set_tie_sectors(tie, [&](int s, int n, double roll, double el) {
+    EXPECT_EQ(n, 16);
+    const double theta = (s + 0.5) * 2.0 * M_PI / 16.0;
+    EXPECT_NEAR(roll, tie.pose_radius_rad * std::cos(theta), 1e-18);
+    EXPECT_NEAR(el, tie.pose_radius_rad * std::sin(theta), 1e-18);
+    tie_made.insert(s);
+    return forecast::ResponseGrid({8, 1, el, el});
+  });
+  const double r = 0.0009 * kDeg;  // within the read radius (0.001°)
+  auto at = [&](double deg) { return forecast::ViewAngles{Vec3::UnitX(), r * std::cos(deg * kDeg), r * std::sin(deg * kDeg)}; };
+  EXPECT_EQ(m.tie_sector(at(10.0)), 0);
+  EXPECT_EQ(m.tie_sector(at(30.0)), 1);
+  EXPECT_EQ(m.tie_sector(at(185.0)), 8);
+  EXPECT_EQ(m.tie_sector(at(-10.0)), 15);
+  EXPECT_TRUE(m.near_tie(at(45.0)));
+  EXPECT_FALSE(m.near_tie(forecast::ViewAngles{Vec3::UnitX(), 0.0008 * kDeg, -0.0008 * kDeg}));  // 0.00113°
+  // A flat spin whose z_B cones 0.0005° about L along z_N: every pulse is within 0.001° of
+  // alignment, and over a revolution (0.29 of a cone turn in N) its offset sweeps ≈ 100° of
+  // direction: several tie cells, one per sector met, and no lattice cell.
+  mission::ModelPulseSource s(m, scn, &cfg);
+  const double wz = 0.8267, wx = std::tan(0.0005 * kDeg) * 460.0 * wz / 1500.0;
+  mission::TwinConfig c = cfg;
+  c.initial.omega_BN_B = {wx, 0.0, wz};
+  c.initial.q_BN = Quat::FromTwoVectors(Vec3(1500.0 * wx, 0.0, 460.0 * wz), Vec3::UnitZ());  // L along z_N
+  mission::TwinCore twin(c);
+  for (int i = 0; i < 800; ++i) {
+    s.pulse(twin.state());
+    twin.step(Vec3::Zero());
+  }
+  EXPECT_EQ(s.lattice(), 0u);
+  EXPECT_TRUE(rec.made.empty());
+  EXPECT_GE(tie_made.size(), 3u);
+  EXPECT_EQ(m.tie_cells(), tie_made.size());
+  EXPECT_EQ(m.tie_lookups(), 800u);
+  EXPECT_EQ(m.lookups(0), 800u);
+  EXPECT_THROW(m.set_tie_sectors(tie, {}), std::logic_error);  // after a cell was built
+  Recorder other;
+  forecast::RollModel fresh = other.model(kDefault);
+  auto maker = [](int, int, double, double) { return forecast::ResponseGrid({8, 1, 0.0, 0.0}); };
+  EXPECT_THROW(fresh.set_tie_sectors({6, tie.pose_radius_rad, tie.read_radius_rad}, maker), std::invalid_argument);
+  EXPECT_THROW(fresh.set_tie_sectors({16, 2.0 * tie.read_radius_rad, tie.read_radius_rad}, maker), std::invalid_argument);
+  EXPECT_THROW(fresh.set_tie_sectors(tie, {}), std::invalid_argument);
+}
