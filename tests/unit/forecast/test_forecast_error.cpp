@@ -4,19 +4,23 @@
 // phases, at states the full DMSP run passes through: the start; |L| halved (day 25.8), a flat
 // spin with the view elevation and roll the run's window reported there; near capture (day
 // 50.35, 5.30 °/s), with the run's ω in B (nutating by 1.5° about L) and its L direction in N.
-// Every component of ΔL per revolution within 1 % of |ΔL|, the exact means resolved to 0.5 %,
+// Two states of a whole run nutating near alignment (0.0024° and 0.0093°), where the attitude's
+// offset turns through the tie's sectors within a revolution (the model's tie cells, read pulse by
+// pulse, here out to 0.02°: the run reads them within 0.001° only, docs/forecast.md). Every component of ΔL per revolution within 1 % of |ΔL|, the exact means resolved to 0.5 %,
 // energy on target within 1 %. The start is taken 0.0001° off the aligned attitude (roll 0,
 // elevation 0), on its diagonal: at the aligned attitude itself mirror-image aims tie and
 // rounding picks one, so only its ΔL_z is defined (asserted; its transverse part flips sign
-// between attitudes 1e-6° apart). The model must pick its lattice itself: the pinned 0.001°
-// cell where the attitude holds still (start, halved), the bilinear coarse cells where it
-// nutates (near capture).
+// between attitudes 1e-6° apart). The model must pick its lattice itself: the hold lattice (its
+// tie cells near alignment, the pinned 0.001° cell at the halved state), the bilinear coarse
+// cells where it nutates by degrees (near capture).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "forecast/response_builder.hpp"
 #include "mission/runs/exact_window.hpp"
+#include "mission/runs/pulse_sources.hpp"
 #include "mission/runs/response_model.hpp"
 
 using namespace despin;
@@ -66,6 +70,10 @@ std::vector<scenario::Override> near_capture() {
   return mission_state(w_B, Quat::FromTwoVectors(L_B, L_N));
 }
 
+// A state of a whole model run (summary.json forecast_error.windows[]: start_q_BN w, x, y, z and
+// start_omega_BN_B_rad_s), nutating about an L near the aligned attitude.
+std::vector<scenario::Override> run_state(const Quat& q_BN, const Vec3& w_B) { return mission_state(w_B, q_BN); }
+
 struct State {
   const char* what;
   std::vector<scenario::Override> overrides;
@@ -78,10 +86,28 @@ struct State {
 TEST(ForecastError, DmspModelWithinOnePercentPerComponentAtTheStartHalfwayAndNearCapture) {
   const auto base = scenario::load_scenario(kDmsp, flat_spin(7.6, 0.0, 0.0));
   const mission::TargetModel model(base);
-  const mission::ResponseModelOptions options;  // what the run uses, without a cache
+  // What the run uses, without a cache — but with the tie cells read out to 0.02° of alignment
+  // (the run: 0.001°), so that the two nutating states (offsets up to 0.019°) measure the tie
+  // cells themselves; at the other states the model is the run's (their pulses are within 0.001°
+  // or beyond 0.02°).
+  mission::ResponseModelOptions options;
+  options.tie.read_radius_rad = 0.02 * kDeg;
   mission::ResponseModel rm = mission::open_response_model(base, model, options);
   for (const State& c : {State{"aligned start", flat_spin(7.6, 0.0, 0.0), 0, false},
                          State{"start", flat_spin(7.6, 1e-4, 1e-4), 0, true},
+                         // Session 7's run (tie radius 0.001°), day 25.89: nutating 0.0024° about an L
+                         // 0.0002° off alignment, so the attitude's offset turns through the tie's sectors.
+                         State{"day 25.9, nutating 0.0024 deg",
+                               run_state(Quat(-0.22523259806285612, 1.720376293717755e-05, -9.9558876472157999e-06,
+                                              0.97430502224650728),
+                                         {4.6015316190254241e-06, -3.4085765384300485e-06, 0.45962786054277005}),
+                               0, true},
+                         // The same run, day 51.78 (5.30 °/s): nutating 0.0093° about an L 0.0095° off.
+                         State{"day 51.8, nutating 0.0093 deg",
+                               run_state(Quat(0.14628099571219408, -4.1316871415839853e-05, -7.1664732115130384e-05,
+                                              0.98924307601849382),
+                                         {-1.6932367040615057e-06, -3.767784398312388e-06, 0.092520817964111393}),
+                               0, true},
                          State{"halved", flat_spin(13.673, 0.2044, 0.2708), 0, true},
                          State{"near capture", near_capture(), 1, true}}) {
     const auto scn = scenario::load_scenario(kDmsp, c.overrides);
@@ -112,5 +138,43 @@ TEST(ForecastError, DmspModelWithinOnePercentPerComponentAtTheStartHalfwayAndNea
     }
     EXPECT_NEAR(w.model_energy_on_target_per_rev_J, w.exact_energy_on_target_per_rev_J,
                 0.01 * w.exact_energy_on_target_per_rev_J);
+  }
+
+  // The exact cycle pumps DMSP's nutation near alignment (docs/forecast.md, "The error"): from
+  // the aligned start, 10 000 pulses (26 revolutions) of each, each on its own twin. The model
+  // (its tie cells, pulse by pulse) must gather the same ΔL in N — every component within 1 % of
+  // |ΔL| per revolution — and grow the same nutation (the angle between L and z_B) within 25 %.
+  {
+    const auto scn = scenario::load_scenario(kDmsp, flat_spin(7.6, 0.0, 0.0));
+    const mission::TwinConfig cfg = mission::twin_config(scn, model);
+    mission::ExactPulseSource exact(scn, model, 1);
+    mission::ModelPulseSource modelled(*rm.model, scn, &cfg);
+    struct Flight {
+      Vec3 dL_N = Vec3::Zero();
+      double nutation_deg = 0.0;
+    };
+    auto fly = [&](mission::PulseSource& source) {
+      mission::TwinCore twin(cfg);
+      Flight f;
+      for (int i = 0; i < 10000; ++i) {
+        const mission::PulseRecord r = source.pulse(twin.state());
+        f.dL_N += r.delta_L_N_kgm2_s;
+        twin.step(r.delta_L_N_kgm2_s);
+      }
+      const mission::TwinState end = twin.state();
+      const Vec3 L_B = end.q_BN.conjugate() * end.L_N_kgm2_s;
+      f.nutation_deg = std::atan2(std::hypot(L_B.x(), L_B.y()), L_B.z()) * 180.0 / M_PI;
+      return f;
+    };
+    const Flight e = fly(exact), m = fly(modelled);
+    const double revolutions = 10000.0 / 380.0, per_rev = e.dL_N.norm() / revolutions;
+    const Vec3 err = (m.dL_N - e.dL_N) / revolutions / per_rev;
+    std::printf("aligned start, 10 000 pulses: exact dL %+.6e %+.6e %+.6e, nutation %.7f deg; model dL %+.6e %+.6e "
+                "%+.6e, nutation %.7f deg; error per revolution per component of |dL| x %+.3f %% y %+.3f %% z %+.3f %%\n",
+                e.dL_N.x(), e.dL_N.y(), e.dL_N.z(), e.nutation_deg, m.dL_N.x(), m.dL_N.y(), m.dL_N.z(), m.nutation_deg,
+                100 * err.x(), 100 * err.y(), 100 * err.z());
+    EXPECT_LE(err.cwiseAbs().maxCoeff(), 0.01);
+    EXPECT_GT(e.nutation_deg, 2e-5);  // the exact cycle does pump it (≈ 0.03° a day)
+    EXPECT_NEAR(m.nutation_deg, e.nutation_deg, 0.25 * e.nutation_deg);
   }
 }
