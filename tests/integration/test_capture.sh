@@ -48,9 +48,9 @@ new_b=$(( $(ls "$CACHE"/*.grid | wc -l) - built_a ))
 [[ -s "$WORK/b/pulses.csv" && ! -e "$WORK/b/pulses.csv.partial" ]] || fail "pulses.csv of what ran"
 
 # 3. A damaged cache file: named, rebuilt, the run goes on.
-# Run c's first minute needs the cell of the start (the aligned attitude: cell 0, 0, centred
-# half a unit above it), which run a built first.
-f=$(grep -e '-roll0-el0\.grid$' <<<"$cells_a")
+# Run c's first minute needs the tie cell of the start (the aligned attitude: its offset's
+# direction 0, sector 0; docs/forecast.md "Near alignment"), which run a built first.
+f=$(grep -e '-tie0of16\.grid$' <<<"$cells_a")
 [[ -n "$f" ]] || fail "no cell of the start in: $cells_a"
 printf 'garbage' | dd of="$f" bs=1 seek=300 conv=notrunc status=none
 "$DESPIN" run "$SCENARIO" --until-capture --set run.max_duration_s=60 --exact-windows 0 \
