@@ -4,16 +4,21 @@
 // With --until-capture each target then runs its whole de-spin from the response model
 // (`despin run --until-capture`, docs/forecast.md) into DIR/<target>/, and DIR/capture.md and
 // DIR/capture.csv set the simulated de-spin time beside the N-revolution extrapolation.
+// Ctrl-C during the whole de-spins: the target's summary of what ran, capture.md/csv of the
+// targets so far, exit 130.
+#include <atomic>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
 #include "cmd_run_capture.hpp"
+#include "kit/stop_signals.hpp"
 #include "mission/studies/compare.hpp"
 #include "scenario/scenario_defaults.hpp"
 
@@ -27,7 +32,19 @@ struct CompareArgs {
   std::string out = "out/compare";
   bool until_capture = false;
   CaptureArgs capture;
+  // --until-capture: a target whose N-revolution extrapolation needs at most this many pulses
+  // runs the exact cycle instead of the model (docs/targets.md: ≈ 5 min at 600 pulses/s).
+  uint64_t exact_below_pulses = 200000;
+  CompareArgs() { capture.max_cells = 150; }  // a catalogue run ends: ≈ 150 × 2–8 s of cell builds per target at most
 };
+
+// The exact cycle for a target the extrapolation says is captured within `limit` pulses; its
+// mission time is then bounded by twice that many pulses (an extrapolation of a fraction of a
+// revolution can be far off, and an exact pulse costs ~1000 times a model pulse).
+bool runs_exact(const mission::CompareRow& row, uint64_t limit) {
+  const double days = row.summary.despin_time_estimate_days;
+  return limit > 0 && days >= 0.0 && days * 86400.0 * row.rep_rate_hz <= static_cast<double>(limit);
+}
 
 std::string fmt(double v, int digits = 4) {
   std::ostringstream o;
@@ -36,13 +53,14 @@ std::string fmt(double v, int digits = 4) {
 }
 
 // Each target's whole de-spin beside its extrapolation: DIR/capture.md and DIR/capture.csv.
-int compare_until_capture(const CompareArgs& a, const std::vector<mission::CompareRow>& rows) {
+int compare_until_capture(const CompareArgs& a, const std::vector<mission::CompareRow>& rows,
+                          const std::atomic<bool>& stop) {
   std::ostringstream md, csv;
   md << "| target | extrapolated (" << a.revolutions << " rev) [days] | one-revolution extrapolation [days] | "
-        "simulated [days] | stop | pulses | energy fired [MJ] | largest model error (ΔL_z) | cells built (loaded) | "
-        "wall [s] |\n"
-        "|---|---|---|---|---|---|---|---|---|---|\n";
-  csv << "target,extrapolated_days,one_revolution_estimate_days,despin_time_days,stop_reason,pulses,"
+        "simulated [days] | pulses from | stop | pulses | energy fired [MJ] | largest model error (ΔL_z) | "
+        "cells built (loaded) | wall [s] |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  csv << "target,extrapolated_days,one_revolution_estimate_days,despin_time_days,pulse_source,stop_reason,pulses,"
          "energy_fired_J,max_abs_axial_error,cells_built,cells_loaded,wall_s\n";
   int status = 0;
   for (size_t i = 0; i < a.scenarios.size(); ++i) {
@@ -51,19 +69,33 @@ int compare_until_capture(const CompareArgs& a, const std::vector<mission::Compa
     const std::string dir = a.out + "/" + rows[i].target;
     ov.push_back({"run.output_dir", dir});
     ov.push_back({"run.until_capture", "true"});
-    // As `despin run --until-capture`: a 30-day default safety bound is raised to one year.
-    if (scenario::load_scenario(a.scenarios[i], ov).proto.run().max_duration_s() == scenario::defaults::kMaxDuration_s) {
+    CaptureArgs c = a.capture;
+    c.exact = runs_exact(rows[i], a.exact_below_pulses);
+    const double max_s = scenario::load_scenario(a.scenarios[i], ov).proto.run().max_duration_s();
+    if (c.exact) {
+      const double bound_s = 2.0 * static_cast<double>(a.exact_below_pulses) / rows[i].rep_rate_hz;
+      if (max_s == scenario::defaults::kMaxDuration_s || bound_s < max_s) {
+        ov.push_back({"run.max_duration_s", std::to_string(bound_s)});
+      }
+    } else if (max_s == scenario::defaults::kMaxDuration_s) {
+      // As `despin run --until-capture`: a 30-day default safety bound is raised to one year.
       ov.push_back({"run.max_duration_s", "31536000"});
     }
     const auto scn = scenario::load_scenario(a.scenarios[i], ov);
-    std::cerr << "despin compare: " << rows[i].target << ": whole de-spin into " << dir << std::endl;
-    const int rc = run_capture(scn, a.capture);
+    std::cerr << "despin compare: " << rows[i].target << ": whole de-spin " << (c.exact ? "(exact cycle: " : "(model")
+              << (c.exact ? fmt(rows[i].summary.despin_time_estimate_days * 86400.0 * rows[i].rep_rate_hz, 3) +
+                                " pulses extrapolated, at most " + std::to_string(a.exact_below_pulses) + ")"
+                          : ")")
+              << " into " << dir << std::endl;
+    const int rc = run_capture(scn, c, stop);
     if (rc != 0) status = rc;
     std::ifstream f(dir + "/summary.json");
     const nlohmann::json j = nlohmann::json::parse(f);
     const double extrapolated = rows[i].summary.despin_time_estimate_days;
     const auto& fe = j["forecast_error"];
-    const double err = fe.is_object() && fe.contains("max_abs_axial_error") ? fe["max_abs_axial_error"].get<double>() : -1.0;
+    const double err = fe.is_object() && fe.value("count", 0) > 0 && fe.contains("max_abs_axial_error")
+                           ? fe["max_abs_axial_error"].get<double>()
+                           : -1.0;  // no window ran (--exact, --exact-windows 0, an early stop)
     // Cells built this run (stale or corrupt ones rebuilt count too) and loaded from the cache.
     const auto& mj = j["model"];
     const bool has_model = mj.is_object();
@@ -73,17 +105,27 @@ int compare_until_capture(const CompareArgs& a, const std::vector<mission::Compa
     const int loaded = has_model ? mj["cells_loaded"].get<int>() : 0;
     const std::string cells = has_model ? std::to_string(built) + " (" + std::to_string(loaded) + ")" : "n/a";
     const std::string days = j["despin_time_days"].is_number() ? fmt(j["despin_time_days"].get<double>()) : "";
-    md << "| " << rows[i].target << " | " << fmt(extrapolated) << " | " << fmt(j["despin_time_estimate_days"].get<double>())
-       << " | " << (days.empty() ? "not captured" : days) << " | " << j["stop_reason"].get<std::string>() << " | "
+    const std::string source = j["pulse_source"].get<std::string>();
+    // null when less than a revolution ran (an interrupted run) or the spin did not decrease
+    const auto& est = j["despin_time_estimate_days"];
+    const std::string one_rev = est.is_number() ? fmt(est.get<double>()) : "";
+    const std::string one_rev_csv = est.is_number() ? fmt(est.get<double>(), 17) : "";
+    md << "| " << rows[i].target << " | " << fmt(extrapolated) << " | " << (one_rev.empty() ? "n/a" : one_rev)
+       << " | " << (days.empty() ? "not captured" : days) << " | " << source << " | "
+       << j["stop_reason"].get<std::string>() << " | "
        << j["pulses"].get<uint64_t>() << " | " << fmt(j["energy_fired_J"].get<double>() / 1e6) << " | "
        << (err >= 0.0 ? fmt(100.0 * err, 3) + " %" : "n/a") << " | " << cells << " | " << fmt(j["wall_s"].get<double>())
        << " |\n";
     csv << rows[i].target << "," << std::setprecision(17) << extrapolated << ","
-        << j["despin_time_estimate_days"].get<double>() << "," << days << "," << j["stop_reason"].get<std::string>()
+        << one_rev_csv << "," << days << "," << source << ","
+        << j["stop_reason"].get<std::string>()
         << "," << j["pulses"].get<uint64_t>() << "," << j["energy_fired_J"].get<double>() << ","
         << (err >= 0.0 ? std::to_string(err) : "") << "," << (has_model ? std::to_string(built) : "") << ","
         << (has_model ? std::to_string(loaded) : "") << "," << j["wall_s"].get<double>() << "\n";
-    if (!j["complete"].get<bool>()) break;  // interrupted: what ran is written
+    if (!j["complete"].get<bool>()) {  // interrupted: what ran is written
+      md << "\nInterrupted (Ctrl-C) in " << rows[i].target << "'s de-spin: its row is what ran; the targets after it did not run.\n";
+      break;
+    }
   }
   std::ofstream(a.out + "/capture.md") << md.str();
   std::ofstream(a.out + "/capture.csv") << csv.str();
@@ -108,8 +150,22 @@ void add_compare_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--model-cache", a->capture.model_cache, "--until-capture: response model cache folder");
   cmd->add_option("--exact-windows", a->capture.exact_windows, "--until-capture: exact windows per target")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->add_option("--max-cells", a->capture.max_cells,
+                  "--until-capture: per target, stop (stop_reason cell_limit) rather than build more response-model "
+                  "cells than this in its run (0: no limit)")
+      ->check(CLI::Range(0, 1000000))->capture_default_str();
+  cmd->add_option("--exact-below-pulses", a->exact_below_pulses,
+                  "--until-capture: a target the extrapolation captures within this many pulses runs the exact cycle "
+                  "(its mission time bounded by twice as many); 0: the model for every target")
+      ->capture_default_str();
   cmd->callback([a, &run] {
     run = [a] {
+      // Before the first stage's TBB threads exist, so that only the waiting thread gets SIGINT
+      // (a thread made earlier would take it with the default action and end the process).
+      // Without --until-capture Ctrl-C keeps its default action (the runs are short).
+      std::atomic<bool> stop{false};
+      std::optional<services::StopSignals> signals;
+      if (a->until_capture) signals.emplace([&](int) { stop = true; });
       return guarded("compare", [&] {
         mission::CompareConfig cfg;
         cfg.scenario_paths = a->scenarios;
@@ -119,8 +175,13 @@ void add_compare_command(CLI::App& app, std::function<int()>& run) {
         mission::write_compare_outputs(rows, a->out);
         std::cout << mission::compare_markdown(rows) << "written to " << a->out << "\n";
         if (!a->until_capture) return 0;
+        if (stop) {  // the first stage is not interruptible: it ends, its outputs are written
+          std::cerr << "despin compare: interrupted; " << a->out << "/compare.md holds the first stage, no whole de-spin ran"
+                    << std::endl;
+          return 130;
+        }
         a->capture.no_plots = false;
-        return compare_until_capture(*a, rows);
+        return compare_until_capture(*a, rows, stop);
       });
     };
   });

@@ -111,7 +111,8 @@ int run_mission(const RunArgs& args, CLI::App* cmd) {
 
   const mission::StopRule stop = mission::stop_rule(scn);
   const bool whole_despin = !distributed && stop.until_capture && mission::resync_policy(scn) == mission::ResyncPolicy::kNone;
-  for (const char* flag : {"--exact", "--rows", "--model-cache", "--no-model-cache", "--exact-windows", "--window-samples"}) {
+  for (const char* flag : {"--exact", "--rows", "--model-cache", "--no-model-cache", "--exact-windows", "--window-samples",
+                           "--max-cells"}) {
     if (!whole_despin && cmd->count(flag)) {
       throw std::invalid_argument(std::string(flag) + ": only for an in-process, open-loop --until-capture run");
     }
@@ -236,6 +237,10 @@ void add_run_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--window-samples", a->capture.window_samples,
                   "--until-capture: pulses per exact window at least (whole revolutions at shifted phases; default 1520)")
       ->check(CLI::Range(1, 10000000));
+  cmd->add_option("--max-cells", a->capture.max_cells,
+                  "--until-capture: stop (stop_reason cell_limit) rather than build more than N response-model cells "
+                  "in this run (default 0: no limit)")
+      ->check(CLI::Range(0, 1000000));
   cmd->add_option("--seed", a->seed, "random seed, an integer in [0, 2^64) (default: the scenario's)");
   cmd->add_option("--out", a->out, "output folder (default: the scenario's run.output_dir)");
   cmd->add_flag("--no-plots", a->no_plots, "skip the PNG plots");

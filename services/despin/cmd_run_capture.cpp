@@ -91,6 +91,10 @@ int run_capture(const scenario::LoadedScenario& scn, const CaptureArgs& a) {
   std::atomic<bool> stop{false};
   // Before any other thread (Embree, TBB) exists, so only the waiting thread gets SIGINT.
   services::StopSignals signals([&](int) { stop = true; });
+  return run_capture(scn, a, stop);
+}
+
+int run_capture(const scenario::LoadedScenario& scn, const CaptureArgs& a, const std::atomic<bool>& stop) {
   const auto t0 = Clock::now();
   const std::string out_dir = scn.proto.run().output_dir();
   {
@@ -117,6 +121,8 @@ int run_capture(const scenario::LoadedScenario& scn, const CaptureArgs& a) {
     };
     mo.note = [](const std::string& s) { std::cerr << "\rdespin run: " << s << std::endl; };
     mo.spin_frame = mission::response_spin_frame(scn, model);
+    mo.stop_requested = &stop;
+    mo.max_cells_built = a.max_cells;
     rm.emplace(mission::open_response_model(scn, model, mo));
     const mission::TwinConfig cfg = mission::twin_config(scn, model);
     source = std::make_unique<mission::ModelPulseSource>(*rm->model, scn, &cfg);
@@ -185,6 +191,7 @@ int run_capture(const scenario::LoadedScenario& scn, const CaptureArgs& a) {
                   {"elevation_step_deg", m.elevation_unit_rad() * kDeg}, {"cells", m.cells()},
                   {"cells_loaded", st.loaded}, {"cells_built", st.built},
                   {"cells_rebuilt_stale", st.rebuilt_stale}, {"cells_rebuilt_corrupt", st.rebuilt_corrupt},
+                  {"cells_abandoned", st.abandoned}, {"max_cells_built", a.max_cells},
                   {"build_wall_s", st.build_wall_s}, {"build_threads", st.build_threads},
                   {"lattices", lattices_json(m)}, {"lattice_switches", model_switches},
                   {"roll_range_deg", {m.roll_min_rad() * kDeg, m.roll_max_rad() * kDeg}},
@@ -201,9 +208,11 @@ int run_capture(const scenario::LoadedScenario& scn, const CaptureArgs& a) {
   mission::write_summary_json(j, out_dir + "/summary.json");
   std::cout << j.dump(2) << std::endl;
   if (!r.complete) {
-    std::cerr << "despin run: interrupted; " << out_dir << "/summary.json holds what ran (\"complete\": false)" << std::endl;
+    std::cerr << "despin run: interrupted" << (r.stop_detail.empty() ? "" : " (" + r.stop_detail + ")") << "; "
+              << out_dir << "/summary.json holds what ran (\"complete\": false)" << std::endl;
     return 130;
   }
+  if (r.stop_reason == "cell_limit") std::cerr << "despin run: stopped at the " << r.stop_detail << std::endl;
   return 0;
 }
 

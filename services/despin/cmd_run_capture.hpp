@@ -2,6 +2,7 @@
 // exact cycle with --exact), streamed outputs, exact windows, Ctrl-C writes what ran.
 #pragma once
 
+#include <atomic>
 #include <string>
 
 #include "scenario/scenario_loader.hpp"
@@ -16,6 +17,7 @@ struct CaptureArgs {
   int exact_windows = 5;              // from the start to near capture; 0 = none
   int window_samples = 1520;          // pulses per exact window at least
   bool no_plots = false;
+  int max_cells = 0;                  // > 0: stop (cell_limit) rather than build one cell more
 };
 
 // The fast-cycle options a mission-scale run uses unless --set says otherwise
@@ -23,6 +25,10 @@ struct CaptureArgs {
 std::vector<scenario::Override> mission_cycle_overrides();
 
 // Returns the exit code: 0, or 130 after Ctrl-C (the summary of what ran, "complete": false).
+// Installs the SIGINT/SIGTERM handling itself: call it before any other thread exists.
 int run_capture(const scenario::LoadedScenario& scn, const CaptureArgs& args);
+// The same with the caller's stop flag (set by the caller's services::StopSignals, made before
+// any thread, e.g. by `despin compare`, whose first stage starts TBB threads).
+int run_capture(const scenario::LoadedScenario& scn, const CaptureArgs& args, const std::atomic<bool>& stop);
 
 }  // namespace despin::cli

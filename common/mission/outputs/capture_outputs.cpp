@@ -66,6 +66,7 @@ nlohmann::json capture_summary_json(const CaptureResult& r) {
   nlohmann::json j;
   j["complete"] = r.complete;
   j["stop_reason"] = r.stop_reason;
+  if (!r.stop_detail.empty()) j["stop_detail"] = r.stop_detail;  // a stop inside a pulse (a cell build)
   j["captured"] = r.captured;
   j["despin_time_days"] = r.captured ? nlohmann::json(r.sim_time_s / kDay_s) : nlohmann::json(nullptr);
   const double est = extrapolated_despin_days(r);

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "mission/runs/inproc_run.hpp"
+#include "mission/runs/run_stopped.hpp"
 
 namespace despin::mission {
 namespace {
@@ -46,6 +47,12 @@ CaptureResult run_until_capture(TwinCore& twin, PulseSource& source, const scena
   size_t next_window = 0;
   uint64_t k = 0;
   out.stop_reason = "mission_time_limit";
+  // A stop inside a pulse (runs/run_stopped.hpp): the run ends before that pulse.
+  auto stopped = [&](const RunStopped& e) {
+    out.stop_reason = e.reason();
+    out.complete = e.reason() != "interrupted";
+    out.stop_detail = e.what();
+  };
   auto progress = [&](const TwinState& s) {
     if (!o.progress) return;
     const double f_L = (L0 - s.L_N_kgm2_s.norm()) / needed;
@@ -66,9 +73,20 @@ CaptureResult run_until_capture(TwinCore& twin, PulseSource& source, const scena
       break;
     }
     const double L = s.L_N_kgm2_s.norm();
-    while (next_window < o.window_fractions.size() && (L0 - L) / needed >= o.window_fractions[next_window]) {
-      if (o.on_window) o.on_window(s);
-      ++next_window;
+    bool window_ran = false;
+    try {
+      while (next_window < o.window_fractions.size() && (L0 - L) / needed >= o.window_fractions[next_window]) {
+        if (o.on_window) o.on_window(s);
+        ++next_window;
+        window_ran = true;
+      }
+    } catch (const RunStopped& e) {
+      stopped(e);
+      break;
+    }
+    if (window_ran && o.stop_requested != nullptr && o.stop_requested->load()) {  // Ctrl-C during a window
+      stopped(RunStopped("interrupted", "interrupted"));
+      break;
     }
     const bool starts_revolution = angle_rad >= next_revolution_rad;
     if (starts_revolution && out.revolutions > 0 && s.t_s - stall_t_s >= o.stall_window_s) {
@@ -79,7 +97,13 @@ CaptureResult run_until_capture(TwinCore& twin, PulseSource& source, const scena
       stall_t_s = s.t_s;
       stall_L = L;
     }
-    const PulseRecord r = source.pulse(s);
+    PulseRecord r;
+    try {
+      r = source.pulse(s);  // may build a cell of the model
+    } catch (const RunStopped& e) {
+      stopped(e);
+      break;
+    }
     add(out, r);
     out.max_transverse_rate_deg_s = std::max(out.max_transverse_rate_deg_s, transverse_deg_s(s.omega_BN_B_rad_s));
     if (starts_revolution) {

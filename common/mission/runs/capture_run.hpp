@@ -36,7 +36,9 @@ struct CaptureOptions {
   std::function<void(const PulseRecord&)> on_pulse;       // every pulse
   std::function<void(const PulseRecord&)> on_revolution;  // the first pulse of every revolution
   std::function<void(const CaptureProgress&)> progress;   // every 4096 pulses and at the end
-  const std::atomic<bool>* stop_requested = nullptr;      // polled every 1024 pulses
+  // Polled every 1024 pulses and after every exact window; a cell build polls it itself
+  // (ResponseModelOptions::stop_requested) and ends the run before the pulse that needed it.
+  const std::atomic<bool>* stop_requested = nullptr;
 };
 
 struct CurvePoint {
@@ -46,7 +48,10 @@ struct CurvePoint {
 };
 
 struct CaptureResult {
-  std::string stop_reason;  // captured | mission_time_limit | spin_not_decreasing | interrupted
+  // captured | mission_time_limit | spin_not_decreasing | interrupted | cell_limit (the model's
+  // cells built reached their limit: runs/run_stopped.hpp)
+  std::string stop_reason;
+  std::string stop_detail;  // for a stop inside a pulse: what was stopped ("" otherwise)
   bool captured = false;
   bool complete = true;     // false when interrupted
   uint64_t pulses = 0, pulses_fired = 0, pulses_held = 0, revolutions = 0;

@@ -13,6 +13,7 @@
 #include "forecast/code_version.hpp"
 #include "forecast/response_builder.hpp"
 #include "mission/cores/core_configs.hpp"
+#include "mission/runs/run_stopped.hpp"
 #include "scenario/fnv_hash.hpp"
 
 namespace despin::mission {
@@ -117,15 +118,36 @@ ResponseModel open_response_model(const scenario::LoadedScenario& scn, const Tar
       if (read.status != forecast::CacheStatus::kMissing) note(read.message + "; rebuilding");
     }
     char what[160];
-    std::snprintf(what, sizeof what, "response model: building the cell at roll %+.4f deg, elevation %+.4f deg (%d nodes)",
+    std::snprintf(what, sizeof what, "the cell at roll %+.4f deg, elevation %+.4f deg (%d nodes)",
                   roll_rad * 180.0 / M_PI, el_rad * 180.0 / M_PI, o.azimuth_nodes);
-    note(what);
+    const auto stop_requested = [&] { return o.stop_requested != nullptr && o.stop_requested->load(); };
+    if (stop_requested()) throw RunStopped("interrupted", std::string("interrupted before building ") + what);
+    const int builds = stats->built + stats->rebuilt_stale + stats->rebuilt_corrupt;
+    if (o.max_cells_built > 0 && builds >= o.max_cells_built) {
+      throw RunStopped("cell_limit", "cell limit: " + std::to_string(builds) + " cells built, " + what +
+                                         " would be one more");
+    }
+    note(std::string("response model: building ") + what);
     const auto t0 = std::chrono::steady_clock::now();
     forecast::BuildContext ctx{&model.tracer(), scn.laser_position_N_m, scn.initial_state.omega_BN_B, roll_rad,
                                o.spin_frame};
     std::vector<optimise::AimOptimiser*> opts;
     for (const auto& p : *optimisers) opts.push_back(p.get());
-    forecast::ResponseGrid grid = forecast::build_response_grid(opts, ctx, spec, o.progress);
+    // After every node (on every building thread): a stop request ends each thread at its next
+    // node; the build rethrows, and the partial grid is dropped here, before the cache is touched.
+    const forecast::BuildProgress progress = [&](uint64_t done, uint64_t total) {
+      if (stop_requested()) throw RunStopped("interrupted", std::string("interrupted while building ") + what);
+      if (o.progress) o.progress(done, total);
+    };
+    forecast::ResponseGrid grid = [&] {
+      try {
+        return forecast::build_response_grid(opts, ctx, spec, progress);
+      } catch (const RunStopped&) {
+        ++stats->abandoned;
+        stats->build_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        throw;
+      }
+    }();
     stats->build_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++*count;
     if (!path.empty()) {

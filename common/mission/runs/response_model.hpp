@@ -10,6 +10,7 @@
 // folder is reported and the run goes on.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <string>
@@ -45,10 +46,17 @@ struct ResponseModelOptions {
   int build_threads = 0;  // optimisers building a cell in parallel; 0: one per hardware thread
   std::function<void(uint64_t done, uint64_t total)> progress;  // while a cell builds
   std::function<void(const std::string&)> note;                 // cache messages for the user
+  // Ctrl-C: polled before a cell is built and after every node of it; once set, the build is
+  // abandoned (nothing of it is stored) and mission::RunStopped("interrupted") thrown.
+  const std::atomic<bool>* stop_requested = nullptr;
+  // > 0: building more than this many cells in one run (loaded ones do not count) throws
+  // mission::RunStopped("cell_limit") instead (a target whose attitude keeps moving onto new cells).
+  int max_cells_built = 0;
 };
 
 struct ResponseModelStats {
   int loaded = 0, built = 0, rebuilt_stale = 0, rebuilt_corrupt = 0;
+  int abandoned = 0;  // builds cut short by a stop request (not stored)
   double build_wall_s = 0.0;
   int build_threads = 1;
 };
