@@ -57,10 +57,11 @@ int compare_until_capture(const CompareArgs& a, const std::vector<mission::Compa
                           const std::atomic<bool>& stop) {
   std::ostringstream md, csv;
   md << "| target | extrapolated (" << a.revolutions << " rev) [days] | one-revolution extrapolation [days] | "
-        "simulated [days] | pulses from | stop | pulses | energy fired [MJ] | largest model error (ΔL_z) | "
-        "cells built (loaded) | wall [s] |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|\n";
-  csv << "target,extrapolated_days,one_revolution_estimate_days,despin_time_days,pulse_source,stop_reason,pulses,"
+        "simulated [days] | pulses from | stop | lowest rate [°/s] (day) | pulses | energy fired [MJ] | "
+        "largest model error (ΔL_z) | cells built (loaded) | wall [s] |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  csv << "target,extrapolated_days,one_revolution_estimate_days,despin_time_days,pulse_source,stop_reason,"
+         "min_rate_deg_s,min_rate_day,pulses,"
          "energy_fired_J,max_abs_axial_error,cells_built,cells_loaded,wall_s\n";
   int status = 0;
   for (size_t i = 0; i < a.scenarios.size(); ++i) {
@@ -73,6 +74,10 @@ int compare_until_capture(const CompareArgs& a, const std::vector<mission::Compa
     c.exact = runs_exact(rows[i], a.exact_below_pulses);
     const double max_s = scenario::load_scenario(a.scenarios[i], ov).proto.run().max_duration_s();
     if (c.exact) {
+      // A spin that stops falling is seen within a quarter of the extrapolated de-spin time (the
+      // axisymmetric targets spin up again once their spin axis has turned about the symmetry
+      // axis: docs/targets.md), not after the model runs' whole day.
+      c.stall_window_s = 0.25 * rows[i].summary.despin_time_estimate_days * 86400.0;
       const double bound_s = 2.0 * static_cast<double>(a.exact_below_pulses) / rows[i].rep_rate_hz;
       if (max_s == scenario::defaults::kMaxDuration_s || bound_s < max_s) {
         ov.push_back({"run.max_duration_s", std::to_string(bound_s)});
@@ -92,12 +97,14 @@ int compare_until_capture(const CompareArgs& a, const std::vector<mission::Compa
     std::ifstream f(dir + "/summary.json");
     const nlohmann::json j = nlohmann::json::parse(f);
     const double extrapolated = rows[i].summary.despin_time_estimate_days;
-    const auto& fe = j["forecast_error"];
+    // (j is const: operator[] on a key it lacks is undefined, hence value() and contains().)
+    const nlohmann::json fe = j.value("forecast_error", nlohmann::json());
     const double err = fe.is_object() && fe.value("count", 0) > 0 && fe.contains("max_abs_axial_error")
                            ? fe["max_abs_axial_error"].get<double>()
                            : -1.0;  // no window ran (--exact, --exact-windows 0, an early stop)
-    // Cells built this run (stale or corrupt ones rebuilt count too) and loaded from the cache.
-    const auto& mj = j["model"];
+    // Cells built this run (stale or corrupt ones rebuilt count too) and loaded from the cache;
+    // an --exact run has no model block.
+    const nlohmann::json mj = j.value("model", nlohmann::json());
     const bool has_model = mj.is_object();
     const int built = has_model ? mj["cells_built"].get<int>() + mj["cells_rebuilt_stale"].get<int>() +
                                       mj["cells_rebuilt_corrupt"].get<int>()
@@ -106,19 +113,21 @@ int compare_until_capture(const CompareArgs& a, const std::vector<mission::Compa
     const std::string cells = has_model ? std::to_string(built) + " (" + std::to_string(loaded) + ")" : "n/a";
     const std::string days = j["despin_time_days"].is_number() ? fmt(j["despin_time_days"].get<double>()) : "";
     const std::string source = j["pulse_source"].get<std::string>();
+    // The closest approach to capture (a target that spins up again: docs/targets.md).
+    const double min_rate = j.value("min_rate_deg_s", -1.0), min_day = j.value("min_rate_day", -1.0);
     // null when less than a revolution ran (an interrupted run) or the spin did not decrease
     const auto& est = j["despin_time_estimate_days"];
     const std::string one_rev = est.is_number() ? fmt(est.get<double>()) : "";
     const std::string one_rev_csv = est.is_number() ? fmt(est.get<double>(), 17) : "";
     md << "| " << rows[i].target << " | " << fmt(extrapolated) << " | " << (one_rev.empty() ? "n/a" : one_rev)
        << " | " << (days.empty() ? "not captured" : days) << " | " << source << " | "
-       << j["stop_reason"].get<std::string>() << " | "
+       << j["stop_reason"].get<std::string>() << " | " << fmt(min_rate) << " (" << fmt(min_day, 3) << ") | "
        << j["pulses"].get<uint64_t>() << " | " << fmt(j["energy_fired_J"].get<double>() / 1e6) << " | "
        << (err >= 0.0 ? fmt(100.0 * err, 3) + " %" : "n/a") << " | " << cells << " | " << fmt(j["wall_s"].get<double>())
        << " |\n";
     csv << rows[i].target << "," << std::setprecision(17) << extrapolated << ","
         << one_rev_csv << "," << days << "," << source << ","
-        << j["stop_reason"].get<std::string>()
+        << j["stop_reason"].get<std::string>() << "," << min_rate << "," << min_day
         << "," << j["pulses"].get<uint64_t>() << "," << j["energy_fired_J"].get<double>() << ","
         << (err >= 0.0 ? std::to_string(err) : "") << "," << (has_model ? std::to_string(built) : "") << ","
         << (has_model ? std::to_string(loaded) : "") << "," << j["wall_s"].get<double>() << "\n";

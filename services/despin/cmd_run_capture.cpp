@@ -131,6 +131,7 @@ int run_capture(const scenario::LoadedScenario& scn, const CaptureArgs& a, const
   mission::TwinCore twin(mission::twin_config(scn, model));
   mission::CaptureOptions o;
   o.stop = mission::stop_rule(scn);
+  if (a.stall_window_s > 0.0) o.stall_window_s = a.stall_window_s;
   o.stop_requested = &stop;
   mission::StreamingPulsesCsv csv(out_dir + "/pulses.csv");
   if (a.rows == "per-pulse") {

@@ -18,6 +18,7 @@ struct CaptureArgs {
   int window_samples = 1520;          // pulses per exact window at least
   bool no_plots = false;
   int max_cells = 0;                  // > 0: stop (cell_limit) rather than build one cell more
+  double stall_window_s = 0.0;        // > 0: spin_not_decreasing over this span (default one day)
 };
 
 // The fast-cycle options a mission-scale run uses unless --set says otherwise

@@ -48,7 +48,7 @@ grep -q "despin run: interrupted (interrupted while building the cell" "$WORK/ru
 interrupt_during_build "$WORK/cmp.err" "$DESPIN" compare "$SCENARIO" --revolutions 0.01 --until-capture \
   --exact-windows 0 --model-cache "$WORK/cache-cmp" --out "$WORK/cmp"
 check_interrupted "$WORK/cmp/dmsp-5d2-f11/summary.json" "$WORK/cache-cmp"
-grep -q "^| dmsp-5d2-f11 | .* | model | interrupted | 0 |" "$WORK/cmp/capture.md" || fail "capture.md: $(cat "$WORK/cmp/capture.md")"
+grep -q "^| dmsp-5d2-f11 | .* | model | interrupted | .* | 0 |" "$WORK/cmp/capture.md" || fail "capture.md: $(cat "$WORK/cmp/capture.md")"
 grep -q "^Interrupted (Ctrl-C) in dmsp-5d2-f11" "$WORK/cmp/capture.md" || fail "capture.md says nothing of the interruption"
 [[ -s "$WORK/cmp/compare.md" ]] || fail "no compare.md of the first stage"
 echo "capture_interrupt: OK"

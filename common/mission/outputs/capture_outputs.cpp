@@ -95,6 +95,14 @@ nlohmann::json capture_summary_json(const CaptureResult& r) {
   j["final_rate_deg_s"] = in.final_omega_BN_B_rad_s.norm() * 180.0 / M_PI;
   j["omega_final_B_rad_s"] = vec_json(in.final_omega_BN_B_rad_s);
   j["max_transverse_rate_deg_s"] = r.max_transverse_rate_deg_s;
+  // The closest the run came to capture (revolution starts and the end): a target that spins up
+  // again (docs/targets.md, the axisymmetric ones) shows how far it got.
+  if (!r.curve.empty()) {
+    const auto lowest = std::min_element(r.curve.begin(), r.curve.end(),
+                                         [](const CurvePoint& a, const CurvePoint& b) { return a.rate_deg_s < b.rate_deg_s; });
+    j["min_rate_deg_s"] = lowest->rate_deg_s;
+    j["min_rate_day"] = lowest->t_s / kDay_s;
+  }
   return j;
 }
 

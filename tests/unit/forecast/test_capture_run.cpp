@@ -62,6 +62,10 @@ TEST(CaptureRun, StopsAtCaptureAfterTheTimeTheLinearLawGives) {
   EXPECT_NEAR(r.energy_fired_J, 0.42 * r.pulses, 1e-6 * r.energy_fired_J);
   EXPECT_EQ(r.curve.size(), r.revolutions + 1);
   EXPECT_LT(r.max_transverse_rate_deg_s, 0.01);  // FOM_2 keeps the spin flat
+  // |ω| only falls: the closest approach to capture is the end.
+  const nlohmann::json j = mission::capture_summary_json(r);
+  EXPECT_EQ(j["min_rate_deg_s"].get<double>(), r.curve.back().rate_deg_s);
+  EXPECT_NEAR(j["min_rate_day"].get<double>(), r.sim_time_s / 86400.0, 1e-9);
 }
 
 TEST(CaptureRun, StopsAtTheMissionTimeLimitWithTheReason) {
