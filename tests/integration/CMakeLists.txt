@@ -46,6 +46,8 @@ despin_integration_test(forecast 201 300)
 despin_integration_test(capture 198 300)
 # Ctrl-C during a response-cell build: run and compare end at 130, nothing cached (in process, ≈ 20 s).
 despin_integration_test(capture_interrupt 194 300)
+# compare --until-capture: exact or model per target, capture.md/csv (in process, ≈ 20 s).
+despin_integration_test(compare_capture 195 300)
 despin_integration_test(install 197 600)  # a secure distributed run since secure became the default
 # DDS Security (docs/security.md): secure run identical to the plain one and fully recorded,
 # bad certificates refused at start, an injector without credentials or permission ignored.
