@@ -17,13 +17,14 @@ S="$WORK/e/dmsp-5d2-f11/summary.json"
 grep -q "^| dmsp-5d2-f11 | .* | not captured | exact | mission_time_limit | " "$WORK/e/capture.md" || fail "capture.md: $(cat "$WORK/e/capture.md")"
 [[ "$(awk -F, 'NR == 2 {print $5}' "$WORK/e/capture.csv")" == exact ]] || fail "capture.csv: $(cat "$WORK/e/capture.csv")"
 
-# 2. The default bound (200 000 pulses) leaves DMSP on the model. Its flat start reads one pinned
-# cell for these 20 s, so a limit of one cell does not stop it (the limit's own stop:
-# test_forecast CaptureStops.ACellLimitEndsTheRunWithItsReasonAndKeepsTheCellsBuilt).
-"$DESPIN" compare "$SCENARIO" "${common[@]}" --max-cells 1 --model-cache "$WORK/cache" --out "$WORK/m" \
+# 2. The default bound (200 000 pulses) leaves DMSP on the model. Its aligned start reads the tie
+# cells of its offset's directions for these 20 s (docs/forecast.md "Near alignment"), well within
+# a limit of 100 cells (the limit's own stop: test_forecast
+# CaptureStops.ACellLimitEndsTheRunWithItsReasonAndKeepsTheCellsBuilt).
+"$DESPIN" compare "$SCENARIO" "${common[@]}" --max-cells 100 --model-cache "$WORK/cache" --out "$WORK/m" \
   >"$WORK/m.out" 2>"$WORK/m.err" || fail "model: $(cat "$WORK/m.err")"
 S="$WORK/m/dmsp-5d2-f11/summary.json"
-[[ "$(json "$S" "(j['pulse_source'], j['stop_reason'], j['model']['cells_built'], j['model']['max_cells_built'])")" == "('model', 'mission_time_limit', 1, 1)" ]] ||
+[[ "$(json "$S" "(j['pulse_source'], j['stop_reason'], 1 <= j['model']['cells_built'] <= 100, j['model']['max_cells_built'])")" == "('model', 'mission_time_limit', True, 100)" ]] ||
   fail "model run: $(json "$S" "(j['pulse_source'], j['stop_reason'], j['model']['cells_built'])")"
 grep -q "^| dmsp-5d2-f11 | .* | not captured | model | mission_time_limit | " "$WORK/m/capture.md" || fail "capture.md: $(cat "$WORK/m/capture.md")"
 echo "compare_capture: OK"

@@ -75,7 +75,8 @@ TEST(CaptureStops, AStopDuringACellBuildAbandonsTheCellAndEndsTheRunIncomplete) 
   EXPECT_FALSE(j["complete"].get<bool>());
   EXPECT_EQ(j["stop_reason"], "interrupted");
 
-  // The next run builds the cell whole, stores it, and runs on.
+  // The next run builds its cells whole, stores each (near alignment the start reads the tie
+  // cell of each pulse's own offset direction: docs/forecast.md "Near alignment"), and runs on.
   stop = false;
   o.progress = {};
   mission::ResponseModel again = mission::open_response_model(f.scn, f.model, o);
@@ -86,8 +87,9 @@ TEST(CaptureStops, AStopDuringACellBuildAbandonsTheCellAndEndsTheRunIncomplete) 
   co.stop.max_pulses = 2048;
   const mission::CaptureResult r2 = mission::run_until_capture(twin, source, f.scn, co);
   EXPECT_EQ(r2.stop_reason, "mission_time_limit");
-  EXPECT_EQ(again.stats->built, 1);
-  EXPECT_EQ(f.files(), 1u);
+  EXPECT_GE(again.stats->built, 1);
+  EXPECT_EQ(again.stats->abandoned, 0);
+  EXPECT_EQ(f.files(), static_cast<size_t>(again.stats->built)) << "one file per cell built, none partial";
 }
 
 TEST(CaptureStops, ACellLimitEndsTheRunWithItsReasonAndKeepsTheCellsBuilt) {
