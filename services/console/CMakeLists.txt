@@ -15,6 +15,6 @@ target_link_libraries(despin_console_alarms PUBLIC despin_scenario_proto PRIVATE
 # despin_console: the DDS side (raw CDR readers of the topology's topics) feeding the server.
 add_library(despin_console STATIC console.cpp derived_feed.cpp mcap_playback.cpp run_commands.cpp alarm_watch.cpp)
 target_link_libraries(despin_console PUBLIC despin_console_net despin_console_alarms despin_cyclone despin_mcap despin_foxglove_scene
-                      PRIVATE despin_warnings)
+                      PRIVATE despin_topology despin_warnings)
 despin_add_program(NAME despin-console SOURCES main.cpp console_cli.cpp
                    LIBS despin_console despin_paths despin_security CLI11::CLI11)

@@ -4,8 +4,18 @@
 #include <nlohmann/json.hpp>
 
 #include "mcap/despin_schemas.hpp"
+#include "topology/topology.hpp"
 
 namespace despin::console {
+
+namespace {
+// A topic some process of the topology other than the supervisor and the console publishes.
+bool published_by_the_run(std::string_view type) {
+  for (const auto& p : topology::despin_topology().process())
+    if (p.name() != "despin" && p.name() != "despin-console" && topology::publishes(p, type)) return true;
+  return false;
+}
+}  // namespace
 
 Console::Console(ConsoleOptions options) : opt_(std::move(options)) {
   const auto selected = ground::select_topics(opt_.topics);
@@ -14,6 +24,7 @@ Console::Console(ConsoleOptions options) : opt_(std::move(options)) {
     const mcap::Schema schema = mcap::despin_schema(t->type);
     auto c = std::make_unique<Channel>();
     c->info = ChannelInfo{++id, std::string(t->topic), "cdr", schema.name, schema.data, schema.encoding};
+    c->run_output = published_by_the_run(t->type);
     channels_.push_back(std::move(c));
   }
   session_id_ = std::to_string(std::chrono::system_clock::now().time_since_epoch().count());
@@ -166,6 +177,14 @@ void Console::poll() {
       server_->unadvertise(c.info.id);
     }
   }
+}
+
+int Console::run_writers() const {
+  int n = 0;
+  if (readers_)
+    for (std::size_t i = 0; i < channels_.size(); ++i)
+      if (channels_[i]->run_output) n += readers_->matched_writers(i);
+  return n;
 }
 
 std::vector<ChannelCounters> Console::counters() const {

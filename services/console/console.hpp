@@ -70,6 +70,11 @@ class Console {
   std::optional<AlarmWatch::Counters> alarm_counters() const;
   // The derived Foxglove channels (derived_feed.hpp): messages published.
   std::uint64_t derived_published() const { return derived_ ? derived_->published() : 0; }
+  // Writers matched now on the topics that a process other than the supervisor (despin) and
+  // the console publishes (the topology): the services', the plant's, the recorder's outputs.
+  // 0 once they have all left; Cyclone drops a writer's match only after everything it
+  // delivered is in the reader, so the final take then has their last samples. --mcap: 0.
+  int run_writers() const;
   void stop();
 
  private:
@@ -78,6 +83,7 @@ class Console {
     std::atomic<bool> advertised{true};
     std::atomic<std::uint64_t> received{0};
     bool had_writers = false;
+    bool run_output = false;  // published by a process other than despin and despin-console
   };
   std::vector<std::string> greeting() const;
   bool advertised(std::uint32_t id) const;

@@ -57,6 +57,21 @@ std::string counters_json(const Console& c) {
 
 }  // namespace
 
+namespace {
+// SIGUSR1 (`despin run --console` sends it with its RunControl STOP): the run's processes are
+// stopping, each after its readers (this console's among them) acknowledged its last samples.
+// Once every writer of theirs has left, everything they wrote is in this console's readers
+// (docs/console.md, "Stop"), so it stops then, while they are still tearing down, instead of
+// after they have exited. SIGINT or SIGTERM meanwhile stops it at once.
+void wait_for_run_writers_to_leave(Console& console, const sigset_t& stop_set) {
+  const timespec tick{0, 5'000'000};
+  while (console.run_writers() > 0) {
+    const int sig = sigtimedwait(&stop_set, nullptr, &tick);
+    if (sig == SIGINT || sig == SIGTERM) return;
+  }
+}
+}  // namespace
+
 int console_main(int argc, char** argv) {
   CLI::App app{"despin-console: live Foxglove WebSocket feed and operator page of despin's DDS topics (Cyclone DDS)"};
   ConsoleOptions o;
@@ -111,11 +126,14 @@ int console_main(int argc, char** argv) {
       std::fprintf(stderr, "despin-console: command token in %s (%s, mode 0600; POST /api/command with "
                    "Authorization: Bearer <token>)\n", token_file.c_str(), o.token->created() ? "made now" : "read");
     }
-    // SIGINT/SIGTERM blocked before any thread exists; the main loop takes them with sigtimedwait.
+    // SIGINT/SIGTERM (stop now) and SIGUSR1 (the run is stopping: stop once its processes'
+    // writers have left) blocked before any thread exists; the main loop takes them with
+    // sigtimedwait.
     sigset_t stop_set;
     sigemptyset(&stop_set);
     sigaddset(&stop_set, SIGINT);
     sigaddset(&stop_set, SIGTERM);
+    sigaddset(&stop_set, SIGUSR1);
     pthread_sigmask(SIG_BLOCK, &stop_set, nullptr);
 
     Console console(o);
@@ -123,10 +141,12 @@ int console_main(int argc, char** argv) {
                  o.server.address.c_str(), console.port(), o.server.address.c_str(), console.port());
     const auto t0 = std::chrono::steady_clock::now();
     const timespec tick{0, 200'000'000};
-    while (sigtimedwait(&stop_set, nullptr, &tick) < 0) {
+    int sig = -1;
+    while ((sig = sigtimedwait(&stop_set, nullptr, &tick)) < 0) {
       console.poll();
       if (duration_s > 0 && std::chrono::steady_clock::now() - t0 >= std::chrono::duration<double>(duration_s)) break;
     }
+    if (sig == SIGUSR1) wait_for_run_writers_to_leave(console, stop_set);
     console.stop();
     std::cout << counters_json(console) << std::endl;
     return 0;

@@ -44,6 +44,10 @@ std::string ConsoleProcess::description() const {
                 : "despin-console (not started)";
 }
 
+void ConsoleProcess::run_stopping() {
+  if (child_) child_->signal(SIGUSR1);
+}
+
 void ConsoleProcess::stop(double timeout_s) {
   if (!child_) return;
   child_->signal(SIGINT);

@@ -20,6 +20,9 @@ class ConsoleProcess {
   bool running();
   std::string url() const;          // http://127.0.0.1:PORT/
   std::string description() const;  // "despin-console (pid N) exited with status 1"
+  // SIGUSR1 with the run's STOP: the console stops by itself once the services' writers have
+  // left (it has their last samples then), in parallel with their teardown.
+  void run_stopping();
   // SIGINT (the console drains its clients and prints its counters), SIGKILL after timeout_s.
   void stop(double timeout_s);
   // summary.json "console": url, clean exit, the console's counters.

@@ -284,6 +284,7 @@ class DistributedRun {
       } catch (const std::exception& e) {
         std::cerr << "despin run: RunControl STOP: " << e.what() << std::endl;
       }
+      if (console_) console_->run_stopping();  // it stops once the services' writers have left
       for (const auto& what : services_.stop(t_.stop_s, t_.terminate_s))
         if (started_) std::cerr << "despin run: " << what << " while stopping" << std::endl;
       monitor_.take_status();  // the services' last heartbeats (final counters)
