@@ -11,7 +11,8 @@
 // of startup_s, wall_time_s = START to the end, stop_s) and the CPU the run's children used.
 // No WebSocket client is connected (bench_console measures forwarding to one).
 // DESPIN_BENCH_PAIRS pairs per settings (default 7); DESPIN_DOMAIN_ID (default 191 here); the
-// loopback profiles (set by default, deploy/dds). Insecure runs, as the integration tests.
+// loopback profiles (set by default, deploy/dds); DESPIN_BENCH_SERVICE_DIR the programs' folder
+// (default the build's bin/). Insecure runs, as the integration tests.
 #include <arpa/inet.h>
 #include <benchmark/benchmark.h>
 #include <netinet/in.h>
@@ -72,7 +73,10 @@ double load_average() {
 
 RunFigures one_run(const scenario::LoadedScenario& scn, const mission::StopRule& stop, bool console) {
   services::DistributedOptions opt;
-  opt.service_dir = DESPIN_BIN_DIR;
+  // DESPIN_BENCH_SERVICE_DIR: another folder of the despin-* programs (e.g. wrappers that run
+  // the console under another scheduling policy, docs/console.md); default the build's bin/.
+  const char* dir = std::getenv("DESPIN_BENCH_SERVICE_DIR");
+  opt.service_dir = dir && *dir ? dir : DESPIN_BIN_DIR;
   opt.console = console;
   opt.console_port = free_port();
   opt.console_counters_path = "/tmp/despin_bench_console_" + std::to_string(::getpid()) + ".json";
