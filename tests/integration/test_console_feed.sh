@@ -83,6 +83,19 @@ import json, sys
 c, m = json.load(open(sys.argv[1]))["distributed"]["console"], int(sys.argv[2])
 assert c["console_exited_cleanly"], c
 t = c["counters"]["topics"]
+# The supervisor tells it the run is stopping (SIGUSR1 with the STOP); it stops once the
+# services' writers have left, and still has every last sample of theirs.
 assert t["despin_TwinState"]["received"] == m + 1 and t["despin_PulseResult"]["received"] == m, t
+assert t["despin_AimCommand"]["received"] == m and t["despin_PointingDisturbance"]["received"] == m, t
+assert all(v["writers"] == 0 for k, v in t.items() if k in ("despin_TwinState", "despin_PulseResult")), t
 print(f"despin run --console: {c['url']}, {t['despin_PulseResult']['received']} PulseResults seen")
 PY
+
+# SIGUSR1 to a console with no run on the domain: no writer to wait for, so it stops at once,
+# cleanly, with its counters (the signal's default action would kill it).
+start_console usr1 --token-file "$WORK/console.token"
+kill -USR1 "$CONSOLE"
+wait_pid "$CONSOLE" 10
+wait "$CONSOLE" || fail "despin-console exited with status $? on SIGUSR1"
+python3 -c 'import json, sys; json.load(open(sys.argv[1]))["topics"]' "$WORK/usr1.json" || fail "no counters after SIGUSR1"
+echo "despin-console: SIGUSR1 without a run: stopped cleanly"
