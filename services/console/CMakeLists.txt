@@ -16,5 +16,5 @@ target_link_libraries(despin_console_alarms PUBLIC despin_scenario_proto PRIVATE
 add_library(despin_console STATIC console.cpp derived_feed.cpp mcap_playback.cpp run_commands.cpp alarm_watch.cpp)
 target_link_libraries(despin_console PUBLIC despin_console_net despin_console_alarms despin_cyclone despin_mcap despin_foxglove_scene
                       PRIVATE despin_topology despin_warnings)
-despin_add_program(NAME despin-console SOURCES main.cpp console_cli.cpp
+despin_add_program(NAME despin-console SOURCES main.cpp console_cli.cpp own_threads.cpp
                    LIBS despin_console despin_paths despin_security CLI11::CLI11)

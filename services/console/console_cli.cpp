@@ -17,6 +17,7 @@
 #include <iostream>
 
 #include "console.hpp"
+#include "own_threads.hpp"
 #include "paths/share_dir.hpp"
 #include "security/identity_files.hpp"
 
@@ -103,6 +104,10 @@ int console_main(int argc, char** argv) {
                  "the operator's command token: made (0600) when missing, refused when others may read it")
       ->default_str(token_file);
   app.add_flag("--allow-remote", allow_remote, "allow an --address outside 127.0.0.0/8 (operators on another host)");
+  bool below_run = false;
+  app.add_flag("--below-run", below_run,
+               "live: the console's own threads run SCHED_IDLE until it stops (Cyclone's keep normal "
+               "scheduling): a run's process never waits for them (despin run --console sets it)");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -139,6 +144,7 @@ int console_main(int argc, char** argv) {
     Console console(o);
     std::fprintf(stderr, "despin-console: operator page http://%s:%u/ , Foxglove WebSocket ws://%s:%u/\n",
                  o.server.address.c_str(), console.port(), o.server.address.c_str(), console.port());
+    if (below_run && o.mcap_path.empty()) set_own_threads_idle(true);
     const auto t0 = std::chrono::steady_clock::now();
     const timespec tick{0, 200'000'000};
     int sig = -1;
@@ -146,6 +152,9 @@ int console_main(int argc, char** argv) {
       console.poll();
       if (duration_s > 0 && std::chrono::steady_clock::now() - t0 >= std::chrono::duration<double>(duration_s)) break;
     }
+    // Stopping is the console's last work for the run: at its normal priority, so that a busy
+    // machine cannot hold its final take and exit past the supervisor's stop timeout.
+    if (below_run && o.mcap_path.empty()) set_own_threads_idle(false);
     if (sig == SIGUSR1) wait_for_run_writers_to_leave(console, stop_set);
     console.stop();
     std::cout << counters_json(console) << std::endl;

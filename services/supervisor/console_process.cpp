@@ -25,7 +25,8 @@ ConsoleProcess::ConsoleProcess(const std::string& dir, int port, std::string cou
 
 void ConsoleProcess::start(int domain_id, const std::string& security_dir) {
   ::setenv("DESPIN_DOMAIN_ID", std::to_string(domain_id).c_str(), 1);
-  std::vector<std::string> args{"--port", std::to_string(port_)};
+  // --below-run: its own threads SCHED_IDLE during the run (services/console/own_threads.hpp).
+  std::vector<std::string> args{"--port", std::to_string(port_), "--below-run"};
   // The operator's command token beside the run's outputs (OUT/console.token, 0600; docs/console.md).
   if (!counters_path_.empty())
     args.insert(args.end(), {"--token-file", (std::filesystem::path(counters_path_).parent_path() / "console.token").string()});

@@ -1,0 +1,41 @@
+#include "own_threads.hpp"
+
+#include <sched.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace despin::console {
+namespace {
+std::string first_line(const std::filesystem::path& p) {
+  std::ifstream f(p);
+  std::string s;
+  std::getline(f, s);
+  return s;
+}
+}  // namespace
+
+int set_own_threads_idle(bool idle) {
+  const std::string own = first_line("/proc/self/comm");
+  const sched_param param{};  // priority 0: the only one of SCHED_IDLE and SCHED_OTHER
+  const int self = static_cast<int>(gettid());
+  int n = 0;
+  for (const auto& task : std::filesystem::directory_iterator("/proc/self/task")) {
+    if (first_line(task.path() / "comm") != own) continue;  // a Cyclone thread (or one gone)
+    const int tid = std::stoi(task.path().filename().string());
+    if (tid == self) continue;  // the caller: the main loop, which takes the stop signals
+    if (sched_setscheduler(tid, idle ? SCHED_IDLE : SCHED_OTHER, &param) != 0) {
+      if (errno == ESRCH) continue;  // ended meanwhile
+      throw std::runtime_error("thread " + std::to_string(tid) + ": sched_setscheduler(" +
+                               (idle ? "SCHED_IDLE" : "SCHED_OTHER") + "): " + std::strerror(errno));
+    }
+    ++n;
+  }
+  return n;
+}
+
+}  // namespace despin::console
