@@ -17,6 +17,7 @@
 #include <iostream>
 
 #include "console.hpp"
+#include "own_threads.hpp"
 #include "paths/share_dir.hpp"
 #include "security/identity_files.hpp"
 
@@ -57,6 +58,21 @@ std::string counters_json(const Console& c) {
 
 }  // namespace
 
+namespace {
+// SIGUSR1 (`despin run --console` sends it with its RunControl STOP): the run's processes are
+// stopping, each after its readers (this console's among them) acknowledged its last samples.
+// Once every writer of theirs has left, everything they wrote is in this console's readers
+// (docs/console.md, "Stop"), so it stops then, while they are still tearing down, instead of
+// after they have exited. SIGINT or SIGTERM meanwhile stops it at once.
+void wait_for_run_writers_to_leave(Console& console, const sigset_t& stop_set) {
+  const timespec tick{0, 5'000'000};
+  while (console.run_writers() > 0) {
+    const int sig = sigtimedwait(&stop_set, nullptr, &tick);
+    if (sig == SIGINT || sig == SIGTERM) return;
+  }
+}
+}  // namespace
+
 int console_main(int argc, char** argv) {
   CLI::App app{"despin-console: live Foxglove WebSocket feed and operator page of despin's DDS topics (Cyclone DDS)"};
   ConsoleOptions o;
@@ -88,6 +104,10 @@ int console_main(int argc, char** argv) {
                  "the operator's command token: made (0600) when missing, refused when others may read it")
       ->default_str(token_file);
   app.add_flag("--allow-remote", allow_remote, "allow an --address outside 127.0.0.0/8 (operators on another host)");
+  bool below_run = false;
+  app.add_flag("--below-run", below_run,
+               "live: the console's own threads run SCHED_IDLE until it stops (Cyclone's keep normal "
+               "scheduling): a run's process never waits for them (despin run --console sets it)");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -111,22 +131,31 @@ int console_main(int argc, char** argv) {
       std::fprintf(stderr, "despin-console: command token in %s (%s, mode 0600; POST /api/command with "
                    "Authorization: Bearer <token>)\n", token_file.c_str(), o.token->created() ? "made now" : "read");
     }
-    // SIGINT/SIGTERM blocked before any thread exists; the main loop takes them with sigtimedwait.
+    // SIGINT/SIGTERM (stop now) and SIGUSR1 (the run is stopping: stop once its processes'
+    // writers have left) blocked before any thread exists; the main loop takes them with
+    // sigtimedwait.
     sigset_t stop_set;
     sigemptyset(&stop_set);
     sigaddset(&stop_set, SIGINT);
     sigaddset(&stop_set, SIGTERM);
+    sigaddset(&stop_set, SIGUSR1);
     pthread_sigmask(SIG_BLOCK, &stop_set, nullptr);
 
     Console console(o);
     std::fprintf(stderr, "despin-console: operator page http://%s:%u/ , Foxglove WebSocket ws://%s:%u/\n",
                  o.server.address.c_str(), console.port(), o.server.address.c_str(), console.port());
+    if (below_run && o.mcap_path.empty()) set_own_threads_idle(true);
     const auto t0 = std::chrono::steady_clock::now();
     const timespec tick{0, 200'000'000};
-    while (sigtimedwait(&stop_set, nullptr, &tick) < 0) {
+    int sig = -1;
+    while ((sig = sigtimedwait(&stop_set, nullptr, &tick)) < 0) {
       console.poll();
       if (duration_s > 0 && std::chrono::steady_clock::now() - t0 >= std::chrono::duration<double>(duration_s)) break;
     }
+    // Stopping is the console's last work for the run: at its normal priority, so that a busy
+    // machine cannot hold its final take and exit past the supervisor's stop timeout.
+    if (below_run && o.mcap_path.empty()) set_own_threads_idle(false);
+    if (sig == SIGUSR1) wait_for_run_writers_to_leave(console, stop_set);
     console.stop();
     std::cout << counters_json(console) << std::endl;
     return 0;
