@@ -76,6 +76,10 @@ class AlarmRules {
   // history and heartbeats forgotten. Alarms stay; the next evaluate() clears those whose
   // condition is gone.
   void new_run(Limits limits);
+  // The first run announced to this console: its limits; what was heard stays (its services'
+  // heartbeats can come before the announcement: a supervisor's endpoints may be discovered
+  // after its services' are).
+  void set_limits(Limits limits) { limits_ = limits; }
   const Limits& limits() const { return limits_; }
 
   void on_twin_state(std::uint64_t seq, double t_s, const std::array<double, 3>& omega_B_rad_s);

@@ -112,25 +112,43 @@ void AlarmWatch::loop() {
 }
 
 void AlarmWatch::take() {
-  bool new_run = false;
+  // Each run's supervisor announces from a writer of its own, and may announce twice (once
+  // more for the recorder): a new run is a new writer. The first run this console sees keeps
+  // the heartbeats heard before its announcement arrived (they are its services').
+  bool announced = false, new_run = false;
   std::string scenario_text;
-  take_all<despin_ScenarioAnnouncement>(scenario_reader_, [&](const despin_ScenarioAnnouncement& s) {
-    new_run = true;  // each run's supervisor announces afresh (a new writer, a new sample)
-    scenario_text = s.scenario_text ? s.scenario_text : "";
-    target_id_ = s.target_id ? s.target_id : "";
-  });
-  if (new_run) {
+  for (;;) {
+    void* samples[kTake] = {};
+    dds_sample_info_t infos[kTake];
+    const dds_return_t n = dds_take(scenario_reader_, samples, infos, kTake, kTake);
+    if (n <= 0) break;
+    for (dds_return_t i = 0; i < n; ++i) {
+      if (!infos[i].valid_data) continue;
+      const auto& s = *static_cast<const despin_ScenarioAnnouncement*>(samples[i]);
+      announced = true;
+      new_run = new_run || (announcer_ != 0 && infos[i].publication_handle != announcer_);
+      announcer_ = infos[i].publication_handle;
+      scenario_text = s.scenario_text ? s.scenario_text : "";
+      target_id_ = s.target_id ? s.target_id : "";
+    }
+    dds_return_loan(scenario_reader_, samples, n);
+  }
+  if (announced) {
     alarms::Limits limits = alarms::default_limits();
     try {
       limits = alarms::limits_from_scenario_text(scenario_text);
     } catch (const std::exception& e) {
       std::cerr << "despin-console: alarms: " << e.what() << "; the default limits apply\n";
     }
-    // The old run's alarms clear on the old writer; the new run's recording starts without them.
-    rules_.new_run(limits);
-    for (const auto& a : rules_.evaluate(now_utc_ns())) publish(a);
-    dds_delete(alarm_writer_);
-    alarm_writer_ = make_alarm_writer();
+    if (!new_run) {
+      rules_.set_limits(limits);
+    } else {
+      // The old run's alarms clear on the old writer; the new run's recording starts without them.
+      rules_.new_run(limits);
+      for (const auto& a : rules_.evaluate(now_utc_ns())) publish(a);
+      dds_delete(alarm_writer_);
+      alarm_writer_ = make_alarm_writer();
+    }
   }
   take_all<despin_TwinState>(state_reader_, [&](const despin_TwinState& s) {
     rules_.on_twin_state(s.seq, s.t_s, {s.omega_BN_B_rad_s[0], s.omega_BN_B_rad_s[1], s.omega_BN_B_rad_s[2]});

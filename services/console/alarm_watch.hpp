@@ -57,6 +57,7 @@ class AlarmWatch {
   dds_entity_t alarm_topic_ = 0, alarm_writer_ = 0;
   alarms::AlarmRules rules_;
   std::string target_id_;
+  dds_instance_handle_t announcer_ = 0;  // the writer of the last ScenarioAnnouncement taken (0: none yet)
   std::uint64_t seq_ = 0;
   Counters counters_;
   std::atomic<bool> stop_{false};

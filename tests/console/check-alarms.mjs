@@ -2,7 +2,7 @@
 // download), during a distributed lockstep run:
 //   node check-alarms.mjs PAGE_URL SIGNAL_DIR DONE_FILE SCREENSHOT_PREFIX TOKEN_FILE
 // 1. loads the page from despin-console before the run and waits until it is live;
-// 2. once 20 pulses are drawn, writes SIGNAL_DIR/freeze-now (the test script freezes
+// 2. once 20 pulses are drawn and the tracer heard, writes SIGNAL_DIR/freeze-now (the test script freezes
 //    despin-tracer with SIGSTOP) and waits for the console's despin_Alarm
 //    service_silent/despin-tracer (RAISED, CRITICAL) in the page's alarm list, shown as an
 //    unacknowledged row; saves SCREENSHOT_PREFIX-alarm.png;
@@ -41,7 +41,11 @@ const clickAck = async () => {
   return page.evaluate(() => window.despinAlarms.last);
 };
 
-await page.waitForFunction(() => window.despin.lastPulseSeq >= 20, { timeout: 60000 }).catch(() => fail("no 20 pulses drawn within 60 s"));
+// And the tracer's heartbeat heard: a service frozen before the console has discovered it
+// (Fast DDS repeats a discovery message Cyclone dropped only after 1 s: docs/console.md) is one
+// the console never knew, so no silence of it can be raised.
+await page.waitForFunction(() => window.despin.lastPulseSeq >= 20 && window.despin.services.has("despin-tracer"),
+  { timeout: 60000 }).catch(() => fail("no 20 pulses drawn and no despin-tracer heartbeat within 60 s"));
 const frozenAt = BigInt(Date.now()) * 1000000n;  // an occurrence raised before the freeze (a starved beat) is not it
 writeFileSync(`${signalDir}/freeze-now`, "");
 await page.waitForFunction((id, t) => {

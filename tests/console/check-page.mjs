@@ -1,7 +1,7 @@
 // The operator page in headless Debian Chromium (puppeteer-core, no browser download) during
 // a distributed lockstep run: node check-page.mjs PAGE_URL RUN_DIR DONE_FILE SCREENSHOT_PREFIX [FREEZE_DIR]
 // 1. loads the page from despin-console before the run and waits until it is live;
-// 1b. with FREEZE_DIR: once 20 pulses are drawn it writes FREEZE_DIR/freeze-now (the test
+// 1b. with FREEZE_DIR: once 20 pulses are drawn and the tracer heard it writes FREEZE_DIR/freeze-now (the test
 //    script then freezes despin-tracer with SIGSTOP), waits until the services table flags
 //    despin-tracer silent, saves SCREENSHOT_PREFIX-silent.png and writes FREEZE_DIR/alarm-seen
 //    (the script resumes the tracer with SIGCONT and the run goes on);
@@ -41,8 +41,10 @@ const quiet = async (p) => {
   }
 };
 if (freezeDir) {
-  await page.waitForFunction(() => window.despin.lastPulseSeq >= 20, { timeout: 60000 })
-    .catch(() => fail("no 20 pulses drawn within 60 s"));
+  // And the tracer's heartbeat heard (as check-alarms.mjs: a service frozen before the console
+  // discovered it is one it never knew).
+  await page.waitForFunction(() => window.despin.lastPulseSeq >= 20 && window.despin.services.has("despin-tracer"),
+    { timeout: 60000 }).catch(() => fail("no 20 pulses drawn and no despin-tracer heartbeat within 60 s"));
   writeFileSync(`${freezeDir}/freeze-now`, "");
   await page.waitForFunction(() => window.despin.silent.includes("despin-tracer"), { timeout: 30000, polling: 100 })
     .catch(() => fail("the page did not flag the frozen despin-tracer within 30 s"));
