@@ -31,6 +31,7 @@ RunMonitor::RunMonitor(dds::Participant& p, Wakeup& wakeup, const scenario::Load
       status_in_(p), operator_in_(p), wakeup_(wakeup), scn_(scn), run_(run),
       join_({.lockstep = scn.proto.run().pacing() == scenario::PACING_LOCKSTEP, .max_seq = max_pulses + 1}),
       truth_join_({.lockstep = true, .max_seq = max_pulses + 1}) {
+  max_seq_ = max_pulses + 1;
   target_id_ = scn.proto.target().name().empty() ? scn.proto.name() : scn.proto.target().name();
   if (run_.closed_loop) truth_in_.emplace(p);
   // Real time: the per-seq tables never grow inside a slot (a reallocation copies the run so
@@ -221,25 +222,38 @@ bool RunMonitor::on_truth(const despin::PlantTruth& t) {
 
 bool RunMonitor::take_samples() {
   bool any = false;
-  const std::string& id = target_id_;
-  while (auto s = take_valid(state_in_, rejected_, [&](const auto& x) { return check_twin_state(x, id); })) {
+  // A sample numbered past the run's last pulse is no sample of this run (a forging or faulty
+  // peer: test_validation.sh's answers the last TwinState k with an AimCommand k + 1): refused
+  // and counted, as the services refuse it, not the run's end.
+  const auto in_run = [this](auto check) {
+    return [this, check](const auto& x) -> Rejection {
+      if (x.seq() > max_seq_) return Rejection("unexpected_seq");
+      return check(x, target_id_);
+    };
+  };
+  const auto state_ok = in_run([](const auto& x, const std::string& t) { return check_twin_state(x, t); });
+  while (auto s = take_valid(state_in_, rejected_, state_ok)) {
     any = true;
     on_state(*s, true);
   }
-  while (auto d = take_valid(disturbance_in_, rejected_, [&](const auto& x) { return check_disturbance(x, id); })) {
+  const auto disturbance_ok = in_run([](const auto& x, const std::string& t) { return check_disturbance(x, t); });
+  while (auto d = take_valid(disturbance_in_, rejected_, disturbance_ok)) {
     any = true;
     arrivals_.disturbance(d->seq(), now_ns());
   }
-  while (auto a = take_valid(aim_in_, rejected_, [&](const auto& x) { return check_aim(x, id); })) {
+  const auto aim_ok = in_run([](const auto& x, const std::string& t) { return check_aim(x, t); });
+  while (auto a = take_valid(aim_in_, rejected_, aim_ok)) {
     any = true;
     on_aim(*a, true);
   }
-  while (auto r = take_valid(pulse_in_, rejected_, [&](const auto& x) { return check_pulse(x, id); })) {
+  const auto pulse_ok = in_run([](const auto& x, const std::string& t) { return check_pulse(x, t); });
+  while (auto r = take_valid(pulse_in_, rejected_, pulse_ok)) {
     any = true;
     on_result(*r, true);
   }
   if (truth_in_) {
-    while (auto t = take_valid(*truth_in_, rejected_, [&](const auto& x) { return check_plant_truth(x, id); })) {
+    const auto truth_ok = in_run([](const auto& x, const std::string& t) { return check_plant_truth(x, t); });
+    while (auto t = take_valid(*truth_in_, rejected_, truth_ok)) {
       any = true;
       on_truth(*t);
     }
@@ -251,13 +265,20 @@ uint64_t RunMonitor::take_from_recording(const std::string& mcap_path) {
   const mcap::Reader rec = mcap::Reader::open(mcap_path);
   const std::string& id = target_id_;
   uint64_t added = 0;
-  // The same content checks as the live readers (the recording holds every writer's samples).
+  // The same content and seq checks as the live readers (the recording holds every writer's
+  // samples, a forging peer's too).
   RecordedSampleHandlers on;
-  on.state = [&](const despin::TwinState& s) { added += !check_twin_state(s, id) && on_state(s, false); };
-  on.aim = [&](const despin::AimCommand& a) { added += !check_aim(a, id) && on_aim(a, false); };
-  on.result = [&](const despin::PulseResult& r) { added += !check_pulse(r, id) && on_result(r, false); };
+  on.state = [&](const despin::TwinState& s) {
+    added += s.seq() <= max_seq_ && !check_twin_state(s, id) && on_state(s, false);
+  };
+  on.aim = [&](const despin::AimCommand& a) { added += a.seq() <= max_seq_ && !check_aim(a, id) && on_aim(a, false); };
+  on.result = [&](const despin::PulseResult& r) {
+    added += r.seq() <= max_seq_ && !check_pulse(r, id) && on_result(r, false);
+  };
   if (run_.closed_loop)
-    on.truth = [&](const despin::PlantTruth& t) { added += !check_plant_truth(t, id) && on_truth(t); };
+    on.truth = [&](const despin::PlantTruth& t) {
+      added += t.seq() <= max_seq_ && !check_plant_truth(t, id) && on_truth(t);
+    };
   for_each_recorded_sample(rec, on);
   return added;
 }

@@ -124,6 +124,7 @@ class RunMonitor {
   const scenario::LoadedScenario& scn_;
   topology::RunSet run_;
   std::string target_id_;
+  uint64_t max_seq_ = 0;  // the run's last pulse-cycle seq (the end-of-run state's)
   uint64_t command_seq_ = 0;
   bool announced_ = false;
   mission::PulseJoiner join_;        // the twin's pulses
