@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <iostream>
 #include <thread>
+#include <type_traits>
 
 #include "dds/scenario_hash.hpp"
 
@@ -22,6 +23,20 @@ using Clock = std::chrono::steady_clock;
 template <class T>
 void grow_to(std::vector<std::optional<T>>& v, uint64_t seq) {
   if (seq >= v.size()) v.resize(seq + 1);
+}
+
+// The supervisor's judge of a pulse-cycle sample, live and from the recording: a sample
+// numbered past the run's last pulse is no sample of this run (a forging or faulty peer:
+// test_validation.sh's answers the last TwinState k with an AimCommand k + 1), refused as the
+// services refuse it rather than the run's end; then the topic's content check.
+template <class T>
+Rejection of_this_run(const T& x, uint64_t max_seq, const std::string& target_id) {
+  if (x.seq() > max_seq) return Rejection("unexpected_seq");
+  if constexpr (std::is_same_v<T, despin::TwinState>) return check_twin_state(x, target_id);
+  if constexpr (std::is_same_v<T, despin::PointingDisturbance>) return check_disturbance(x, target_id);
+  if constexpr (std::is_same_v<T, despin::AimCommand>) return check_aim(x, target_id);
+  if constexpr (std::is_same_v<T, despin::PulseResult>) return check_pulse(x, target_id);
+  if constexpr (std::is_same_v<T, despin::PlantTruth>) return check_plant_truth(x, target_id);
 }
 }  // namespace
 
@@ -222,38 +237,25 @@ bool RunMonitor::on_truth(const despin::PlantTruth& t) {
 
 bool RunMonitor::take_samples() {
   bool any = false;
-  // A sample numbered past the run's last pulse is no sample of this run (a forging or faulty
-  // peer: test_validation.sh's answers the last TwinState k with an AimCommand k + 1): refused
-  // and counted, as the services refuse it, not the run's end.
-  const auto in_run = [this](auto check) {
-    return [this, check](const auto& x) -> Rejection {
-      if (x.seq() > max_seq_) return Rejection("unexpected_seq");
-      return check(x, target_id_);
-    };
-  };
-  const auto state_ok = in_run([](const auto& x, const std::string& t) { return check_twin_state(x, t); });
-  while (auto s = take_valid(state_in_, rejected_, state_ok)) {
+  const auto ok = [this](const auto& x) { return of_this_run(x, max_seq_, target_id_); };
+  while (auto s = take_valid(state_in_, rejected_, ok)) {
     any = true;
     on_state(*s, true);
   }
-  const auto disturbance_ok = in_run([](const auto& x, const std::string& t) { return check_disturbance(x, t); });
-  while (auto d = take_valid(disturbance_in_, rejected_, disturbance_ok)) {
+  while (auto d = take_valid(disturbance_in_, rejected_, ok)) {
     any = true;
     arrivals_.disturbance(d->seq(), now_ns());
   }
-  const auto aim_ok = in_run([](const auto& x, const std::string& t) { return check_aim(x, t); });
-  while (auto a = take_valid(aim_in_, rejected_, aim_ok)) {
+  while (auto a = take_valid(aim_in_, rejected_, ok)) {
     any = true;
     on_aim(*a, true);
   }
-  const auto pulse_ok = in_run([](const auto& x, const std::string& t) { return check_pulse(x, t); });
-  while (auto r = take_valid(pulse_in_, rejected_, pulse_ok)) {
+  while (auto r = take_valid(pulse_in_, rejected_, ok)) {
     any = true;
     on_result(*r, true);
   }
   if (truth_in_) {
-    const auto truth_ok = in_run([](const auto& x, const std::string& t) { return check_plant_truth(x, t); });
-    while (auto t = take_valid(*truth_in_, rejected_, truth_ok)) {
+    while (auto t = take_valid(*truth_in_, rejected_, ok)) {
       any = true;
       on_truth(*t);
     }
@@ -263,22 +265,15 @@ bool RunMonitor::take_samples() {
 
 uint64_t RunMonitor::take_from_recording(const std::string& mcap_path) {
   const mcap::Reader rec = mcap::Reader::open(mcap_path);
-  const std::string& id = target_id_;
   uint64_t added = 0;
-  // The same content and seq checks as the live readers (the recording holds every writer's
-  // samples, a forging peer's too).
+  // The same judge as the live readers (the recording holds every writer's samples, a forging
+  // peer's too).
+  const auto ok = [this](const auto& x) { return !of_this_run(x, max_seq_, target_id_); };
   RecordedSampleHandlers on;
-  on.state = [&](const despin::TwinState& s) {
-    added += s.seq() <= max_seq_ && !check_twin_state(s, id) && on_state(s, false);
-  };
-  on.aim = [&](const despin::AimCommand& a) { added += a.seq() <= max_seq_ && !check_aim(a, id) && on_aim(a, false); };
-  on.result = [&](const despin::PulseResult& r) {
-    added += r.seq() <= max_seq_ && !check_pulse(r, id) && on_result(r, false);
-  };
-  if (run_.closed_loop)
-    on.truth = [&](const despin::PlantTruth& t) {
-      added += t.seq() <= max_seq_ && !check_plant_truth(t, id) && on_truth(t);
-    };
+  on.state = [&](const despin::TwinState& s) { added += ok(s) && on_state(s, false); };
+  on.aim = [&](const despin::AimCommand& a) { added += ok(a) && on_aim(a, false); };
+  on.result = [&](const despin::PulseResult& r) { added += ok(r) && on_result(r, false); };
+  if (run_.closed_loop) on.truth = [&](const despin::PlantTruth& t) { added += ok(t) && on_truth(t); };
   for_each_recorded_sample(rec, on);
   return added;
 }
