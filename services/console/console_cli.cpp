@@ -1,7 +1,7 @@
 // despin-console: the ground station's live feed (docs/console.md).
 //   despin-console [--address 127.0.0.1] [--port 8765] [--topics A,B] [--page-dir DIR]
 //                  [--mcap FILE [--rate R] [--paused]] [--history S] [--history-mb MB] [--security-dir DIR] [--duration S]
-//                  [--token-file FILE] [--allow-remote] [--take-interval MS]
+//                  [--token-file FILE] [--allow-remote] [--take-interval MS] [--below-run] [--ready-fd FD]
 // Stops on SIGINT/SIGTERM (or after --duration) and prints one JSON line of counters.
 #include "console_cli.hpp"
 
@@ -9,6 +9,9 @@
 #include <utility>
 #include <boost/asio/ip/address.hpp>
 #include <nlohmann/json.hpp>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 #include <csignal>
 #include <cstdlib>
@@ -64,6 +67,10 @@ namespace {
 // Once every writer of theirs has left, everything they wrote is in this console's readers
 // (docs/console.md, "Stop"), so it stops then, while they are still tearing down, instead of
 // after they have exited. SIGINT or SIGTERM meanwhile stops it at once.
+// --below-run, from the run's START: the nice value of the console's processes in `despin run`
+// before session 8 (services/supervisor/console_process.cpp).
+constexpr int kBelowRunNice = 10;
+
 void wait_for_run_writers_to_leave(Console& console, const sigset_t& stop_set) {
   const timespec tick{0, 5'000'000};
   while (console.run_writers() > 0) {
@@ -107,7 +114,13 @@ int console_main(int argc, char** argv) {
   bool below_run = false;
   app.add_flag("--below-run", below_run,
                "live: the console's own threads run SCHED_IDLE until it stops (Cyclone's keep normal "
-               "scheduling): a run's process never waits for them (despin run --console sets it)");
+               "scheduling), and at SIGUSR2 (the run started) every thread goes to nice 10: a run's "
+               "process never waits for them (despin run --console sets it)");
+  int ready_fd = -1;
+  app.add_option("--ready-fd", ready_fd,
+                 "write one line to this open descriptor once the participant, the readers and the page are up, "
+                 "then close it (despin run --console waits for it)")
+      ->check(CLI::Range(0, 1 << 20));
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -117,6 +130,8 @@ int console_main(int argc, char** argv) {
     if (!addr.is_loopback() && !allow_remote)
       throw std::invalid_argument("--address " + o.server.address +
                                   " is not a loopback address (127.0.0.0/8, ::1); --allow-remote permits it");
+    if (ready_fd >= 0 && fcntl(ready_fd, F_GETFD) < 0)
+      throw std::invalid_argument("--ready-fd " + std::to_string(ready_fd) + " is not an open file descriptor");
     o.server.port = static_cast<std::uint16_t>(port);
     o.take_interval = std::chrono::milliseconds(take_ms);
     o.server.history_age = std::chrono::seconds(static_cast<long>(history_s));
@@ -131,24 +146,36 @@ int console_main(int argc, char** argv) {
       std::fprintf(stderr, "despin-console: command token in %s (%s, mode 0600; POST /api/command with "
                    "Authorization: Bearer <token>)\n", token_file.c_str(), o.token->created() ? "made now" : "read");
     }
-    // SIGINT/SIGTERM (stop now) and SIGUSR1 (the run is stopping: stop once its processes'
-    // writers have left) blocked before any thread exists; the main loop takes them with
-    // sigtimedwait.
+    // SIGINT/SIGTERM (stop now), SIGUSR1 (the run is stopping: stop once its processes'
+    // writers have left) and SIGUSR2 (the run started) blocked before any thread exists; the
+    // main loop takes them with sigtimedwait.
     sigset_t stop_set;
     sigemptyset(&stop_set);
     sigaddset(&stop_set, SIGINT);
     sigaddset(&stop_set, SIGTERM);
     sigaddset(&stop_set, SIGUSR1);
+    sigaddset(&stop_set, SIGUSR2);  // the run started (--below-run: below it from now on)
     pthread_sigmask(SIG_BLOCK, &stop_set, nullptr);
 
     Console console(o);
     std::fprintf(stderr, "despin-console: operator page http://%s:%u/ , Foxglove WebSocket ws://%s:%u/\n",
                  o.server.address.c_str(), console.port(), o.server.address.c_str(), console.port());
     if (below_run && o.mcap_path.empty()) set_own_threads_idle(true);
+    if (ready_fd >= 0) {
+      std::signal(SIGPIPE, SIG_IGN);  // a reader already gone gets EPIPE, not the console's death
+      (void)!write(ready_fd, "ready\n", 6);
+      close(ready_fd);
+    }
     const auto t0 = std::chrono::steady_clock::now();
     const timespec tick{0, 200'000'000};
     int sig = -1;
-    while ((sig = sigtimedwait(&stop_set, nullptr, &tick)) < 0) {
+    for (;;) {
+      sig = sigtimedwait(&stop_set, nullptr, &tick);
+      if (sig == SIGUSR2) {
+        if (below_run && o.mcap_path.empty()) set_all_threads_nice(kBelowRunNice);
+        continue;
+      }
+      if (sig >= 0) break;
       console.poll();
       if (duration_s > 0 && std::chrono::steady_clock::now() - t0 >= std::chrono::duration<double>(duration_s)) break;
     }

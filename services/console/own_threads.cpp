@@ -1,6 +1,7 @@
 #include "own_threads.hpp"
 
 #include <sched.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -32,6 +33,20 @@ int set_own_threads_idle(bool idle) {
       if (errno == ESRCH) continue;  // ended meanwhile
       throw std::runtime_error("thread " + std::to_string(tid) + ": sched_setscheduler(" +
                                (idle ? "SCHED_IDLE" : "SCHED_OTHER") + "): " + std::strerror(errno));
+    }
+    ++n;
+  }
+  return n;
+}
+
+int set_all_threads_nice(int nice) {
+  int n = 0;
+  for (const auto& task : std::filesystem::directory_iterator("/proc/self/task")) {
+    const int tid = std::stoi(task.path().filename().string());
+    if (setpriority(PRIO_PROCESS, static_cast<id_t>(tid), nice) != 0) {
+      if (errno == ESRCH) continue;  // ended meanwhile
+      throw std::runtime_error("thread " + std::to_string(tid) + ": setpriority(nice " + std::to_string(nice) +
+                               "): " + std::strerror(errno));
     }
     ++n;
   }

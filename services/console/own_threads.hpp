@@ -5,7 +5,8 @@
 // threads are SCHED_IDLE, so a run's process that wakes always takes the CPU from them (on a 2-core
 // machine a nice-10 thread that has started keeps its core for its time slice, and the pulse
 // cycle waited; docs/console.md, "Performance"), while Cyclone's threads keep the process's
-// normal scheduling and acknowledge the services' samples on time.
+// normal scheduling and acknowledge the services' samples on time. From the run's START every
+// thread of the console is at nice 10 (until then at the starting nice, for discovery).
 #pragma once
 
 #include <string>
@@ -18,5 +19,11 @@ namespace despin::console {
 // keeps its scheduling, so a busy machine does not delay the console's stop.
 // Returns how many threads it set; throws naming the thread when the kernel refuses.
 int set_own_threads_idle(bool idle);
+
+// Sets every thread of this process, Cyclone's too, to this nice value (--below-run, at the
+// run's START: discovery ran at the starting priority, the run's pulses come first from then
+// on; docs/console.md, "The START acknowledgement"). Raising the value needs no privilege.
+// Returns how many threads it set; throws naming the thread when the kernel refuses.
+int set_all_threads_nice(int nice);
 
 }  // namespace despin::console

@@ -19,7 +19,7 @@
 namespace despin::services {
 
 ChildProcess::ChildProcess(std::string name, std::string path, std::vector<std::string> args,
-                           const std::string& stdout_path, int nice)
+                           const std::string& stdout_path, int nice, int inherited_fd)
     : name_(std::move(name)) {
   int out_fd = -1;
   if (!stdout_path.empty()) {
@@ -45,7 +45,7 @@ ChildProcess::ChildProcess(std::string name, std::string path, std::vector<std::
     prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (getppid() != parent) _exit(127);  // the parent died before prctl took effect
     StopSignals::unblock_in_child();
-    if (nice > 0) {  // inherited by every thread the program starts
+    if (nice >= 0) {  // inherited by every thread the program starts
       const sched_param normal{};
       if (sched_setscheduler(0, SCHED_OTHER, &normal) != 0 || setpriority(PRIO_PROCESS, 0, nice) != 0) {
         const int err = errno;  // said by the parent like a failed exec
@@ -59,6 +59,11 @@ ChildProcess::ChildProcess(std::string name, std::string path, std::vector<std::
     // the rig held the supervisor's bound ports, and a killed supervisor's ports stayed bound by
     // its children until they exited.
     close_range(3, ~0U, CLOSE_RANGE_CLOEXEC);
+    if (inherited_fd >= 0 && fcntl(inherited_fd, F_SETFD, 0) != 0) {
+      const int err = errno;
+      (void)!write(fds[1], &err, sizeof err);
+      _exit(127);
+    }
     execv(argv[0], argv.data());
     const int err = errno;
     (void)!write(fds[1], &err, sizeof err);

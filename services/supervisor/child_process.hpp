@@ -15,10 +15,12 @@ class ChildProcess {
  public:
   // Starts `path` with `args` (argv[1..]); throws naming the path if it cannot be executed.
   // A non-empty `stdout_path` receives the child's standard output (truncated first).
-  // nice > 0: the child runs below its parent, with normal (SCHED_OTHER) scheduling whatever
-  // the parent's and this nice value (an observer that must never take a core from the run).
+  // nice >= 0: the child runs with normal (SCHED_OTHER) scheduling at this nice value whatever
+  // the parent's (an observer that must never take a core from the run); < 0: inherited.
+  // inherited_fd >= 0: that one descriptor of the parent's crosses exec too, under its own
+  // number (a readiness pipe the child is told of in `args`).
   ChildProcess(std::string name, std::string path, std::vector<std::string> args,
-               const std::string& stdout_path = "", int nice = 0);
+               const std::string& stdout_path = "", int nice = -1, int inherited_fd = -1);
   ~ChildProcess();  // a child still running is killed (SIGKILL) and reaped
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;

@@ -2,19 +2,32 @@
 
 #include "counters_file.hpp"
 
+#include <fcntl.h>
+#include <poll.h>
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <stdexcept>
 #include <vector>
 
 namespace despin::services {
 
 namespace {
-constexpr int kConsoleNice = 10;
+// Discovery at normal priority, the run below it: the console starts at nice 0 and puts all its
+// threads (Cyclone's too) at nice 10 when the run starts (SIGUSR2, run_started). At nice 10 from the
+// start, its discovery of the services' participants lagged their endpoint announcements on a
+// loaded machine and Cyclone dropped those (1 run in 8 at load 6: a service's writer unmatched,
+// its last samples unacknowledged, its stop 5 s late; docs/console.md, "The START
+// acknowledgement").
+constexpr int kConsoleStartNice = 0;
 }  // namespace
 
 ConsoleProcess::ConsoleProcess(const std::string& dir, int port, std::string counters_path)
@@ -23,17 +36,49 @@ ConsoleProcess::ConsoleProcess(const std::string& dir, int port, std::string cou
     throw std::runtime_error("despin-console not found or not executable: " + path_ + " (build it, or run without --console)");
 }
 
+ConsoleProcess::~ConsoleProcess() {
+  if (ready_fd_ >= 0) close(ready_fd_);
+}
+
 void ConsoleProcess::start(int domain_id, const std::string& security_dir) {
   ::setenv("DESPIN_DOMAIN_ID", std::to_string(domain_id).c_str(), 1);
+  int fds[2];
+  if (pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe2: ") + std::strerror(errno));
+  ready_fd_ = fds[0];
   // --below-run: its own threads SCHED_IDLE during the run (services/console/own_threads.hpp).
-  std::vector<std::string> args{"--port", std::to_string(port_), "--below-run"};
+  std::vector<std::string> args{"--port", std::to_string(port_), "--below-run", "--ready-fd", std::to_string(fds[1])};
   // The operator's command token beside the run's outputs (OUT/console.token, 0600; docs/console.md).
   if (!counters_path_.empty())
     args.insert(args.end(), {"--token-file", (std::filesystem::path(counters_path_).parent_path() / "console.token").string()});
   if (!security_dir.empty()) args.insert(args.end(), {"--security-dir", security_dir});
-  // Below the run: the pulse cycle's processes come first on a shared machine, the console
-  // takes what CPU they leave (its readers are deep; docs/console.md, "Performance").
-  child_ = std::make_unique<ChildProcess>("despin-console", path_, args, counters_path_, kConsoleNice);
+  try {
+    child_ = std::make_unique<ChildProcess>("despin-console", path_, args, counters_path_, kConsoleStartNice, fds[1]);
+  } catch (...) {
+    close(fds[1]);
+    throw;
+  }
+  close(fds[1]);  // the console's own copy is the only writer: EOF once it exits
+}
+
+bool ConsoleProcess::wait_ready(double timeout_s, const std::function<bool()>& stop_requested) {
+  using Clock = std::chrono::steady_clock;
+  const auto until = Clock::now() + std::chrono::milliseconds(static_cast<int64_t>(timeout_s * 1000));
+  for (;;) {
+    if (stop_requested()) return false;
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(until - Clock::now()).count();
+    if (left <= 0) throw std::runtime_error("despin-console not ready within " + std::to_string(timeout_s) + " s");
+    pollfd p{ready_fd_, POLLIN, 0};
+    const int n = poll(&p, 1, static_cast<int>(std::min<int64_t>(left, 50)));
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw std::runtime_error(std::string("despin-console readiness: poll: ") + std::strerror(errno));
+    if (n == 0) continue;
+    char c = 0;
+    const ssize_t got = read(ready_fd_, &c, 1);
+    if (got < 0 && errno == EINTR) continue;
+    if (got == 1) return true;  // its first byte: ready
+    child_->wait_exit(std::chrono::milliseconds(2000));  // EOF: it ended before it was ready
+    throw std::runtime_error(description() + " before it was ready");
+  }
 }
 
 bool ConsoleProcess::running() { return child_ && child_->running(); }
@@ -43,6 +88,10 @@ std::string ConsoleProcess::url() const { return "http://127.0.0.1:" + std::to_s
 std::string ConsoleProcess::description() const {
   return child_ ? "despin-console (pid " + std::to_string(child_->pid()) + ") " + child_->exit_description()
                 : "despin-console (not started)";
+}
+
+void ConsoleProcess::run_started() {
+  if (child_) child_->signal(SIGUSR2);
 }
 
 void ConsoleProcess::run_stopping() {

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <thread>
 
+#include "dds/loopback_guard.hpp"
 #include "dds/participant.hpp"
 #include "kit/service_shell.hpp"
 #include "kit/stop_signals.hpp"
@@ -48,13 +49,12 @@ class DistributedRun {
  public:
   DistributedRun(dds::Participant& p, Wakeup& wakeup, const scenario::LoadedScenario& scn,
                  const mission::StopRule& stop, const DistributedOptions& options, const HostPlacement& hosts,
-                 Clock::time_point begun)
+                 std::optional<ConsoleProcess>& console, Clock::time_point begun)
       : t_begin_(begun), participant_(p), wakeup_(wakeup), scn_(scn), stop_(stop), options_(options), t_(options.timeouts),
         run_(run_set(scn, options)), dir_(service_dir(options.service_dir)), hosts_(hosts),
         services_(dir_, services_for(scn)), monitor_(p, wakeup, scn, stop.max_pulses, run_),
-        recording_(dir_, options.record_path, options.security_dir, t_.discovery_s, t_.recorder_stop_s, launcher()) {
-    if (options.console) console_.emplace(dir_, options.console_port, options.console_counters_path);
-  }
+        recording_(dir_, options.record_path, options.security_dir, t_.discovery_s, t_.recorder_stop_s, launcher()),
+        console_(console) {}
 
   DistributedResult run(const mission::ProgressFn& progress) {
     try {
@@ -83,6 +83,7 @@ class DistributedRun {
       if (recording_.on()) monitor_.announce();
       if (options_.latency_probe && !lockstep()) probe_.emplace(options_.rt_priority);
       monitor_.command(despin::RUN_START);
+      if (console_) console_->run_started();  // below the run from now on
       monitor_.start_clock();
       t_start_ = Clock::now();
       startup_s_ = std::chrono::duration<double>(t_start_ - t_begin_).count();
@@ -190,10 +191,11 @@ class DistributedRun {
     }
   }
 
-  // The operator console listens before the services start; they wait for its readers.
+  // The operator console listens before the services start; they wait for its readers. An
+  // insecure run started it before this participant (run_distributed).
   void start_console() {
     if (!console_) return;
-    console_->start(participant_.domain_id(), options_.security_dir);
+    if (!console_->started()) console_->start(participant_.domain_id(), options_.security_dir);
     console_started_ = true;
     std::cerr << "despin run: operator console " << console_->url() << " (Foxglove WebSocket ws://127.0.0.1:"
               << options_.console_port << "/)" << std::endl;
@@ -337,7 +339,7 @@ class DistributedRun {
   ProcessGroup services_;
   RunMonitor monitor_;
   RunRecording recording_;
-  std::optional<ConsoleProcess> console_;
+  std::optional<ConsoleProcess>& console_;  // run_distributed's: it may start before the participant
   std::optional<MachineLatency> probe_;  // --latency-probe, real time
   std::vector<std::string> dead_;
   bool started_ = false;
@@ -355,6 +357,23 @@ std::vector<std::string> services_for(const scenario::LoadedScenario& scn) {
   return names;
 }
 
+namespace {
+DistributedResult run_on_own_participant(const scenario::LoadedScenario& scn, const mission::StopRule& stop,
+                                         const DistributedOptions& options, const HostPlacement& hosts,
+                                         std::optional<ConsoleProcess>& console, Wakeup& wakeup,
+                                         Clock::time_point begun, const mission::ProgressFn& progress) {
+  dds::ParticipantOptions po;
+  po.profile_file = hosts.active() ? hosts.host("despin").fastdds_profile : options.dds_profile;
+  po.allow_non_loopback = hosts.active();  // the rig profile: the host's rig address only
+  po.domain_id = options.domain_id;
+  po.name = "despin";  // its process in the topology: services take RunControl only from it
+  po.security_dir = options.security_dir;
+  dds::Participant participant(po);
+  DistributedRun run(participant, wakeup, scn, stop, options, hosts, console, begun);
+  return run.run(progress);
+}
+}  // namespace
+
 DistributedResult run_distributed(const scenario::LoadedScenario& scn, const mission::StopRule& stop,
                                   const DistributedOptions& options, const mission::ProgressFn& progress) {
   const Clock::time_point begun = Clock::now();
@@ -366,21 +385,31 @@ DistributedResult run_distributed(const scenario::LoadedScenario& scn, const mis
   // Before any thread exists (DDS, and the TBB / Embree workers of the target model below):
   // threads inherit the blocked stop signals, so only the sigwait thread receives Ctrl-C.
   StopSignals signals([&](int) { wakeup.request_stop(); });
-  {
-    // Refused before any service starts, with despin check's message: the optimiser would
-    // otherwise fail inside its first merit map. Also surfaces a mesh the services would refuse.
-    const mission::TargetModel model(scn);
-    mission::require_laser_outside_target(scn, model);
+  // An insecure run's console starts first (its start overlaps the target model's below) and
+  // the supervisor's participant only once the console's exists: a Cyclone participant that
+  // meets an existing Fast DDS one drops that one's first endpoint announcements (they overtake
+  // its participant's), and Fast DDS 2.9 repeats them only a second later, so the console took
+  // START a second late and every short run waited for it at STOP (docs/console.md, "The START
+  // acknowledgement"). Met the other way round, as the services meet it, the endpoints match
+  // at once. A secure run starts it after the services' first heartbeats (docs/security.md).
+  std::optional<ConsoleProcess> console;
+  if (options.console) console.emplace(service_dir(options.service_dir), options.console_port, options.console_counters_path);
+  const bool console_first = console && options.security_dir.empty();
+  if (console_first) console->start(options.domain_id >= 0 ? options.domain_id : dds::domain_id_from_env());
+  try {
+    {
+      // Refused before any service starts, with despin check's message: the optimiser would
+      // otherwise fail inside its first merit map. Also surfaces a mesh the services would refuse.
+      const mission::TargetModel model(scn);
+      mission::require_laser_outside_target(scn, model);
+    }
+    if (console_first && !console->wait_ready(options.timeouts.discovery_s, [&] { return wakeup.stop_requested(); }))
+      throw Interrupted("interrupted while despin-console started; nothing else was started");
+    return run_on_own_participant(scn, stop, options, hosts, console, wakeup, begun, progress);
+  } catch (...) {
+    if (console) console->stop(options.timeouts.stop_s);  // no-op once the run stopped it
+    throw;
   }
-  dds::ParticipantOptions po;
-  po.profile_file = hosts.active() ? hosts.host("despin").fastdds_profile : options.dds_profile;
-  po.allow_non_loopback = hosts.active();  // the rig profile: the host's rig address only
-  po.domain_id = options.domain_id;
-  po.name = "despin";  // its process in the topology: services take RunControl only from it
-  po.security_dir = options.security_dir;
-  dds::Participant participant(po);
-  DistributedRun run(participant, wakeup, scn, stop, options, hosts, begun);
-  return run.run(progress);
 }
 
 }  // namespace despin::services

@@ -99,3 +99,29 @@ wait_pid "$CONSOLE" 10
 wait "$CONSOLE" || fail "despin-console exited with status $? on SIGUSR1"
 python3 -c 'import json, sys; json.load(open(sys.argv[1]))["topics"]' "$WORK/usr1.json" || fail "no counters after SIGUSR1"
 echo "despin-console: SIGUSR1 without a run: stopped cleanly"
+
+# --ready-fd (how `despin run --console` knows the console is up before its own participant
+# exists): one line on the descriptor once the participant, the readers and the page are up,
+# so the page answers at that moment; a descriptor that is not open is refused with its name.
+python3 - "$BIN/despin-console" "$WORK/console.token" "$WORK/ready.err" <<'PY' || fail "despin-console --ready-fd"
+import os, re, select, signal, socket, subprocess, sys
+console, token, err_path = sys.argv[1:4]
+r, w = os.pipe()
+err = open(err_path, "w")
+p = subprocess.Popen([console, "--port", "0", "--token-file", token, "--ready-fd", str(w)], pass_fds=(w,),
+                     stdout=subprocess.DEVNULL, stderr=err)
+os.close(w)
+assert select.select([r], [], [], 30)[0], "no readiness line within 30 s"
+assert os.read(r, 64) == b"ready\n"
+port = int(re.search(r"ws://127\.0\.0\.1:(\d+)/", open(err_path).read()).group(1))
+s = socket.create_connection(("127.0.0.1", port), timeout=5)
+s.sendall(b"GET / HTTP/1.1\r\nHost: x\r\n\r\n")
+assert s.recv(4096).startswith(b"HTTP/1.1 200"), "the page did not answer once ready"
+s.close()
+assert os.read(r, 64) == b"", "the console kept its end of the readiness pipe open"
+p.send_signal(signal.SIGTERM)
+assert p.wait(10) == 0
+bad = subprocess.run([console, "--port", "0", "--token-file", token, "--ready-fd", "57"], capture_output=True, text=True, timeout=30)
+assert bad.returncode != 0 and "--ready-fd 57 is not an open file descriptor" in bad.stderr, (bad.returncode, bad.stderr)
+print("despin-console --ready-fd: ready once the page answers; a closed descriptor refused")
+PY
