@@ -13,7 +13,8 @@ add_library(despin_console_alarms STATIC alarm_rules.cpp)
 target_include_directories(despin_console_alarms PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${DESPIN_SOURCE_DIR}/common)
 target_link_libraries(despin_console_alarms PUBLIC despin_scenario_proto PRIVATE despin_warnings)
 # despin_console: the DDS side (raw CDR readers of the topology's topics) feeding the server.
-add_library(despin_console STATIC console.cpp derived_feed.cpp mcap_playback.cpp run_commands.cpp alarm_watch.cpp)
+add_library(despin_console STATIC console.cpp derived_feed.cpp mcap_playback.cpp run_commands.cpp alarm_watch.cpp
+            run_participants.cpp)
 target_link_libraries(despin_console PUBLIC despin_console_net despin_console_alarms despin_cyclone despin_mcap despin_foxglove_scene
                       PRIVATE despin_topology despin_warnings)
 despin_add_program(NAME despin-console SOURCES main.cpp console_cli.cpp own_threads.cpp

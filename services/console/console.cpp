@@ -34,6 +34,7 @@ Console::Console(ConsoleOptions options) : opt_(std::move(options)) {
     try {
       commands_ = std::make_unique<RunCommands>(participant_, *opt_.token);
       alarms_ = std::make_unique<AlarmWatch>(participant_, *opt_.token, *commands_);
+      participants_ = std::make_unique<RunParticipants>(participant_);
     } catch (...) {
       dds_delete(participant_);
       throw;
@@ -185,6 +186,10 @@ int Console::run_writers() const {
     for (std::size_t i = 0; i < channels_.size(); ++i)
       if (channels_[i]->run_output) n += readers_->matched_writers(i);
   return n;
+}
+
+std::vector<std::string> Console::run_participants() const {
+  return participants_ && !stopped_ ? participants_->alive() : std::vector<std::string>{};
 }
 
 std::vector<ChannelCounters> Console::counters() const {

@@ -26,6 +26,7 @@
 #include "foxglove_protocol.hpp"
 #include "mcap_playback.hpp"
 #include "run_commands.hpp"
+#include "run_participants.hpp"
 #include "ws_server.hpp"
 
 namespace despin::console {
@@ -75,6 +76,10 @@ class Console {
   // 0 once they have all left; Cyclone drops a writer's match only after everything it
   // delivered is in the reader, so the final take then has their last samples. --mcap: 0.
   int run_writers() const;
+  // The run's other processes still on the domain as participants (run_participants.hpp):
+  // a writer whose announcement Cyclone dropped is not among the matched ones until Fast DDS
+  // repeats it, but its participant is. --mcap: none.
+  std::vector<std::string> run_participants() const;
   void stop();
 
  private:
@@ -100,6 +105,7 @@ class Console {
   dds_entity_t participant_ = 0;                     // deleted by stop(), after the readers
   std::unique_ptr<RunCommands> commands_;            // live: before the server, entities owned by participant_
   std::unique_ptr<AlarmWatch> alarms_;               // live: after commands_ (it publishes through it)
+  std::unique_ptr<RunParticipants> participants_;    // live: its reader owned by participant_
   std::unique_ptr<WsServer> server_;                 // before the readers, stopped after them
   std::unique_ptr<DerivedFeed> derived_;             // after the server, before the readers
   std::unique_ptr<ground::RawSampleReaders> readers_;   // live: the domain

@@ -62,18 +62,19 @@ std::string counters_json(const Console& c) {
 }  // namespace
 
 namespace {
+// --below-run, from the run's START: the console's nice value below the run's processes.
+constexpr int kBelowRunNice = 10;
+
 // SIGUSR1 (`despin run --console` sends it with its RunControl STOP): the run's processes are
 // stopping, each after its readers (this console's among them) acknowledged its last samples.
 // Once every writer of theirs has left, everything they wrote is in this console's readers
 // (docs/console.md, "Stop"), so it stops then, while they are still tearing down, instead of
-// after they have exited. SIGINT or SIGTERM meanwhile stops it at once.
-// --below-run, from the run's START: the nice value of the console's processes in `despin run`
-// before session 8 (services/supervisor/console_process.cpp).
-constexpr int kBelowRunNice = 10;
-
-void wait_for_run_writers_to_leave(Console& console, const sigset_t& stop_set) {
+// after they have exited; and once their participants have left too (console.hpp: a writer
+// whose announcement Cyclone dropped is known only by its participant until Fast DDS repeats
+// it). SIGINT or SIGTERM meanwhile stops it at once.
+void wait_for_the_run_to_leave(Console& console, const sigset_t& stop_set) {
   const timespec tick{0, 5'000'000};
-  while (console.run_writers() > 0) {
+  while (console.run_writers() > 0 || !console.run_participants().empty()) {
     const int sig = sigtimedwait(&stop_set, nullptr, &tick);
     if (sig == SIGINT || sig == SIGTERM) return;
   }
@@ -182,7 +183,7 @@ int console_main(int argc, char** argv) {
     // Stopping is the console's last work for the run: at its normal priority, so that a busy
     // machine cannot hold its final take and exit past the supervisor's stop timeout.
     if (below_run && o.mcap_path.empty()) set_own_threads_idle(false);
-    if (sig == SIGUSR1) wait_for_run_writers_to_leave(console, stop_set);
+    if (sig == SIGUSR1) wait_for_the_run_to_leave(console, stop_set);
     console.stop();
     std::cout << counters_json(console) << std::endl;
     return 0;
