@@ -1,6 +1,8 @@
 #include "console_process.hpp"
 
 #include "counters_file.hpp"
+#include "dds/loopback_guard.hpp"
+#include "process_group.hpp"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -115,6 +117,12 @@ nlohmann::json ConsoleProcess::report() const {
   nlohmann::json r{{"url", url()}, {"console_exited_cleanly", exited_cleanly_}};
   add_counters_from(r, counters_path_);
   return r;
+}
+
+void make_run_console(std::optional<ConsoleProcess>& out, const DistributedOptions& o) {
+  if (!o.console) return;
+  out.emplace(service_dir(o.service_dir), o.console_port, o.console_counters_path);
+  if (o.security_dir.empty()) out->start(o.domain_id >= 0 ? o.domain_id : dds::domain_id_from_env());
 }
 
 }  // namespace despin::services

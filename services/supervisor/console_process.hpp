@@ -1,17 +1,17 @@
 // despin-console as a child of the distributed run (`despin run --console`): it joins before
 // the services, as one more observer of every topic (the services wait for its readers, so
-// the operator sees the whole run), and stops after the recorder. An insecure run starts it
-// even before the supervisor's own participant and waits until it is ready (docs/console.md,
-// "The START acknowledgement").
+// the operator sees the whole run), and stops after the recorder.
 #pragma once
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "child_process.hpp"
+#include "supervisor_options.hpp"
 
 namespace despin::services {
 
@@ -49,5 +49,15 @@ class ConsoleProcess {
   int ready_fd_ = -1;  // the read end of the console's --ready-fd pipe
   bool exited_cleanly_ = false;
 };
+
+// `despin run --console`'s console into `out` (none without --console). An insecure run's is
+// started here, before the supervisor's own participant, which waits for it (wait_ready): a
+// Cyclone participant that meets an existing Fast DDS one drops that one's first endpoint
+// announcements (they overtake its participant's) and Fast DDS 2.9 repeats them only a second
+// later, so the console took START a second late and every short run waited for it at STOP
+// (docs/console.md, "The START acknowledgement"). Met the other way round, as the services
+// meet it, the endpoints match at once. A secure run's is started by the run after the
+// services' first heartbeats (docs/security.md).
+void make_run_console(std::optional<ConsoleProcess>& out, const DistributedOptions& o);
 
 }  // namespace despin::services

@@ -6,7 +6,6 @@
 #include <sstream>
 #include <thread>
 
-#include "dds/loopback_guard.hpp"
 #include "dds/participant.hpp"
 #include "kit/service_shell.hpp"
 #include "kit/stop_signals.hpp"
@@ -357,23 +356,6 @@ std::vector<std::string> services_for(const scenario::LoadedScenario& scn) {
   return names;
 }
 
-namespace {
-DistributedResult run_on_own_participant(const scenario::LoadedScenario& scn, const mission::StopRule& stop,
-                                         const DistributedOptions& options, const HostPlacement& hosts,
-                                         std::optional<ConsoleProcess>& console, Wakeup& wakeup,
-                                         Clock::time_point begun, const mission::ProgressFn& progress) {
-  dds::ParticipantOptions po;
-  po.profile_file = hosts.active() ? hosts.host("despin").fastdds_profile : options.dds_profile;
-  po.allow_non_loopback = hosts.active();  // the rig profile: the host's rig address only
-  po.domain_id = options.domain_id;
-  po.name = "despin";  // its process in the topology: services take RunControl only from it
-  po.security_dir = options.security_dir;
-  dds::Participant participant(po);
-  DistributedRun run(participant, wakeup, scn, stop, options, hosts, console, begun);
-  return run.run(progress);
-}
-}  // namespace
-
 DistributedResult run_distributed(const scenario::LoadedScenario& scn, const mission::StopRule& stop,
                                   const DistributedOptions& options, const mission::ProgressFn& progress) {
   const Clock::time_point begun = Clock::now();
@@ -385,17 +367,8 @@ DistributedResult run_distributed(const scenario::LoadedScenario& scn, const mis
   // Before any thread exists (DDS, and the TBB / Embree workers of the target model below):
   // threads inherit the blocked stop signals, so only the sigwait thread receives Ctrl-C.
   StopSignals signals([&](int) { wakeup.request_stop(); });
-  // An insecure run's console starts first (its start overlaps the target model's below) and
-  // the supervisor's participant only once the console's exists: a Cyclone participant that
-  // meets an existing Fast DDS one drops that one's first endpoint announcements (they overtake
-  // its participant's), and Fast DDS 2.9 repeats them only a second later, so the console took
-  // START a second late and every short run waited for it at STOP (docs/console.md, "The START
-  // acknowledgement"). Met the other way round, as the services meet it, the endpoints match
-  // at once. A secure run starts it after the services' first heartbeats (docs/security.md).
   std::optional<ConsoleProcess> console;
-  if (options.console) console.emplace(service_dir(options.service_dir), options.console_port, options.console_counters_path);
-  const bool console_first = console && options.security_dir.empty();
-  if (console_first) console->start(options.domain_id >= 0 ? options.domain_id : dds::domain_id_from_env());
+  make_run_console(console, options);  // insecure: started now, before our participant
   try {
     {
       // Refused before any service starts, with despin check's message: the optimiser would
@@ -403,9 +376,18 @@ DistributedResult run_distributed(const scenario::LoadedScenario& scn, const mis
       const mission::TargetModel model(scn);
       mission::require_laser_outside_target(scn, model);
     }
-    if (console_first && !console->wait_ready(options.timeouts.discovery_s, [&] { return wakeup.stop_requested(); }))
+    if (console && console->started() &&
+        !console->wait_ready(options.timeouts.discovery_s, [&] { return wakeup.stop_requested(); }))
       throw Interrupted("interrupted while despin-console started; nothing else was started");
-    return run_on_own_participant(scn, stop, options, hosts, console, wakeup, begun, progress);
+    dds::ParticipantOptions po;
+    po.profile_file = hosts.active() ? hosts.host("despin").fastdds_profile : options.dds_profile;
+    po.allow_non_loopback = hosts.active();  // the rig profile: the host's rig address only
+    po.domain_id = options.domain_id;
+    po.name = "despin";  // its process in the topology: services take RunControl only from it
+    po.security_dir = options.security_dir;
+    dds::Participant participant(po);
+    DistributedRun run(participant, wakeup, scn, stop, options, hosts, console, begun);
+    return run.run(progress);
   } catch (...) {
     if (console) console->stop(options.timeouts.stop_s);  // no-op once the run stopped it
     throw;
