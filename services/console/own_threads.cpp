@@ -43,6 +43,10 @@ int set_all_threads_nice(int nice) {
   int n = 0;
   for (const auto& task : std::filesystem::directory_iterator("/proc/self/task")) {
     const int tid = std::stoi(task.path().filename().string());
+    errno = 0;
+    const int current = getpriority(PRIO_PROCESS, static_cast<id_t>(tid));
+    if (errno == ESRCH) continue;  // ended meanwhile
+    if (errno == 0 && current >= nice) continue;  // already as low: lowering it needs privilege
     if (setpriority(PRIO_PROCESS, static_cast<id_t>(tid), nice) != 0) {
       if (errno == ESRCH) continue;  // ended meanwhile
       throw std::runtime_error("thread " + std::to_string(tid) + ": setpriority(nice " + std::to_string(nice) +

@@ -20,10 +20,11 @@ namespace despin::console {
 // Returns how many threads it set; throws naming the thread when the kernel refuses.
 int set_own_threads_idle(bool idle);
 
-// Sets every thread of this process, Cyclone's too, to this nice value (--below-run, at the
-// run's START: discovery ran at the starting priority, the run's pulses come first from then
-// on; docs/console.md, "The START acknowledgement"). Raising the value needs no privilege.
-// Returns how many threads it set; throws naming the thread when the kernel refuses.
+// Sets every thread of this process, Cyclone's too, to this nice value unless it is higher
+// already (--below-run, at the run's START: discovery ran at the starting priority, the run's
+// pulses come first from then on; docs/console.md, "The START acknowledgement"); raising the
+// value needs no privilege. Returns how many threads it set; throws naming the thread when the
+// kernel refuses.
 int set_all_threads_nice(int nice);
 
 }  // namespace despin::console

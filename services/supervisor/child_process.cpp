@@ -47,7 +47,10 @@ ChildProcess::ChildProcess(std::string name, std::string path, std::vector<std::
     StopSignals::unblock_in_child();
     if (nice >= 0) {  // inherited by every thread the program starts
       const sched_param normal{};
-      if (sched_setscheduler(0, SCHED_OTHER, &normal) != 0 || setpriority(PRIO_PROCESS, 0, nice) != 0) {
+      errno = 0;
+      const int current = getpriority(PRIO_PROCESS, 0);  // never below it: that needs privilege
+      const int value = errno == 0 && current > nice ? current : nice;
+      if (sched_setscheduler(0, SCHED_OTHER, &normal) != 0 || setpriority(PRIO_PROCESS, 0, value) != 0) {
         const int err = errno;  // said by the parent like a failed exec
         (void)!write(fds[1], &err, sizeof err);
         _exit(127);

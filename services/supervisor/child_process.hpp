@@ -16,7 +16,8 @@ class ChildProcess {
   // Starts `path` with `args` (argv[1..]); throws naming the path if it cannot be executed.
   // A non-empty `stdout_path` receives the child's standard output (truncated first).
   // nice >= 0: the child runs with normal (SCHED_OTHER) scheduling at this nice value whatever
-  // the parent's (an observer that must never take a core from the run); < 0: inherited.
+  // the parent's scheduling (an observer that must never take a core from the run), or at the
+  // parent's nice value if that is higher; < 0: inherited.
   // inherited_fd >= 0: that one descriptor of the parent's crosses exec too, under its own
   // number (a readiness pipe the child is told of in `args`).
   ChildProcess(std::string name, std::string path, std::vector<std::string> args,
