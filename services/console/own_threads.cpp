@@ -31,6 +31,9 @@ int set_own_threads_idle(bool idle) {
     if (tid == self) continue;  // the caller: the main loop, which takes the stop signals
     if (sched_setscheduler(tid, idle ? SCHED_IDLE : SCHED_OTHER, &param) != 0) {
       if (errno == ESRCH) continue;  // ended meanwhile
+      // Leaving SCHED_IDLE needs CAP_SYS_NICE or an RLIMIT_NICE above the default 0 (sched(7)):
+      // an unprivileged console stays idle for its stop instead of failing it.
+      if (!idle && errno == EPERM) continue;
       throw std::runtime_error("thread " + std::to_string(tid) + ": sched_setscheduler(" +
                                (idle ? "SCHED_IDLE" : "SCHED_OTHER") + "): " + std::strerror(errno));
     }

@@ -16,8 +16,10 @@ namespace despin::console {
 // Sets every thread of this process whose name is the process's own (threads Cyclone did not
 // name) but the caller to SCHED_IDLE (idle = true) or back to SCHED_OTHER at the process's
 // nice value. The caller (the main loop, which takes the stop signals and then stops the rest)
-// keeps its scheduling, so a busy machine does not delay the console's stop.
-// Returns how many threads it set; throws naming the thread when the kernel refuses.
+// keeps its scheduling, so a busy machine does not delay the console's stop. Back to
+// SCHED_OTHER needs privilege (CAP_SYS_NICE, or RLIMIT_NICE above its default 0): without it
+// the threads stay SCHED_IDLE. Returns how many threads it set; throws naming the thread when
+// the kernel refuses otherwise.
 int set_own_threads_idle(bool idle);
 
 // Sets every thread of this process, Cyclone's too, to this nice value unless it is higher

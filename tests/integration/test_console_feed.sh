@@ -125,3 +125,23 @@ bad = subprocess.run([console, "--port", "0", "--token-file", token, "--ready-fd
 assert bad.returncode != 0 and "--ready-fd 57 is not an open file descriptor" in bad.stderr, (bad.returncode, bad.stderr)
 print("despin-console --ready-fd: ready once the page answers; a closed descriptor refused")
 PY
+
+# --below-run as an unprivileged user (an operator's laptop, not root): leaving SCHED_IDLE at the
+# stop needs privilege, so the console stays idle for it instead of failing; SIGUSR2 (the run
+# started) only raises nice values. It must exit 0 with its counters.
+if [[ $(id -u) -eq 0 ]] && command -v runuser >/dev/null && runuser -u nobody -- test -x "$BIN/despin-console"; then
+  udir="$(mktemp -d)"; chown nobody "$udir"
+  runuser -u nobody -- "$BIN/despin-console" --port 0 --below-run --token-file "$udir/t" >"$WORK/nobody.json" 2>"$WORK/nobody.err" &
+  UCON=$!
+  PIDS+=("$UCON")
+  for _ in $(seq 100); do grep -q "operator page" "$WORK/nobody.err" && break; sleep 0.1; done
+  upid="$(pgrep -u nobody -f "despin-console --port 0 --below-run --token-file $udir/t" | head -1)"
+  [[ -n "$upid" ]] || { cat "$WORK/nobody.err" >&2; fail "despin-console as nobody did not start"; }
+  kill -USR2 "$upid"; sleep 0.3; kill -INT "$upid"
+  wait "$UCON" || { cat "$WORK/nobody.err" >&2; fail "despin-console --below-run as nobody exited with status $?"; }
+  python3 -c 'import json, sys; json.load(open(sys.argv[1]))["topics"]' "$WORK/nobody.json" || fail "no counters as nobody"
+  rm -rf "$udir"
+  echo "despin-console --below-run as nobody: SIGUSR2 then SIGINT, exit 0 with its counters"
+else
+  echo "despin-console --below-run as nobody: not checked (needs root, runuser and a build nobody may run)"
+fi
