@@ -104,6 +104,9 @@ void RollModel::set_tie_sectors(const TieSectors& tie, TieCellMaker make_tie_cel
       throw std::invalid_argument("RollModel: tie sectors need 0 < pose radius <= read radius");
     }
     if (!make_tie_cell) throw std::invalid_argument("RollModel: tie sectors need a cell maker");
+    if (tie.ring_ratio != 0.0 && (!(tie.ring_ratio > 1.0) || !(tie.outer_radius_rad > tie.read_radius_rad))) {
+      throw std::invalid_argument("RollModel: tie rings need a ratio > 1 and an outer radius beyond the read radius");
+    }
   }
   tie_ = tie;
   make_tie_ = std::move(make_tie_cell);
@@ -113,6 +116,17 @@ bool RollModel::near_tie(const ViewAngles& a) const {
   return tie_.sectors > 0 && !uniform_ && std::hypot(a.roll_rad, a.elevation_rad) <= tie_.read_radius_rad;
 }
 
+bool RollModel::in_rings(const ViewAngles& a) const {
+  return tie_.sectors > 0 && !uniform_ && tie_.ring_ratio > 1.0 &&
+         std::hypot(a.roll_rad, a.elevation_rad) < tie_.outer_radius_rad;
+}
+
+int RollModel::tie_ring(const ViewAngles& a) const {
+  const double r = std::hypot(a.roll_rad, a.elevation_rad);
+  if (!(tie_.ring_ratio > 1.0) || r <= tie_.read_radius_rad) return 0;
+  return 1 + static_cast<int>(std::floor(std::log(r / tie_.read_radius_rad) / std::log(tie_.ring_ratio)));
+}
+
 int RollModel::tie_sector(const ViewAngles& a) const {
   const double width = 2.0 * units::kPi / tie_.sectors;
   double theta = std::atan2(a.elevation_rad, a.roll_rad);  // (−π, π]
@@ -120,22 +134,48 @@ int RollModel::tie_sector(const ViewAngles& a) const {
   return std::min(tie_.sectors - 1, static_cast<int>(std::floor(theta / width)));
 }
 
-std::pair<double, double> RollModel::tie_pose_rad(int m) const {
+std::pair<double, double> RollModel::tie_pose_rad(int m, int ring) const {
   const double theta = (m + 0.5) * 2.0 * units::kPi / tie_.sectors;
-  return {tie_.pose_radius_rad * std::cos(theta), tie_.pose_radius_rad * std::sin(theta)};
+  const double r = ring == 0 ? tie_.pose_radius_rad : tie_.read_radius_rad * std::pow(tie_.ring_ratio, ring - 0.5);
+  return {r * std::cos(theta), r * std::sin(theta)};
 }
 
 PulseResponse RollModel::at_tie(const ViewAngles& a, size_t which) {
   note(a);
   ++lookups_.at(which);
   ++tie_lookups_;
-  const int m = tie_sector(a);
-  auto it = tie_cells_.find(m);
+  const int ring = tie_ring(a);
+  if (ring == 0 || !tie_.interpolate_rings) return tie_cell(tie_sector(a), ring).at(a.view_S);
+  // Nodes: sector m's middle direction (m + ½) · width, ring i's pose radius R g^(i − ½).
+  const double width = 2.0 * units::kPi / tie_.sectors;
+  double theta = std::atan2(a.elevation_rad, a.roll_rad);
+  if (theta < 0.0) theta += 2.0 * units::kPi;
+  const double u = theta / width - 0.5;
+  const int m0 = static_cast<int>(std::floor(u));
+  const double fu = u - m0;
+  const auto sector = [&](int m) { return ((m % tie_.sectors) + tie_.sectors) % tie_.sectors; };
+  const double r = std::hypot(a.roll_rad, a.elevation_rad);
+  const int last = tie_ring({a.view_S, std::nextafter(tie_.outer_radius_rad, 0.0), 0.0});
+  const double v = std::clamp(std::log(r / tie_.read_radius_rad) / std::log(tie_.ring_ratio) + 0.5, 1.0,
+                              static_cast<double>(last));
+  const int i0 = std::min(static_cast<int>(std::floor(v)), last);
+  const double fv = v - i0;
+  auto along_sector = [&](int i) {
+    const PulseResponse lo = tie_cell(sector(m0), i).at(a.view_S);
+    return fu == 0.0 ? lo : blend(lo, tie_cell(sector(m0 + 1), i).at(a.view_S), fu);
+  };
+  const PulseResponse in = along_sector(i0);
+  return fv == 0.0 ? in : blend(in, along_sector(i0 + 1), fv);
+}
+
+const ResponseGrid& RollModel::tie_cell(int m, int ring) {
+  const std::pair<int, int> key{m, ring};
+  auto it = tie_cells_.find(key);
   if (it == tie_cells_.end()) {
-    const auto [roll, el] = tie_pose_rad(m);
-    it = tie_cells_.emplace(m, make_tie_(m, tie_.sectors, roll, el)).first;
+    const auto [roll, el] = tie_pose_rad(m, ring);
+    it = tie_cells_.emplace(key, make_tie_(m, ring, tie_.sectors, roll, el)).first;
   }
-  return it->second.at(a.view_S);
+  return it->second;
 }
 
 ViewAngles RollModel::angles(const Quat& q_BN) const {

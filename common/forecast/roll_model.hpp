@@ -42,10 +42,21 @@ struct Lattice {
 // of alignment a pulse reads the tie cell of its own offset's sector: sector m of `sectors`
 // covers the directions atan2(elevation, roll) in [m, m + 1) · 2π / sectors, and its cell is
 // posed at pose_radius_rad along the sector's middle direction.
+//
+// Rings (ring_ratio > 1): beyond read_radius_rad the same sectors continue outward in rings of
+// geometric width: ring i ≥ 1 covers offsets [R g^(i−1), R g^i) (R = read_radius_rad, g =
+// ring_ratio) and its cell of sector m is posed at R g^(i−½) along the sector's middle, out to
+// outer_radius_rad. Ring 0 is the tie disk itself. Who reads the rings is the caller's choice
+// (ModelPulseSource: the revolutions whose attitude circles around alignment).
 struct TieSectors {
   int sectors = 0;                // 0: off; else [4, 1024], a multiple of 4
   double pose_radius_rad = 0.0;   // (0, read_radius_rad]
   double read_radius_rad = 0.0;   // > 0
+  double ring_ratio = 0.0;        // 0: no rings; else > 1
+  double outer_radius_rad = 0.0;  // with rings: > read_radius_rad
+  // Beyond the tie disk: bilinear in (sector direction, log radius) between the four ring cells
+  // around the offset; else the cell of the offset's own sector and ring.
+  bool interpolate_rings = false;
 };
 
 // Where a pulse's attitude is on the model's axes, measured in the spin frame S (spin_frame.hpp).
@@ -61,8 +72,9 @@ class RollModel {
   // (k in (−n/2, n/2], n = round(2π / roll_unit_rad)) and view elevation (j + ½) ·
   // elevation_unit_rad; called once per cell, in the order pulses need them.
   using CellMaker = std::function<ResponseGrid(int k, int j, double roll_rad, double elevation_rad)>;
-  // make_tie_cell(m, sectors, roll_rad, elevation_rad) returns tie sector m's cell, posed there.
-  using TieCellMaker = std::function<ResponseGrid(int m, int sectors, double roll_rad, double elevation_rad)>;
+  // make_tie_cell(m, ring, sectors, roll_rad, elevation_rad) returns the cell of tie sector m in
+  // ring `ring` (0: the tie disk), posed there.
+  using TieCellMaker = std::function<ResponseGrid(int m, int ring, int sectors, double roll_rad, double elevation_rad)>;
   // lattices[i] is lookup lattice i (at least one, min_sweep_rad ascending; at(q) uses lattice 0).
   // Throws std::invalid_argument for a unit out of range, an empty list or a lattice under 1 unit.
   RollModel(double roll_unit_rad, double elevation_unit_rad, Vec3 laser_position_N_m, CellMaker make_cell,
@@ -83,10 +95,14 @@ class RollModel {
   void set_tie_sectors(const TieSectors& tie, TieCellMaker make_tie_cell);
   const TieSectors& tie_sectors() const { return tie_; }
   bool near_tie(const ViewAngles& a) const;  // within the read radius (false when off)
+  bool in_rings(const ViewAngles& a) const;  // within the outer radius of the rings (false without)
   int tie_sector(const ViewAngles& a) const;  // the sector of a's offset direction
-  // The pose of tie sector m's cell: (roll, elevation) in rad.
-  std::pair<double, double> tie_pose_rad(int m) const;
-  // The tie cell of a's own sector, counted as a lookup of `lattice` (call where near_tie(a)).
+  int tie_ring(const ViewAngles& a) const;    // the ring of a's offset size (0: the tie disk)
+  // The pose of the cell of tie sector m in ring `ring`: (roll, elevation) in rad.
+  std::pair<double, double> tie_pose_rad(int m, int ring = 0) const;
+  // The tie cell of a's own sector within the disk, beyond it its ring cells (bilinear, or its
+  // own with interpolate_rings off), counted as a lookup of `lattice` (call where near_tie(a) or
+  // in_rings(a)).
   PulseResponse at_tie(const ViewAngles& a, size_t lattice);
   size_t tie_cells() const { return tie_cells_.size(); }  // built so far
   uint64_t tie_lookups() const { return tie_lookups_; }
@@ -118,6 +134,7 @@ class RollModel {
 
  private:
   int wrap(int k) const;
+  const ResponseGrid& tie_cell(int m, int ring);  // built when first needed
   void note(const ViewAngles& a);  // the ranges met
   double step_, el_step_;
   int n_;
@@ -128,7 +145,7 @@ class RollModel {
   std::map<std::pair<int, int>, ResponseGrid> cells_;
   TieSectors tie_;
   TieCellMaker make_tie_;
-  std::map<int, ResponseGrid> tie_cells_;
+  std::map<std::pair<int, int>, ResponseGrid> tie_cells_;  // by (sector, ring)
   uint64_t tie_lookups_ = 0;
   bool uniform_ = false;
   SpinFrame frame_;

@@ -40,16 +40,15 @@ ModelPulseSource::ModelPulseSource(forecast::RollModel& model, const scenario::L
 
 void ModelPulseSource::pin(const TwinState& state) {
   const forecast::Lattice& l = model_.lattice(lattice_);
+  const forecast::ViewAngles c = centre(state);
+  // The attitude circles around alignment when the revolution's centre is nearer to it than the
+  // last revolution swept: then its offset's direction turns through the tie's sectors (a still
+  // attitude does not circle, not even at alignment).
+  circling_ = std::hypot(c.roll_rad, c.elevation_rad) < last_sweep_;
   if (l.interpolate) {
     pinned_ = false;
     return;
   }
-  // The centre of the sweep: z_S (the spin frame's axis) cones about L, so the attitude with z_S
-  // along L (its roll and elevation depend only on where z_S points in N: response_builder.hpp).
-  const forecast::SpinFrame& f = model_.spin_frame();
-  const Vec3 L = state.L_N_kgm2_s.norm() > 0.0 ? Vec3(state.L_N_kgm2_s.normalized())
-                                               : Vec3(f.attitude_SN(state.q_BN) * Vec3::UnitZ());
-  const forecast::ViewAngles c = model_.angles(f.attitude_BN(Quat::FromTwoVectors(Vec3::UnitZ(), L)));
   const double mean_roll_rad = c.roll_rad, mean_el_rad = c.elevation_rad;
   const double step_r = l.roll_units * model_.roll_unit_rad(), step_e = l.elevation_units * model_.elevation_unit_rad();
   if (pinned_ && std::abs(mean_roll_rad - model_.cell_roll_rad(pin_k_)) <= 0.6 * step_r &&
@@ -58,6 +57,15 @@ void ModelPulseSource::pin(const TwinState& state) {
   }
   std::tie(pin_k_, pin_j_) = model_.nearest_cell(mean_roll_rad, mean_el_rad, lattice_);
   pinned_ = true;
+}
+
+forecast::ViewAngles ModelPulseSource::centre(const TwinState& state) const {
+  // The centre of the sweep: z_S (the spin frame's axis) cones about L, so the attitude with z_S
+  // along L (its roll and elevation depend only on where z_S points in N: response_builder.hpp).
+  const forecast::SpinFrame& f = model_.spin_frame();
+  const Vec3 L = state.L_N_kgm2_s.norm() > 0.0 ? Vec3(state.L_N_kgm2_s.normalized())
+                                               : Vec3(f.attitude_SN(state.q_BN) * Vec3::UnitZ());
+  return model_.angles(f.attitude_BN(Quat::FromTwoVectors(Vec3::UnitZ(), L)));
 }
 
 void ModelPulseSource::choose(double sweep_rad) {
@@ -99,8 +107,9 @@ PulseRecord ModelPulseSource::pulse(const TwinState& state) {
   el_hi_ = std::max(el_hi_, a.elevation_rad);
   angle_rad_ += rate * dt_s_;
   // Near the aligned attitude the response follows the sector of this pulse's own offset
-  // (forecast::TieSectors); elsewhere on a hold lattice, the pinned cell.
-  const bool tie = !model_.lattice(lattice_).interpolate && model_.near_tie(a);
+  // (forecast::TieSectors), and so it does out in the rings while the attitude circles around
+  // alignment; elsewhere on a hold lattice, the pinned cell.
+  const bool tie = (!model_.lattice(lattice_).interpolate && model_.near_tie(a)) || (circling_ && model_.in_rings(a));
   const forecast::PulseResponse p = tie       ? model_.at_tie(a, lattice_)
                                     : pinned_ ? model_.at_cell(a, pin_k_, pin_j_, lattice_)
                                               : model_.at(a, lattice_);

@@ -37,6 +37,9 @@ class PulseSource {
 // radius of the aligned attitude (forecast::TieSectors) a pulse on a hold lattice reads instead
 // the tie cell of its own attitude's offset direction: there the exact response changes with
 // that direction pulse by pulse (and the exact cycle pumps the nutation, as the tie cells do).
+// On a revolution whose attitude circles around alignment — the revolution's centre nearer to
+// it than the last revolution swept — every pulse within the rings' outer radius reads the
+// tie cells and rings (on any lattice): its offset's direction turns through the sectors.
 class ModelPulseSource : public PulseSource {
  public:
   // Keeps a reference to the model: it must outlive the source.
@@ -59,7 +62,9 @@ class ModelPulseSource : public PulseSource {
   double roll_lo_ = 0.0, roll_hi_ = 0.0, el_lo_ = 0.0, el_hi_ = 0.0;
   bool pinned_ = false;
   int pin_k_ = 0, pin_j_ = 0;  // the pinned cell (units)
+  bool circling_ = false;  // this revolution reads the tie rings (forecast::TieSectors)
   void pin(const TwinState& state);
+  forecast::ViewAngles centre(const TwinState& state) const;  // of the revolution's sweep (z_S along L)
 };
 
 // The exact cycle of the in-process run (runs/inproc_run.cpp): jitter k, aim k, fire k.

@@ -86,8 +86,9 @@ std::string response_cell_path(const scenario::LoadedScenario& scn, const Respon
   return response_cell_file(scn, o, "roll" + std::to_string(k) + "-el" + std::to_string(j));
 }
 
-std::string response_tie_cell_name(int m, int sectors) {
-  return "tie" + std::to_string(m) + "of" + std::to_string(sectors);
+std::string response_tie_cell_name(int m, int ring, int sectors) {
+  const std::string name = "tie" + std::to_string(m) + "of" + std::to_string(sectors);
+  return ring == 0 ? name : name + "-ring" + std::to_string(ring);
 }
 
 forecast::SpinFrame response_spin_frame(const scenario::LoadedScenario& scn, const TargetModel& model) {
@@ -179,10 +180,10 @@ ResponseModel open_response_model(const scenario::LoadedScenario& scn, const Tar
     return load_or_build("roll" + std::to_string(k) + "-el" + std::to_string(j), "", roll_rad, el_rad);
   };
   // A tie cell's pose radius is in its key (a cell posed elsewhere is stale), not in its name.
-  auto make_tie = [load_or_build, o](int mm, int sectors, double roll_rad, double el_rad) {
+  auto make_tie = [load_or_build, o](int mm, int ring, int sectors, double roll_rad, double el_rad) {
     char r[48];
-    std::snprintf(r, sizeof r, "-r%.17g", o.tie.pose_radius_rad);
-    return load_or_build(response_tie_cell_name(mm, sectors), r, roll_rad, el_rad);
+    std::snprintf(r, sizeof r, "-r%.17g", ring == 0 ? o.tie.pose_radius_rad : std::hypot(roll_rad, el_rad));
+    return load_or_build(response_tie_cell_name(mm, ring, sectors), r, roll_rad, el_rad);
   };
   m.model = std::make_unique<forecast::RollModel>(o.roll_step_rad, o.elevation_step_rad, scn.laser_position_N_m, make,
                                                    o.lattices);

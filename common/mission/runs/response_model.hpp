@@ -40,13 +40,15 @@ struct ResponseModelOptions {
   // lattice over a ±1.5° nutation would be thousands of cells). Not part of the cache key: the
   // cells are the same.
   std::vector<forecast::Lattice> lattices = {{1, 1, false, 0.0}, {500, 250, true, 0.1 * M_PI / 180.0}};
-  // Within 0.001° of the aligned attitude a pulse on a hold lattice reads the cell of its own
+  // Within 0.02° of the aligned attitude a pulse on a hold lattice reads the cell of its own
   // offset's direction, one of 16 sectors, each posed 0.0005° out along the sector's middle
-  // (forecast::TieSectors; docs/forecast.md, "Near alignment"). The cells answer within 0.3 % of
-  // |ΔL| per component out to 0.019° (DMSP's exact windows), but a larger read radius costs
-  // lattice cells in a whole run (the nutation and L settle on its edge). The pose radius and
-  // the sectors are part of each tie cell's key; the read radius is not (the cells are the same).
-  forecast::TieSectors tie = {16, 0.0005 * M_PI / 180.0, 0.001 * M_PI / 180.0};
+  // (forecast::TieSectors; docs/forecast.md, "Near alignment"): they answer within 0.3 % of |ΔL|
+  // per component out to 0.019° (DMSP's exact windows). Beyond, out to 0.5°, rings of the same
+  // sectors √2 apart in radius, read bilinear, on the revolutions whose attitude circles around
+  // alignment ("Around alignment: tie rings": within 0.5 % per component at nutations of 0.2°,
+  // 0.3° and 0.5°, where the coarse lattice is 2–3 % off). Each cell's pose is part of its key;
+  // the read and outer radii are not (the cells are the same).
+  forecast::TieSectors tie = {16, 0.0005 * M_PI / 180.0, 0.02 * M_PI / 180.0, M_SQRT2, 0.5 * M_PI / 180.0, true};
   // The frame the model measures its angles in (forecast/spin_frame.hpp; part of the cache key
   // unless S = B): response_spin_frame(scn, model) for a scenario's own spin axis.
   forecast::SpinFrame spin_frame;
@@ -83,8 +85,9 @@ forecast::CacheKey response_cache_key(const scenario::LoadedScenario& scn, const
 forecast::ResponseGridSpec response_cell_spec(const ResponseModelOptions& options, int j);
 // The file of cell (k, j).
 std::string response_cell_path(const scenario::LoadedScenario& scn, const ResponseModelOptions& options, int k, int j);
-// The name of tie sector m's cell in its file and key: "tie<m>of<sectors>".
-std::string response_tie_cell_name(int m, int sectors);
+// The name of tie sector m's cell in ring `ring` in its file and key: "tie<m>of<sectors>", and
+// "-ring<ring>" after it beyond the tie disk (ring ≥ 1).
+std::string response_tie_cell_name(int m, int ring, int sectors);
 
 // The scenario's spin frame: the principal axis nearest the initial L (forecast/spin_frame.hpp).
 forecast::SpinFrame response_spin_frame(const scenario::LoadedScenario& scn, const TargetModel& model);

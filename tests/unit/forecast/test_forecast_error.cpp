@@ -70,6 +70,13 @@ std::vector<scenario::Override> near_capture() {
   return mission_state(w_B, Quat::FromTwoVectors(L_B, L_N));
 }
 
+// z_B coning `nutation_deg` about an L along z_N (the aligned attitude's L), at the start's rate:
+// the attitude's offset circles alignment at ≈ that radius (the tie rings).
+std::vector<scenario::Override> nutating(double period_s, double nutation_deg) {
+  const double wz = 2.0 * M_PI / period_s, wx = std::tan(nutation_deg * kDeg) * 460.0 * wz / 1500.0;
+  return mission_state({wx, 0.0, wz}, Quat::FromTwoVectors(Vec3(1500.0 * wx, 0.0, 460.0 * wz), Vec3::UnitZ()));
+}
+
 // A state of a whole model run (summary.json forecast_error.windows[]: start_q_BN w, x, y, z and
 // start_omega_BN_B_rad_s), nutating about an L near the aligned attitude.
 std::vector<scenario::Override> run_state(const Quat& q_BN, const Vec3& w_B) { return mission_state(w_B, q_BN); }
@@ -86,12 +93,8 @@ struct State {
 TEST(ForecastError, DmspModelWithinOnePercentPerComponentAtTheStartHalfwayAndNearCapture) {
   const auto base = scenario::load_scenario(kDmsp, flat_spin(7.6, 0.0, 0.0));
   const mission::TargetModel model(base);
-  // What the run uses, without a cache — but with the tie cells read out to 0.02° of alignment
-  // (the run: 0.001°), so that the two nutating states (offsets up to 0.019°) measure the tie
-  // cells themselves; at the other states the model is the run's (their pulses are within 0.001°
-  // or beyond 0.02°).
-  mission::ResponseModelOptions options;
-  options.tie.read_radius_rad = 0.02 * kDeg;
+  // What the run uses (tie cells within 0.02° of alignment, tie rings to 0.5°), without a cache.
+  const mission::ResponseModelOptions options;
   mission::ResponseModel rm = mission::open_response_model(base, model, options);
   for (const State& c : {State{"aligned start", flat_spin(7.6, 0.0, 0.0), 0, false},
                          State{"start", flat_spin(7.6, 1e-4, 1e-4), 0, true},
@@ -108,6 +111,10 @@ TEST(ForecastError, DmspModelWithinOnePercentPerComponentAtTheStartHalfwayAndNea
                                               0.98924307601849382),
                                          {-1.6932367040615057e-06, -3.767784398312388e-06, 0.092520817964111393}),
                                0, true},
+                         // The exact cycle pumps the nutation (≈ 0.03° a day from the start): coning
+                         // 0.3° and 0.5° about L along z_N, the tie rings (the coarse lattice: 2 % off).
+                         State{"nutating 0.3 deg", nutating(7.6, 0.3), 1, true},
+                         State{"nutating 0.5 deg", nutating(7.6, 0.5), 1, true},
                          State{"halved", flat_spin(13.673, 0.2044, 0.2708), 0, true},
                          State{"near capture", near_capture(), 1, true}}) {
     const auto scn = scenario::load_scenario(kDmsp, c.overrides);
