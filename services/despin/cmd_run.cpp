@@ -231,6 +231,10 @@ void add_run_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--model-cache", a->capture.model_cache,
                   "--until-capture: folder of cached response models (default: $XDG_CACHE_HOME/despin, else ~/.cache/despin)");
   cmd->add_flag("--no-model-cache", a->capture.no_model_cache, "--until-capture: build the response model, do not cache it");
+  cmd->add_flag("--tie-rings", a->capture.tie_rings,
+                "--until-capture: the model reads tie cells within 0.02 deg of alignment and rings of them out to 0.5 deg "
+                "while the attitude circles it (follows the nutation the exact cycle pumps; slow: hundreds of cells once "
+                "it passes 0.5 deg; docs/forecast.md)");
   cmd->add_option("--exact-windows", a->capture.exact_windows,
                   "--until-capture: exact windows checking the model, from the start to near capture (default 5; 0 = none)")
       ->check(CLI::Range(0, 100));

@@ -123,6 +123,7 @@ int run_capture(const scenario::LoadedScenario& scn, const CaptureArgs& a, const
     mo.spin_frame = mission::response_spin_frame(scn, model);
     mo.stop_requested = &stop;
     mo.max_cells_built = a.max_cells;
+    if (a.tie_rings) mo.tie = mission::tie_with_rings();
     rm.emplace(mission::open_response_model(scn, model, mo));
     const mission::TwinConfig cfg = mission::twin_config(scn, model);
     source = std::make_unique<mission::ModelPulseSource>(*rm->model, scn, &cfg);

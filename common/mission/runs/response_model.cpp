@@ -41,6 +41,11 @@ bool same_spec(const forecast::ResponseGridSpec& a, const forecast::ResponseGrid
 
 }  // namespace
 
+forecast::TieSectors tie_with_rings() {
+  constexpr double kDeg = M_PI / 180.0;
+  return {16, 0.0005 * kDeg, 0.02 * kDeg, M_SQRT2, 0.5 * kDeg, true};
+}
+
 std::string default_response_cache_dir() {
   if (const char* x = std::getenv("XDG_CACHE_HOME"); x != nullptr && *x != '\0') return std::string(x) + "/despin";
   if (const char* h = std::getenv("HOME"); h != nullptr && *h != '\0') return std::string(h) + "/.cache/despin";

@@ -40,15 +40,14 @@ struct ResponseModelOptions {
   // lattice over a ±1.5° nutation would be thousands of cells). Not part of the cache key: the
   // cells are the same.
   std::vector<forecast::Lattice> lattices = {{1, 1, false, 0.0}, {500, 250, true, 0.1 * M_PI / 180.0}};
-  // Within 0.02° of the aligned attitude a pulse on a hold lattice reads the cell of its own
+  // Within 0.001° of the aligned attitude a pulse on a hold lattice reads the cell of its own
   // offset's direction, one of 16 sectors, each posed 0.0005° out along the sector's middle
-  // (forecast::TieSectors; docs/forecast.md, "Near alignment"): they answer within 0.3 % of |ΔL|
-  // per component out to 0.019° (DMSP's exact windows). Beyond, out to 0.5°, rings of the same
-  // sectors √2 apart in radius, read bilinear, on the revolutions whose attitude circles around
-  // alignment ("Around alignment: tie rings": within 0.5 % per component at nutations of 0.2°,
-  // 0.3° and 0.5°, where the coarse lattice is 2–3 % off). Each cell's pose is part of its key;
-  // the read and outer radii are not (the cells are the same).
-  forecast::TieSectors tie = {16, 0.0005 * M_PI / 180.0, 0.02 * M_PI / 180.0, M_SQRT2, 0.5 * M_PI / 180.0, true};
+  // (forecast::TieSectors; docs/forecast.md, "Near alignment"). The cells answer within 0.3 % of
+  // |ΔL| per component out to 0.019° (DMSP's exact windows), but a larger read radius costs
+  // lattice cells in a whole run (the nutation and L settle on its edge). The pose radius and
+  // the sectors are part of each tie cell's key; the read radius is not (the cells are the same).
+  // tie_with_rings() below follows the exact cycle's nutation instead, at a cost in cells.
+  forecast::TieSectors tie = {16, 0.0005 * M_PI / 180.0, 0.001 * M_PI / 180.0};
   // The frame the model measures its angles in (forecast/spin_frame.hpp; part of the cache key
   // unless S = B): response_spin_frame(scn, model) for a scenario's own spin axis.
   forecast::SpinFrame spin_frame;
@@ -76,6 +75,14 @@ struct ResponseModel {
   std::string cache_dir;  // empty without a cache
   std::shared_ptr<ResponseModelStats> stats = std::make_shared<ResponseModelStats>();
 };
+
+// The tie sectors read within 0.02° of alignment and continued in rings √2 apart out to 0.5°,
+// read bilinear while the attitude circles alignment (docs/forecast.md, "Around alignment: tie
+// rings"): within 0.5 % of |ΔL| per component in DMSP's exact windows at 0.3° and 0.5° of
+// nutation, where the coarse lattice is 2 % off, and in every window of a whole run to day 29;
+// such a run follows the nutation the exact cycle pumps, and then needs hundreds of coarse cells
+// (`despin run --tie-rings`). Each cell's pose is part of its key; the radii are not.
+forecast::TieSectors tie_with_rings();
 
 // The default cache folder: $XDG_CACHE_HOME/despin, else $HOME/.cache/despin, else "".
 std::string default_response_cache_dir();

@@ -93,8 +93,11 @@ struct State {
 TEST(ForecastError, DmspModelWithinOnePercentPerComponentAtTheStartHalfwayAndNearCapture) {
   const auto base = scenario::load_scenario(kDmsp, flat_spin(7.6, 0.0, 0.0));
   const mission::TargetModel model(base);
-  // What the run uses (tie cells within 0.02° of alignment, tie rings to 0.5°), without a cache.
-  const mission::ResponseModelOptions options;
+  // What `despin run --tie-rings` uses (tie cells within 0.02° of alignment, tie rings to 0.5°;
+  // the default run reads the tie cells within 0.001° only and no rings), without a cache. At
+  // the start, halved and near capture the two are the same model.
+  mission::ResponseModelOptions options;
+  options.tie = mission::tie_with_rings();
   mission::ResponseModel rm = mission::open_response_model(base, model, options);
   for (const State& c : {State{"aligned start", flat_spin(7.6, 0.0, 0.0), 0, false},
                          State{"start", flat_spin(7.6, 1e-4, 1e-4), 0, true},

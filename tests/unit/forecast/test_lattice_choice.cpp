@@ -191,7 +191,7 @@ TEST(LatticeChoice, ACellBuiltOnTwoThreadsEqualsOneBuiltOnOne) {
 }
 
 // Tie sectors (forecast::TieSectors, docs/forecast.md "Near alignment"): within the read radius
-// (0.02°) of the aligned attitude a pulse reads the cell of its own offset's direction (16
+// (0.001°) of the aligned attitude a pulse reads the cell of its own offset's direction (16
 // sectors of 22.5°, each cell posed 0.0005° out along its sector's middle), pulse by pulse;
 // outside it, the lattices as before. Tie cells are not lattice cells.
 TEST(LatticeChoice, NearAlignmentAPulseReadsTheTieCellOfItsOwnOffsetDirection) {
@@ -212,14 +212,14 @@ TEST(LatticeChoice, NearAlignmentAPulseReadsTheTieCellOfItsOwnOffsetDirection) {
     tie_made.insert(s);
     return forecast::ResponseGrid({8, 1, el, el});
   });
-  const double r = 0.0009 * kDeg;  // within the read radius (0.02°)
+  const double r = 0.0009 * kDeg;  // within the read radius (0.001°)
   auto at = [&](double deg) { return forecast::ViewAngles{Vec3::UnitX(), r * std::cos(deg * kDeg), r * std::sin(deg * kDeg)}; };
   EXPECT_EQ(m.tie_sector(at(10.0)), 0);
   EXPECT_EQ(m.tie_sector(at(30.0)), 1);
   EXPECT_EQ(m.tie_sector(at(185.0)), 8);
   EXPECT_EQ(m.tie_sector(at(-10.0)), 15);
   EXPECT_TRUE(m.near_tie(at(45.0)));
-  EXPECT_FALSE(m.near_tie(forecast::ViewAngles{Vec3::UnitX(), 0.015 * kDeg, -0.015 * kDeg}));  // 0.0212°
+  EXPECT_FALSE(m.near_tie(forecast::ViewAngles{Vec3::UnitX(), 0.0008 * kDeg, -0.0008 * kDeg}));  // 0.00113°
   // A flat spin whose z_B cones 0.0005° about L along z_N: every pulse is within 0.001° of
   // alignment, and over a revolution (0.29 of a cone turn in N) its offset sweeps ≈ 100° of
   // direction: several tie cells, one per sector met, and no lattice cell.

@@ -61,7 +61,7 @@ forecast::ViewAngles offset(double r_deg, double theta_deg) {
 }  // namespace
 
 TEST(TieRings, RingsArePosedAtTheGeometricMiddleAndReadBilinearInDirectionAndLogRadius) {
-  const forecast::TieSectors tie = mission::ResponseModelOptions{}.tie;
+  const forecast::TieSectors tie = mission::tie_with_rings();
   ASSERT_EQ(tie.sectors, 16);
   ASSERT_GT(tie.ring_ratio, 1.0);
   ASSERT_TRUE(tie.interpolate_rings);
@@ -114,7 +114,7 @@ TEST(TieRings, ACirclingAttitudeReadsTheRingsAStillOneOffAlignmentItsPinnedCell)
   const auto scn = scenario::load_scenario(kDmsp);
   const mission::TargetModel target(scn);
   const mission::TwinConfig cfg = mission::twin_config(scn, target);
-  const forecast::TieSectors tie = mission::ResponseModelOptions{}.tie;
+  const forecast::TieSectors tie = mission::tie_with_rings();
   auto fly = [&](mission::ModelPulseSource& s, const Vec3& w_B, const Quat& q_BN, int n) {
     mission::TwinConfig c = cfg;
     c.initial.omega_BN_B = w_B;
