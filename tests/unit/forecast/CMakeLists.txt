@@ -4,9 +4,10 @@ despin_add_test(NAME test_forecast
           test_capture_run.cpp test_response_model.cpp test_lattice_choice.cpp
           test_spin_frame.cpp test_capture_stops.cpp test_tie_rings.cpp
   LIBS despin_forecast despin_runs despin_outputs)
-# The model's error per component against exact windows on DMSP at the start, halved and near
-# capture: ≈ 90 s of CPU (28 cells of 1 021 exact pulses, 13 000 exact pulses); 7.7 min of wall
-# time at load 10 on the 2 cores, hence the longer timeout.
+# The model's error per component against exact windows on DMSP at the start, halved, near
+# capture and at nutating states: ≈ 170 s of CPU (≈ 70 cells of 1 021 exact pulses, ≈ 36 000
+# exact pulses; up to 245 s on the shared machine); ≈ 5 min of wall time at load 10 on the 2
+# cores, hence the longer timeout.
 despin_add_test(NAME test_forecast_error
   SOURCES test_forecast_error.cpp
   LIBS despin_forecast despin_runs despin_outputs

@@ -6,7 +6,10 @@
 // 50.35, 5.30 °/s), with the run's ω in B (nutating by 1.5° about L) and its L direction in N.
 // Two states of a whole run nutating near alignment (0.0024° and 0.0093°), where the attitude's
 // offset turns through the tie's sectors within a revolution (the model's tie cells, read pulse by
-// pulse, here out to 0.02°: the run reads them within 0.001° only, docs/forecast.md). Every component of ΔL per revolution within 1 % of |ΔL|, the exact means resolved to 0.5 %,
+// pulse, here out to 0.02°: the default run reads them within 0.001° only, docs/forecast.md). Two
+// states coning 0.3° and 0.5° about an aligned L, where the attitude circles alignment: the tie
+// rings (mission::tie_with_rings(), `despin run --tie-rings`; the coarse lattice is 2 % off there).
+// Every component of ΔL per revolution within 1 % of |ΔL|, the exact means resolved to 0.5 %,
 // energy on target within 1 %. The start is taken 0.0001° off the aligned attitude (roll 0,
 // elevation 0), on its diagonal: at the aligned attitude itself mirror-image aims tie and
 // rounding picks one, so only its ΔL_z is defined (asserted; its transverse part flips sign
