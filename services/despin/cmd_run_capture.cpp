@@ -123,6 +123,7 @@ int run_capture(const scenario::LoadedScenario& scn, const CaptureArgs& a, const
     mo.spin_frame = mission::response_spin_frame(scn, model);
     mo.stop_requested = &stop;
     mo.max_cells_built = a.max_cells;
+    if (a.tie_rings) mo.tie = mission::tie_with_rings();
     rm.emplace(mission::open_response_model(scn, model, mo));
     const mission::TwinConfig cfg = mission::twin_config(scn, model);
     source = std::make_unique<mission::ModelPulseSource>(*rm->model, scn, &cfg);
@@ -198,6 +199,9 @@ int run_capture(const scenario::LoadedScenario& scn, const CaptureArgs& a, const
                   {"tie_sectors", {{"sectors", m.tie_sectors().sectors},
                                    {"pose_radius_deg", m.tie_sectors().pose_radius_rad * kDeg},
                                    {"read_radius_deg", m.tie_sectors().read_radius_rad * kDeg},
+                                   {"ring_ratio", m.tie_sectors().ring_ratio},
+                                   {"outer_radius_deg", m.tie_sectors().outer_radius_rad * kDeg},
+                                   {"interpolate_rings", m.tie_sectors().interpolate_rings},
                                    {"cells", m.tie_cells()}, {"lookups", m.tie_lookups()}}},
                   {"roll_range_deg", {m.roll_min_rad() * kDeg, m.roll_max_rad() * kDeg}},
                   {"view_elevation_range_deg", {m.view_elevation_min_rad() * kDeg, m.view_elevation_max_rad() * kDeg}},

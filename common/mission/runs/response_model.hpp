@@ -46,6 +46,7 @@ struct ResponseModelOptions {
   // |ΔL| per component out to 0.019° (DMSP's exact windows), but a larger read radius costs
   // lattice cells in a whole run (the nutation and L settle on its edge). The pose radius and
   // the sectors are part of each tie cell's key; the read radius is not (the cells are the same).
+  // tie_with_rings() below follows the exact cycle's nutation instead, at a cost in cells.
   forecast::TieSectors tie = {16, 0.0005 * M_PI / 180.0, 0.001 * M_PI / 180.0};
   // The frame the model measures its angles in (forecast/spin_frame.hpp; part of the cache key
   // unless S = B): response_spin_frame(scn, model) for a scenario's own spin axis.
@@ -75,6 +76,14 @@ struct ResponseModel {
   std::shared_ptr<ResponseModelStats> stats = std::make_shared<ResponseModelStats>();
 };
 
+// The tie sectors read within 0.02° of alignment and continued in rings √2 apart out to 0.5°,
+// read bilinear while the attitude circles alignment (docs/forecast.md, "Around alignment: tie
+// rings"): within 0.5 % of |ΔL| per component in DMSP's exact windows at 0.3° and 0.5° of
+// nutation, where the coarse lattice is 2 % off, and in every window of a whole run to day 29;
+// such a run follows the nutation the exact cycle pumps, and then needs hundreds of coarse cells
+// (`despin run --tie-rings`). Each cell's pose is part of its key; the radii are not.
+forecast::TieSectors tie_with_rings();
+
 // The default cache folder: $XDG_CACHE_HOME/despin, else $HOME/.cache/despin, else "".
 std::string default_response_cache_dir();
 
@@ -83,8 +92,9 @@ forecast::CacheKey response_cache_key(const scenario::LoadedScenario& scn, const
 forecast::ResponseGridSpec response_cell_spec(const ResponseModelOptions& options, int j);
 // The file of cell (k, j).
 std::string response_cell_path(const scenario::LoadedScenario& scn, const ResponseModelOptions& options, int k, int j);
-// The name of tie sector m's cell in its file and key: "tie<m>of<sectors>".
-std::string response_tie_cell_name(int m, int sectors);
+// The name of tie sector m's cell in ring `ring` in its file and key: "tie<m>of<sectors>", and
+// "-ring<ring>" after it beyond the tie disk (ring ≥ 1).
+std::string response_tie_cell_name(int m, int ring, int sectors);
 
 // The scenario's spin frame: the principal axis nearest the initial L (forecast/spin_frame.hpp).
 forecast::SpinFrame response_spin_frame(const scenario::LoadedScenario& scn, const TargetModel& model);

@@ -203,7 +203,8 @@ TEST(LatticeChoice, NearAlignmentAPulseReadsTheTieCellOfItsOwnOffsetDirection) {
   Recorder rec;
   forecast::RollModel m = rec.model(kDefault);
   std::set<int> tie_made;
-  m.set_tie_sectors(tie, [&](int s, int n, double roll, double el) {
+  m.set_tie_sectors(tie, [&](int s, int ring, int n, double roll, double el) {
+    EXPECT_EQ(ring, 0);
     EXPECT_EQ(n, 16);
     const double theta = (s + 0.5) * 2.0 * M_PI / 16.0;
     EXPECT_NEAR(roll, tie.pose_radius_rad * std::cos(theta), 1e-18);
@@ -241,7 +242,7 @@ TEST(LatticeChoice, NearAlignmentAPulseReadsTheTieCellOfItsOwnOffsetDirection) {
   EXPECT_THROW(m.set_tie_sectors(tie, {}), std::logic_error);  // after a cell was built
   Recorder other;
   forecast::RollModel fresh = other.model(kDefault);
-  auto maker = [](int, int, double, double) { return forecast::ResponseGrid({8, 1, 0.0, 0.0}); };
+  auto maker = [](int, int, int, double, double) { return forecast::ResponseGrid({8, 1, 0.0, 0.0}); };
   EXPECT_THROW(fresh.set_tie_sectors({6, tie.pose_radius_rad, tie.read_radius_rad}, maker), std::invalid_argument);
   EXPECT_THROW(fresh.set_tie_sectors({16, 2.0 * tie.read_radius_rad, tie.read_radius_rad}, maker), std::invalid_argument);
   EXPECT_THROW(fresh.set_tie_sectors(tie, {}), std::invalid_argument);
