@@ -77,7 +77,7 @@ struct WriterBase::Listener : fdds::DataWriterListener {
 };
 
 WriterBase::WriterBase(std::shared_ptr<ParticipantCore> core, fdds::Topic* topic,
-                       std::string_view profile)
+                       std::string_view profile, std::chrono::nanoseconds heartbeat_period)
     : core_(std::move(core)), listener_(std::make_unique<Listener>()),
       topic_name_(topic->get_name()) {
   const std::string p(profile);
@@ -86,6 +86,7 @@ WriterBase::WriterBase(std::shared_ptr<ParticipantCore> core, fdds::Topic* topic
     throw DdsError("topic '" + topic_name_ + "': no <data_writer> profile '" + p + "' in " +
                    core_->profile.path);
   }
+  if (heartbeat_period.count() > 0) qos.reliable_writer_qos().times.heartbeatPeriod = to_duration(heartbeat_period);
   writer_ = core_->publisher->create_datawriter(topic, qos, listener_.get(),
                                                 fdds::StatusMask::all());
   if (writer_ == nullptr) {

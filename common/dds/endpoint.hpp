@@ -25,8 +25,12 @@ namespace despin::dds::detail {
 
 class WriterBase {
  public:
+  // heartbeat_period > 0 replaces the profile's periodic heartbeat for this writer alone (a
+  // writer whose readers acknowledge only on a heartbeat, Cyclone's, and that waits for them at
+  // its stop; Fast DDS sends it only while a sample is unacknowledged). Only at creation: Fast
+  // DDS 2.9 ignores it in set_qos on an enabled writer (and says OK).
   WriterBase(std::shared_ptr<ParticipantCore> core, eprosima::fastdds::dds::Topic* topic,
-             std::string_view profile);
+             std::string_view profile, std::chrono::nanoseconds heartbeat_period = {});
   ~WriterBase();  // deletes the DataWriter, then releases the core
   WriterBase(const WriterBase&) = delete;
   WriterBase& operator=(const WriterBase&) = delete;

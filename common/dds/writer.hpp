@@ -17,8 +17,9 @@ class Writer {
  public:
   explicit Writer(Participant& participant,
                   std::string_view topic_name = ::despin::dds::topic_name<T>(),
-                  std::string_view profile = ::despin::dds::profile_name<T>())
-      : base_(participant.core(), participant.topic<T>(topic_name), profile) {}
+                  std::string_view profile = ::despin::dds::profile_name<T>(),
+                  std::chrono::nanoseconds heartbeat_period = {})  // > 0: replaces the profile's
+      : base_(participant.core(), participant.topic<T>(topic_name), profile, heartbeat_period) {}
 
   void write(const T& sample) { base_.write_raw(&sample); }
   bool wait_for_readers(int n, std::chrono::nanoseconds timeout) const {

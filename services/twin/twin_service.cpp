@@ -47,7 +47,14 @@ using Clock = std::chrono::steady_clock;
 
 TwinService::TwinService(dds::Participant& participant, ServiceShell& shell,
                          const scenario::LoadedScenario& scn, TwinOptions options)
-    : state_out_(participant), forecast_out_(participant), pulse_in_(participant), peers_in_(participant),
+    // MissionForecast's readers are the console and the recorder (Cyclone: they acknowledge on a
+    // heartbeat), and the twin waits for them at its stop: with the profile's 100 ms heartbeat
+    // the end-of-run forecast held the twin's exit up to 0.1 s (docs/console.md, "Session 8").
+    // Low rate, so a 10 ms heartbeat while a forecast is unacknowledged costs nothing.
+    : state_out_(participant),
+      forecast_out_(participant, dds::topic_name<despin::MissionForecast>(), dds::profile_name<despin::MissionForecast>(),
+                    std::chrono::milliseconds(10)),
+      pulse_in_(participant), peers_in_(participant),
       shell_(shell), options_(options), model_(scn), core_(mission::twin_config(scn, model_)),
       stop_(mission::stop_rule(scn)), forecaster_({stop_.capture_rate_rad_s, scn.rep_rate_hz}),
       scenario_hash_(scn.hash), peer_names_(shell.heartbeat_peers()) {

@@ -16,6 +16,8 @@
 #include <thread>
 
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 
 #include "dds/loopback_guard.hpp"
 #include "dds/participant.hpp"
@@ -258,6 +260,22 @@ TEST(Qos, LateJoiningReaderGetsTheLastScenarioAnnouncement) {
   EXPECT_EQ(got->scenario_text(), text);
   EXPECT_EQ(got->scenario_hash(), scenario_hash(text));
   EXPECT_FALSE(reader.take(300ms).has_value()) << "keep-last 1 must not replay revision 1";
+}
+
+// The twin's MissionForecast writer runs a 10 ms heartbeat instead of its profile's 100 ms
+// (its Cyclone readers acknowledge on a heartbeat), set at creation (Fast DDS 2.9 ignores it
+// in set_qos on an enabled writer); the profile's other writers keep theirs.
+TEST(Qos, AWritersHeartbeatPeriodCanBeShortenedAlone) {
+  Participant p;
+  Writer<despin::MissionForecast> forecast(p, topic_name<despin::MissionForecast>(),
+                                           profile_name<despin::MissionForecast>(), 10ms);
+  Writer<despin::TwinState> state(p);
+  const auto period_ns = [](const auto& w) {
+    const auto d = w.native().get_qos().reliable_writer_qos().times.heartbeatPeriod;
+    return static_cast<std::int64_t>(d.seconds) * 1'000'000'000 + d.nanosec;
+  };
+  EXPECT_EQ(period_ns(forecast), 10'000'000);
+  EXPECT_EQ(period_ns(state), 100'000'000) << "the profile's (deploy/dds/fastdds-loopback.xml)";
 }
 
 TEST(Qos, TakeReturnsNoDataAfterItsTimeout) {
