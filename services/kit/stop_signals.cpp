@@ -1,9 +1,16 @@
 #include "kit/stop_signals.hpp"
 
+#include <poll.h>
 #include <pthread.h>
 #include <signal.h>
+#include <sys/eventfd.h>
+#include <sys/signalfd.h>
+#include <unistd.h>
 
-#include <ctime>
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+#include <string>
 
 namespace despin::services {
 
@@ -52,11 +59,29 @@ sigset_t stop_set() {
 StopSignals::StopSignals(std::function<void(int)> on_signal) : on_signal_(std::move(on_signal)) {
   const sigset_t set = stop_set();
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
-  thread_ = std::thread([this, set] {
-    const timespec poll{0, 100'000'000};  // 100 ms: lets the destructor end the thread
-    while (!done_.load()) {
-      const int sig = sigtimedwait(&set, nullptr, &poll);
-      if (sig > 0) {
+  // The signals through a signalfd, the destructor through an eventfd: the thread sleeps in
+  // poll() until either, so the destructor ends it at once. (It used to poll sigtimedwait every
+  // 100 ms, and every process's exit waited up to that long for it: 0-100 ms at the end of
+  // every despin run and every service's stop, docs/console.md, "Session 8".)
+  signal_fd_ = signalfd(-1, &set, SFD_CLOEXEC);
+  wake_fd_ = eventfd(0, EFD_CLOEXEC);
+  if (signal_fd_ < 0 || wake_fd_ < 0) {
+    const int err = errno;
+    if (signal_fd_ >= 0) close(signal_fd_);
+    if (wake_fd_ >= 0) close(wake_fd_);
+    throw std::runtime_error(std::string("StopSignals: signalfd/eventfd: ") + std::strerror(err));
+  }
+  thread_ = std::thread([this] {
+    pollfd fds[2] = {{signal_fd_, POLLIN, 0}, {wake_fd_, POLLIN, 0}};
+    for (;;) {
+      if (poll(fds, 2, -1) < 0) {
+        if (errno == EINTR) continue;
+        return;  // cannot wait any more; the destructor still joins
+      }
+      if (fds[1].revents != 0) return;  // the destructor
+      signalfd_siginfo info{};
+      if ((fds[0].revents & POLLIN) != 0 && read(signal_fd_, &info, sizeof info) == static_cast<ssize_t>(sizeof info)) {
+        const int sig = static_cast<int>(info.ssi_signo);
         received_.store(sig);
         if (on_signal_) on_signal_(sig);
       }
@@ -65,8 +90,11 @@ StopSignals::StopSignals(std::function<void(int)> on_signal) : on_signal_(std::m
 }
 
 StopSignals::~StopSignals() {
-  done_.store(true);
+  const uint64_t one = 1;
+  (void)!write(wake_fd_, &one, sizeof one);
   thread_.join();
+  close(signal_fd_);
+  close(wake_fd_);
 }
 
 void StopSignals::unblock_in_child() {

@@ -1,4 +1,4 @@
-// The process shell's stop path: SIGINT / SIGTERM delivered to one waiting thread (sigwait),
+// The process shell's stop path: SIGINT / SIGTERM delivered to one waiting thread (signalfd),
 // which calls a callback (typically Wakeup::request_stop, waking the main loop's condition
 // variable). No code runs inside an asynchronous signal handler.
 #pragma once
@@ -48,7 +48,8 @@ class StopSignals {
  private:
   std::function<void(int)> on_signal_;
   std::atomic<int> received_{0};
-  std::atomic<bool> done_{false};
+  int signal_fd_ = -1;  // SIGINT, SIGTERM (blocked: they arrive only here)
+  int wake_fd_ = -1;    // the destructor's wake-up
   std::thread thread_;
 };
 
