@@ -137,7 +137,9 @@ dds_entity_t create_participant(const std::string& security_dir, const std::stri
                                "cyclonedds-loopback.xml beside the binary, or DESPIN_SHARE_DIR)");
     ::setenv("CYCLONEDDS_URI", ("file://" + def).c_str(), 1);
   }
-  // Participant discovery every 100 ms instead of Cyclone's 30 s. Fast DDS 2.9 sends a new
+  // Participant discovery every 20 ms instead of Cyclone's 30 s (100 ms until session 8: the
+  // services' wait for the console's readers then cost a light run 0.03-0.06 s at its start,
+  // 0-0.01 s at 20 ms; the announcements go to 31 probed ports). Fast DDS 2.9 sends a new
   // participant's first SPDP before it listens (RTPSParticipantImpl::enable starts the builtin
   // protocols, then the receivers); Cyclone answers a new participant within ~0.1 ms, so under
   // load that answer is lost, its directed repeat comes 1 s later, and the peer's next
@@ -145,7 +147,7 @@ dds_entity_t create_participant(const std::string& security_dir, const std::stri
   // or the console's readers started ~1 s late (docs/console.md, "Performance"). Below 1 s
   // Cyclone replaces the directed repeats by this period. First in the list: a CYCLONEDDS_URI
   // file that sets SPDPInterval itself wins.
-  static const std::string kSpdpPeriod = "<Discovery><SPDPInterval>100 ms</SPDPInterval></Discovery>,";
+  static const std::string kSpdpPeriod = "<Discovery><SPDPInterval>20 ms</SPDPInterval></Discovery>,";
   if (const std::string uri = std::getenv("CYCLONEDDS_URI"); uri.rfind(kSpdpPeriod, 0) != 0)
     ::setenv("CYCLONEDDS_URI", (kSpdpPeriod + uri).c_str(), 1);
   if (!security_dir.empty()) enable_security(security_dir, process);
