@@ -84,6 +84,8 @@ RunFigures one_run(const scenario::LoadedScenario& scn, const mission::StopRule&
   const auto t0 = std::chrono::steady_clock::now();
   const auto r = services::run_distributed(scn, stop, opt);
   const double whole = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // DESPIN_BENCH_TRACE_RUNS=1: one line per run, to see what the medians are made of.
+  if (std::getenv("DESPIN_BENCH_TRACE_RUNS")) std::fprintf(stdout, "run console=%d whole %.4f startup %.4f run %.4f stop %.4f\n", console, whole, r.report["startup_s"].get<double>(), r.report["wall_time_s"].get<double>(), r.report["stop_s"].get<double>());
   if (console && !r.report["console"]["console_exited_cleanly"].get<bool>())
     throw std::runtime_error("despin-console did not exit cleanly");
   return {whole, r.report["startup_s"].get<double>(), r.report["wall_time_s"].get<double>(), r.report["stop_s"].get<double>(),
