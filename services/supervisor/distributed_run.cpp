@@ -322,6 +322,7 @@ class DistributedRun {
     if (probe_) out.report["machine_latency"] = probe_->report(j.missed_seqs, monitor_.arrivals(), monitor_.clock_start(), slot_s());
     const auto& op = monitor_.operator_state();
     if (op.commands > 0) out.report["operator"] = {{"commands", op.commands}, {"stopped", op.stopped}};
+    if (monitor_.recomputed_aims() > 0) out.report["aims_recomputed"] = monitor_.recomputed_aims();  // lost_aims.hpp
     return out;
   }
 

@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "dds/scenario_hash.hpp"
+#include "lost_aims.hpp"
 
 #include "wire/plant_truth_wire.hpp"
 #include "wire/recorded_samples.hpp"
@@ -286,10 +287,31 @@ void RunMonitor::complete_from_recording(const std::vector<std::string>& files) 
     n += take_from_recording(f);
     names += (names.empty() ? "" : " + ") + f;
   }
+  const uint64_t recomputed = recompute_lost_aims();
   if (!complete())
     throw std::runtime_error("pulse-cycle samples lost: " + first_gap() + " (not in the recording " + names + " either)");
-  std::cerr << "despin run: " << n << " pulse-cycle samples the supervisor missed (first: " << gap
-            << ") taken from the recording " << names << std::endl;
+  std::cerr << "despin run: ";
+  if (!files.empty()) {
+    std::cerr << n << " pulse-cycle samples the supervisor missed (first: " << gap << ") taken from the recording " << names;
+    if (recomputed > 0) std::cerr << "; ";
+  }
+  if (recomputed > 0) std::cerr << recomputed << " AimCommand(s) that reached the tracer only recomputed";
+  std::cerr << std::endl;
+}
+
+uint64_t RunMonitor::recompute_lost_aims() {
+  const std::vector<mission::TwinState> states = join_.states_of_aims_lost_after_firing();
+  if (states.empty()) return 0;
+  const std::vector<optimise::AimDecision> aims = services::recompute_lost_aims(scn_, states);
+  for (const optimise::AimDecision& aim : aims) {
+    std::cerr << "despin run: AimCommand " << aim.seq << " was fired but neither this supervisor nor the recording "
+              << "has it (a despin-optimiser killed between its sends, docs/faults.md); recomputed from TwinState "
+              << aim.seq << " by the optimiser core" << std::endl;
+    join_.add_aim(aim.seq, aim);
+    if (run_.closed_loop) truth_join_.add_aim(aim.seq, aim);
+  }
+  recomputed_aims_ += aims.size();
+  return aims.size();
 }
 
 bool RunMonitor::complete() const { return join_.complete() && (!run_.closed_loop || truth_join_.complete()); }

@@ -78,9 +78,11 @@ class RunMonitor {
   // samples, docs/faults.md) taken from the recording, with the live readers' content checks.
   // Returns how many were new to the join.
   uint64_t take_from_recording(const std::string& mcap_path);
-  // take_from_recording, then the join must be complete: says how many samples came from the
-  // file, or throws "pulse-cycle samples lost: ... (not in the recording either)".
+  // take_from_recording, then the aims only the tracer got recomputed (lost_aims.hpp), then
+  // the join must be complete: says how many samples came from the file, or throws
+  // "pulse-cycle samples lost: ... (not in the recording either)".
   void complete_from_recording(const std::vector<std::string>& files);
+  uint64_t recomputed_aims() const { return recomputed_aims_; }
   // Says once when a service in `names` has sent no heartbeat for `silent_s` (take_status says
   // when it is heard again). own_stall_s: time since the supervisor's previous loop; beyond
   // silent_s / 2 it says its own loop stalled and judges the heartbeats from now.
@@ -119,6 +121,7 @@ class RunMonitor {
   bool on_aim(const despin::AimCommand& a, bool live);
   bool on_result(const despin::PulseResult& r, bool live);
   bool on_truth(const despin::PlantTruth& t);
+  uint64_t recompute_lost_aims();
 
   Wakeup& wakeup_;
   const scenario::LoadedScenario& scn_;
@@ -147,6 +150,7 @@ class RunMonitor {
   Rejections rejected_{"despin"};
   OperatorState operator_;
   uint64_t last_seq_ = 0;
+  uint64_t recomputed_aims_ = 0;
   std::chrono::steady_clock::time_point t_start_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point last_progress_ = std::chrono::steady_clock::now();
 };

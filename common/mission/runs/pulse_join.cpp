@@ -87,6 +87,17 @@ std::string PulseJoiner::gap(uint64_t k, uint64_t end) const {
 
 bool PulseJoiner::complete() const { return end_seq_ && first_gap().empty(); }
 
+std::vector<TwinState> PulseJoiner::states_of_aims_lost_after_firing() const {
+  std::vector<TwinState> out;
+  for (uint64_t k = 0; k + 1 < slots_.size(); ++k) {
+    const Slot& p = slots_[k];
+    const Slot& next = slots_[k + 1];
+    if (p.state && next.state && next.pulses_applied > p.pulses_applied && !p.aim && p.result && !p.held)
+      out.push_back(*p.state);
+  }
+  return out;
+}
+
 std::string PulseJoiner::first_gap() const {
   const std::optional<uint64_t> e = end();
   if (!e) {  // every pulse so far must be whole; then the end state is what is missing

@@ -68,6 +68,10 @@ class PulseJoiner {
   bool complete() const;
   // The first missing sample ("AimCommand 73 missing"), or "" when complete.
   std::string first_gap() const;
+  // The states of the applied pulses that have a fired PulseResult but no AimCommand: the aim
+  // reached the tracer and nobody else (its writer died between its sends; docs/faults.md).
+  // A held result is not among them: its aim may have been the operator's HOLD FIRE.
+  std::vector<TwinState> states_of_aims_lost_after_firing() const;
 
   struct Joined {
     std::vector<PulseRecord> records;  // seq 0 .. end-1

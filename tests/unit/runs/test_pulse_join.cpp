@@ -144,6 +144,29 @@ TEST(PulseJoin, AMissingResultOrAimOfAnAppliedPulseIsAnErrorNamingItsSeq) {
   EXPECT_EQ(error_of(b), "pulse-cycle samples lost: AimCommand 2 missing");
 }
 
+// The aims a dying optimiser sent to the tracer only (docs/faults.md): exactly the applied
+// pulses with a fired result and no aim; not a held one (its aim may have been the operator's
+// HOLD FIRE), not one without its result, not one the twin did not apply.
+TEST(PulseJoin, TheAimsLostAfterFiringAreTheFiredPulsesWithoutTheirAim) {
+  PulseJoiner j({.lockstep = false});
+  const uint64_t n = 8;
+  for (uint64_t k = 0; k <= n; ++k) {
+    const uint64_t applied = k <= 6 ? k : 6;  // pulse 6 (and on) not applied by the twin
+    j.add_state(state(k), applied, k == n);
+    if (k == n) break;
+    if (k != 2 && k != 4 && k != 5 && k != 6) j.add_aim(k, aim(k));  // 2, 4, 5, 6 lost
+    if (k != 5) j.add_result(k, result(k), k == 4);                   // 4 held, 5 not fired
+  }
+  const std::vector<TwinState> lost = j.states_of_aims_lost_after_firing();
+  ASSERT_EQ(lost.size(), 1u);
+  EXPECT_EQ(lost[0].seq, 2u);
+  EXPECT_EQ(lost[0].omega_BN_B_rad_s, state(2).omega_BN_B_rad_s);
+  EXPECT_EQ(j.first_gap(), "AimCommand 2 missing");
+  j.add_aim(2, aim(2));  // what the supervisor then adds
+  EXPECT_TRUE(j.states_of_aims_lost_after_firing().empty());
+  EXPECT_EQ(j.first_gap(), "AimCommand 4 missing");  // the held one stays a gap
+}
+
 TEST(PulseJoin, ASkippedPulseIsAnErrorInLockstepAndADeadlineMissInRealTime) {
   for (bool lockstep : {true, false}) {
     PulseJoiner j({.lockstep = lockstep});
