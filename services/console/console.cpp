@@ -9,10 +9,10 @@
 namespace despin::console {
 
 namespace {
-// A topic some process of the topology other than the supervisor and the console publishes.
+// A topic some process of the run publishes (run_participants.hpp: not the supervisor's, not ours).
 bool published_by_the_run(std::string_view type) {
   for (const auto& p : topology::despin_topology().process())
-    if (p.name() != "despin" && p.name() != "despin-console" && topology::publishes(p, type)) return true;
+    if (is_run_process(p.name()) && topology::publishes(p, type)) return true;
   return false;
 }
 }  // namespace

@@ -7,14 +7,12 @@
 
 namespace despin::console {
 
-namespace {
-bool a_run_process(const std::string& name) {
+bool is_run_process(std::string_view name) {
   if (name == "despin" || name == "despin-console") return false;
   for (const auto& p : topology::despin_topology().process())
     if (p.name() == name) return true;
   return false;
 }
-}  // namespace
 
 RunParticipants::RunParticipants(dds_entity_t participant)
     : reader_(dds_create_reader(participant, DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr)) {
@@ -34,7 +32,7 @@ std::vector<std::string> RunParticipants::alive() const {
     const auto* p = static_cast<const dds_builtintopic_participant_t*>(samples[i]);
     char* name = nullptr;
     if (p->qos && dds_qget_entity_name(p->qos, &name) && name) {
-      if (a_run_process(name)) names.emplace_back(name);
+      if (is_run_process(name)) names.emplace_back(name);
       dds_free(name);
     }
   }

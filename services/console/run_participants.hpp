@@ -16,16 +16,21 @@
 #include <dds/dds.h>
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace despin::console {
+
+// A topology process of the run other than the supervisor (`despin`) and the console itself:
+// the services, the plant, the recorder. The console stops once these have left, and counts
+// the topics they publish as the run's output.
+bool is_run_process(std::string_view name);
 
 class RunParticipants {
  public:
   // A reader of DCPSParticipant on `participant` (owned by it, deleted with it).
   explicit RunParticipants(dds_entity_t participant);
-  // Alive participants whose entity name is a topology process other than `despin` and
-  // `despin-console` (the services, the plant, the recorder), by name, sorted.
+  // Alive participants whose entity name is_run_process, by name, sorted.
   std::vector<std::string> alive() const;
 
  private:

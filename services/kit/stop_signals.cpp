@@ -79,6 +79,7 @@ StopSignals::StopSignals(std::function<void(int)> on_signal) : on_signal_(std::m
         return;  // cannot wait any more; the destructor still joins
       }
       if (fds[1].revents != 0) return;  // the destructor
+      if ((fds[0].revents & (POLLERR | POLLHUP | POLLNVAL)) != 0) return;  // the signalfd is gone: no spin
       signalfd_siginfo info{};
       if ((fds[0].revents & POLLIN) != 0 && read(signal_fd_, &info, sizeof info) == static_cast<ssize_t>(sizeof info)) {
         const int sig = static_cast<int>(info.ssi_signo);
