@@ -6,7 +6,8 @@ target_link_libraries(bench_console_run PRIVATE despin_supervisor despin_service
                       benchmark::benchmark despin_warnings)
 target_compile_definitions(bench_console_run PRIVATE DESPIN_SOURCE_DIR="${DESPIN_SOURCE_DIR}"
                            DESPIN_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
-add_dependencies(bench_console_run despin-twin despin-jitter despin-optimiser despin-tracer despin-console)
+add_dependencies(bench_console_run despin-twin despin-jitter despin-optimiser despin-tracer despin-console
+                 despin-recorder)
 # The derived Foxglove channels' cost per pulse against the copies the console makes anyway.
 add_executable(bench_console_derived bench_console_derived.cpp)
 target_link_libraries(bench_console_derived PRIVATE despin_foxglove despin_idl_fastdds fastrtps fastcdr
