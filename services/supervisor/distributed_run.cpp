@@ -61,8 +61,8 @@ class DistributedRun {
         monitor_.announce();
         services_.start(service_args(), per_service_args(), launcher());
         wait_for_heartbeats();
+        start_console();  // joins while the recorder does: start_recorder waits, start_console does not
         start_recorder();
-        start_console();
       } else {
         start_recorder();
         start_console();
