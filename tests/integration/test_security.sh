@@ -3,7 +3,8 @@
 #  1. make-pki.sh: keys 0600, idempotent, every Cyclone identity's GUID prefix below every
 #     Fast DDS one (Cyclone initiates the handshakes);
 #  2. a secure distributed lockstep run gives pulses.csv byte-identical to the plain run, and
-#     the Cyclone recorder (secure, cross-vendor) records every pulse-cycle sample;
+#     the Cyclone recorder (secure, cross-vendor) records every pulse-cycle sample; with the
+#     operator console too (the main job's shape) the console sees every sample and stops cleanly;
 #  3. an expired, a wrongly signed certificate and a permissions file not signed by the CA
 #     stop a service (Fast DDS and Cyclone DDS) at start with a clear message;
 #  4. injectors without credentials, or with a valid identity that has no permission,
@@ -98,6 +99,29 @@ else
   fail "DESPIN_NODE_CHECK unset: tests/mcap-reader/node_modules missing (deploy/install-deps.sh installs it)"
 fi
 echo "secure run: pulses.csv identical, recorder complete"
+
+# 2b. The main job's shape (deploy/quickstart.sh): secure by default, recorded, with the operator
+# console, whose secure (Cyclone) participant joins after the services' first heartbeats, beside
+# the recorder. It sees the whole run and stops cleanly; pulses.csv is the plain run's.
+cport="$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')"
+DESPIN_PKI_DIR="$PKI" run "$WORK/secure-console" --console --console-port "$cport" ||
+  { cat "$WORK/secure-console.err" >&2; fail "secure run with the console failed"; }
+grep -q "operator console http://127.0.0.1:$cport/" "$WORK/secure-console.err" || fail "no console URL: $(cat "$WORK/secure-console.err")"
+! grep -q "INSECURE" "$WORK/secure-console.err" || fail "a secure console run says INSECURE: $(cat "$WORK/secure-console.err")"
+cmp "$WORK/plain/pulses.csv" "$WORK/secure-console/pulses.csv" || fail "secure console run: pulses.csv differs from the plain run's"
+python3 - "$WORK/secure-console/summary.json" $N <<'PY' || fail "the secure console did not see the whole run"
+import json, sys
+c, n = json.load(open(sys.argv[1]))["distributed"]["console"], int(sys.argv[2])
+assert c["console_exited_cleanly"], c
+k = c["counters"]
+assert k["dropped"] == 0, k
+t = k["topics"]
+# At least every sample (a late secure match makes the twin repeat TwinState k, as above).
+assert t["despin_TwinState"]["received"] >= n + 1 and t["despin_PointingDisturbance"]["received"] >= n, t
+assert t["despin_AimCommand"]["received"] >= n and t["despin_PulseResult"]["received"] >= n, t
+assert all(v["writers"] == 0 for v in t.values()), t  # it stopped once the run's writers had left
+print(f"secure console: {t['despin_PulseResult']['received']} PulseResults, exited cleanly")
+PY
 
 # 3. Bad identities stop a service at start, with a message naming what is wrong.
 BAD="$WORK/pki-bad"; cp -a "$PKI" "$BAD"
