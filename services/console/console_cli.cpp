@@ -10,7 +10,6 @@
 #include <boost/asio/ip/address.hpp>
 #include <nlohmann/json.hpp>
 
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -20,6 +19,7 @@
 #include <iostream>
 
 #include "console.hpp"
+#include "cyclone/ready_fd.hpp"
 #include "own_threads.hpp"
 #include "paths/share_dir.hpp"
 #include "security/identity_files.hpp"
@@ -131,8 +131,7 @@ int console_main(int argc, char** argv) {
     if (!addr.is_loopback() && !allow_remote)
       throw std::invalid_argument("--address " + o.server.address +
                                   " is not a loopback address (127.0.0.0/8, ::1); --allow-remote permits it");
-    if (ready_fd >= 0 && fcntl(ready_fd, F_GETFD) < 0)
-      throw std::invalid_argument("--ready-fd " + std::to_string(ready_fd) + " is not an open file descriptor");
+    ground::check_ready_fd(ready_fd);
     o.server.port = static_cast<std::uint16_t>(port);
     o.take_interval = std::chrono::milliseconds(take_ms);
     o.server.history_age = std::chrono::seconds(static_cast<long>(history_s));
@@ -162,11 +161,7 @@ int console_main(int argc, char** argv) {
     std::fprintf(stderr, "despin-console: operator page http://%s:%u/ , Foxglove WebSocket ws://%s:%u/\n",
                  o.server.address.c_str(), console.port(), o.server.address.c_str(), console.port());
     if (below_run && o.mcap_path.empty()) set_own_threads_idle(true);
-    if (ready_fd >= 0) {
-      std::signal(SIGPIPE, SIG_IGN);  // a reader already gone gets EPIPE, not the console's death
-      (void)!write(ready_fd, "ready\n", 6);
-      close(ready_fd);
-    }
+    ground::tell_ready(ready_fd);
     const auto t0 = std::chrono::steady_clock::now();
     const timespec tick{0, 200'000'000};
     int sig = -1;

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "cyclone/ready_fd.hpp"
 #include "mcap/recover.hpp"
 #include "mcap/split_writer.hpp"
 #include "recorder.hpp"
@@ -40,6 +41,11 @@ int despin::ground::recorder_main(int argc, char** argv) {
   app.add_option("--queue", queue_mb, "write queue bound [MB]; samples beyond it are dropped and counted")->check(CLI::Range(0.001, 1e5));
 
   bool no_derived = false;
+  int ready_fd = -1;
+  app.add_option("--ready-fd", ready_fd,
+                 "write one line to this open descriptor once the participant and the readers are up, then close "
+                 "it (an insecure despin run waits for it before it creates its own participant)")
+      ->check(CLI::Range(0, 1 << 20));
   app.add_flag("--no-derived", no_derived, "do not write the derived Foxglove channels (/despin/tf, /despin/scene/*, /despin/log)");
 
   auto* rec = app.add_subcommand("recover", "rebuild a complete MCAP file from a truncated or damaged one");
@@ -65,6 +71,7 @@ int despin::ground::recorder_main(int argc, char** argv) {
           r.complete() ? "true" : "false");
       return 0;
     }
+    despin::ground::check_ready_fd(ready_fd);
     // A bad identity stops the recorder before it creates any file.
     if (!security_dir.empty())
       despin::security::check_identity(despin::security::identity_files(security_dir, "despin-recorder"));
@@ -83,6 +90,7 @@ int despin::ground::recorder_main(int argc, char** argv) {
     ro.max_queue_bytes = static_cast<std::size_t>(queue_mb * 1e6);
     despin::ground::Recorder recorder(sink, ro);
     std::fprintf(stderr, "despin-recorder: recording into %s\n", out.c_str());
+    despin::ground::tell_ready(ready_fd);
     const auto t0 = std::chrono::steady_clock::now();
     auto next_beat = t0;
     while (!g_stop) {

@@ -4,8 +4,6 @@
 #include "dds/loopback_guard.hpp"
 #include "process_group.hpp"
 
-#include <fcntl.h>
-#include <poll.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -38,49 +36,34 @@ ConsoleProcess::ConsoleProcess(const std::string& dir, int port, std::string cou
     throw std::runtime_error("despin-console not found or not executable: " + path_ + " (build it, or run without --console)");
 }
 
-ConsoleProcess::~ConsoleProcess() {
-  if (ready_fd_ >= 0) close(ready_fd_);
-}
+ConsoleProcess::~ConsoleProcess() = default;
 
 void ConsoleProcess::start(int domain_id, const std::string& security_dir) {
   ::setenv("DESPIN_DOMAIN_ID", std::to_string(domain_id).c_str(), 1);
-  int fds[2];
-  if (pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe2: ") + std::strerror(errno));
-  ready_fd_ = fds[0];
+  ready_ = std::make_unique<ReadyPipe>();
   // --below-run: its own threads SCHED_IDLE during the run (services/console/own_threads.hpp).
-  std::vector<std::string> args{"--port", std::to_string(port_), "--below-run", "--ready-fd", std::to_string(fds[1])};
+  std::vector<std::string> args{"--port", std::to_string(port_), "--below-run", "--ready-fd", std::to_string(ready_->child_end())};
   // The operator's command token beside the run's outputs (OUT/console.token, 0600; docs/console.md).
   if (!counters_path_.empty())
     args.insert(args.end(), {"--token-file", (std::filesystem::path(counters_path_).parent_path() / "console.token").string()});
   if (!security_dir.empty()) args.insert(args.end(), {"--security-dir", security_dir});
   try {
-    child_ = std::make_unique<ChildProcess>("despin-console", path_, args, counters_path_, kConsoleStartNice, fds[1]);
+    child_ = std::make_unique<ChildProcess>("despin-console", path_, args, counters_path_, kConsoleStartNice, ready_->child_end());
   } catch (...) {
-    close(fds[1]);
+    ready_->close_child_end();
     throw;
   }
-  close(fds[1]);  // the console's own copy is the only writer: EOF once it exits
+  ready_->close_child_end();  // the console's own copy is the only writer: EOF once it exits
 }
 
 bool ConsoleProcess::wait_ready(double timeout_s, const std::function<bool()>& stop_requested) {
-  using Clock = std::chrono::steady_clock;
-  const auto until = Clock::now() + std::chrono::milliseconds(static_cast<int64_t>(timeout_s * 1000));
-  for (;;) {
-    if (stop_requested()) return false;
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(until - Clock::now()).count();
-    if (left <= 0) throw std::runtime_error("despin-console not ready within " + std::to_string(timeout_s) + " s");
-    pollfd p{ready_fd_, POLLIN, 0};
-    const int n = poll(&p, 1, static_cast<int>(std::min<int64_t>(left, 50)));
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) throw std::runtime_error(std::string("despin-console readiness: poll: ") + std::strerror(errno));
-    if (n == 0) continue;
-    char c = 0;
-    const ssize_t got = read(ready_fd_, &c, 1);
-    if (got < 0 && errno == EINTR) continue;
-    if (got == 1) return true;  // its first byte: ready
-    child_->wait_exit(std::chrono::milliseconds(2000));  // EOF: it ended before it was ready
-    throw std::runtime_error(description() + " before it was ready");
+  switch (ready_->wait(timeout_s, stop_requested, "despin-console")) {
+    case ReadyPipe::Outcome::kReady: return true;
+    case ReadyPipe::Outcome::kStopRequested: return false;
+    case ReadyPipe::Outcome::kEnded: break;
   }
+  child_->wait_exit(std::chrono::milliseconds(2000));
+  throw std::runtime_error(description() + " before it was ready");
 }
 
 bool ConsoleProcess::running() { return child_ && child_->running(); }

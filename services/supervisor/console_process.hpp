@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "child_process.hpp"
+#include "ready_pipe.hpp"
 #include "supervisor_options.hpp"
 
 namespace despin::services {
@@ -46,7 +47,7 @@ class ConsoleProcess {
   std::string path_, counters_path_;
   int port_;
   std::unique_ptr<ChildProcess> child_;
-  int ready_fd_ = -1;  // the read end of the console's --ready-fd pipe
+  std::unique_ptr<ReadyPipe> ready_;  // its --ready-fd
   bool exited_cleanly_ = false;
 };
 

@@ -48,12 +48,11 @@ class DistributedRun {
  public:
   DistributedRun(dds::Participant& p, Wakeup& wakeup, const scenario::LoadedScenario& scn,
                  const mission::StopRule& stop, const DistributedOptions& options, const HostPlacement& hosts,
-                 std::optional<ConsoleProcess>& console, Clock::time_point begun)
+                 RunRecording& recording, std::optional<ConsoleProcess>& console, Clock::time_point begun)
       : t_begin_(begun), participant_(p), wakeup_(wakeup), scn_(scn), stop_(stop), options_(options), t_(options.timeouts),
         run_(run_set(scn, options)), dir_(service_dir(options.service_dir)), hosts_(hosts),
         services_(dir_, services_for(scn)), monitor_(p, wakeup, scn, stop.max_pulses, run_),
-        recording_(dir_, options.record_path, options.security_dir, t_.discovery_s, t_.recorder_stop_s, launcher()),
-        console_(console) {}
+        recording_(recording), console_(console) {}
 
   DistributedResult run(const mission::ProgressFn& progress) {
     try {
@@ -121,16 +120,7 @@ class DistributedRun {
   }
 
  private:
-  Launcher launcher() const {
-    return [this](const std::string& name, const std::string& path, std::vector<std::string> args) {
-      LaunchCommand c = hosts_.launch(name, path, std::move(args));
-      // The recorder is off the pulse path (zstd, disk): inheriting the supervisor's SCHED_FIFO it
-      // held a core at the services' priority for milliseconds and the twin missed its slot
-      // (docs/hil.md, 100 Hz). It runs with normal scheduling.
-      if (options_.rt_priority > 0 && name == "despin-recorder") c = with_normal_scheduling(std::move(c));
-      return c;
-    };
-  }
+  Launcher launcher() const { return run_launcher(hosts_, options_.rt_priority); }
 
   std::vector<std::string> service_args() const {
     const std::string observers = std::string("despin") + (run_.recording ? ",despin-recorder" : "") +
@@ -338,8 +328,8 @@ class DistributedRun {
   const HostPlacement& hosts_;
   ProcessGroup services_;
   RunMonitor monitor_;
-  RunRecording recording_;
-  std::optional<ConsoleProcess>& console_;  // run_distributed's: it may start before the participant
+  RunRecording& recording_;                 // run_distributed's: they may start before the participant
+  std::optional<ConsoleProcess>& console_;
   std::optional<MachineLatency> probe_;  // --latency-probe, real time
   std::vector<std::string> dead_;
   bool started_ = false;
@@ -368,6 +358,10 @@ DistributedResult run_distributed(const scenario::LoadedScenario& scn, const mis
   // Before any thread exists (DDS, and the TBB / Embree workers of the target model below):
   // threads inherit the blocked stop signals, so only the sigwait thread receives Ctrl-C.
   StopSignals signals([&](int) { wakeup.request_stop(); });
+  const SupervisorTimeouts& t = options.timeouts;
+  require_service_binaries(service_dir(options.service_dir), services_for(scn));  // named before the observers
+  RunRecording recording(service_dir(options.service_dir), options.record_path, options.security_dir, t.discovery_s,
+                         t.recorder_stop_s, run_launcher(hosts, options.rt_priority));
   std::optional<ConsoleProcess> console;
   make_run_console(console, options);  // insecure: started now, before our participant
   try {
@@ -377,9 +371,14 @@ DistributedResult run_distributed(const scenario::LoadedScenario& scn, const mis
       const mission::TargetModel model(scn);
       mission::require_laser_outside_target(scn, model);
     }
-    if (console && console->started() &&
-        !console->wait_ready(options.timeouts.discovery_s, [&] { return wakeup.stop_requested(); }))
-      throw Interrupted("interrupted while despin-console started; nothing else was started");
+    // Insecure, on one host: the recorder too, before our participant (run_recording.hpp, spawn);
+    // after the check above, so that a refused scenario leaves no recording.
+    if (options.security_dir.empty() && !hosts.active())
+      recording.spawn(options.domain_id >= 0 ? options.domain_id : dds::domain_id_from_env());
+    const auto stopping = [&] { return wakeup.stop_requested(); };
+    if ((console && console->started() && !console->wait_ready(t.discovery_s, stopping)) ||
+        (recording.spawned() && !recording.wait_spawned(stopping)))
+      throw Interrupted("interrupted while despin-console or despin-recorder started; nothing else was started");
     dds::ParticipantOptions po;
     po.profile_file = hosts.active() ? hosts.host("despin").fastdds_profile : options.dds_profile;
     po.allow_non_loopback = hosts.active();  // the rig profile: the host's rig address only
@@ -387,10 +386,11 @@ DistributedResult run_distributed(const scenario::LoadedScenario& scn, const mis
     po.name = "despin";  // its process in the topology: services take RunControl only from it
     po.security_dir = options.security_dir;
     dds::Participant participant(po);
-    DistributedRun run(participant, wakeup, scn, stop, options, hosts, console, begun);
+    DistributedRun run(participant, wakeup, scn, stop, options, hosts, recording, console, begun);
     return run.run(progress);
   } catch (...) {
-    if (console) console->stop(options.timeouts.stop_s);  // no-op once the run stopped it
+    recording.stop();  // no-op once the run stopped it
+    if (console) console->stop(options.timeouts.stop_s);
     throw;
   }
 }

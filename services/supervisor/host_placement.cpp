@@ -150,4 +150,12 @@ std::string HostPlacement::describe(const std::vector<std::string>& processes) c
   return out;
 }
 
+Launcher run_launcher(const HostPlacement& hosts, int rt_priority) {
+  return [&hosts, rt_priority](const std::string& name, const std::string& path, std::vector<std::string> args) {
+    LaunchCommand c = hosts.launch(name, path, std::move(args));
+    if (rt_priority > 0 && name == "despin-recorder") c = with_normal_scheduling(std::move(c));
+    return c;
+  };
+}
+
 }  // namespace despin::services

@@ -55,4 +55,10 @@ class HostPlacement {
   std::string ip_;                            // the ip binary
 };
 
+// How the run's children are started: on their host of the rig, if any (keeps references to
+// both). The recorder is off the pulse path (zstd, disk): inheriting the supervisor's
+// SCHED_FIFO (rt_priority > 0) it held a core at the services' priority for milliseconds and
+// the twin missed its slot (docs/hil.md, 100 Hz), so it runs with normal scheduling.
+Launcher run_launcher(const HostPlacement& hosts, int rt_priority);
+
 }  // namespace despin::services

@@ -23,15 +23,19 @@ std::string service_dir(const std::string& explicit_dir) {
   return self.parent_path().string();
 }
 
-ProcessGroup::ProcessGroup(std::string dir, std::vector<std::string> names)
-    : dir_(std::move(dir)), names_(std::move(names)) {
-  for (const auto& name : names_) {
-    const fs::path bin = fs::path(dir_) / name;
+void require_service_binaries(const std::string& dir, const std::vector<std::string>& names) {
+  for (const auto& name : names) {
+    const fs::path bin = fs::path(dir) / name;
     if (access(bin.c_str(), X_OK) != 0) {
       throw std::runtime_error("service binary " + name + " not found or not executable: " + bin.string() +
                                " (build it, or set --service-dir / DESPIN_SERVICE_DIR)");
     }
   }
+}
+
+ProcessGroup::ProcessGroup(std::string dir, std::vector<std::string> names)
+    : dir_(std::move(dir)), names_(std::move(names)) {
+  require_service_binaries(dir_, names_);
 }
 
 void ProcessGroup::start(const std::vector<std::string>& args,

@@ -44,5 +44,7 @@ class ProcessGroup {
 // The folder of the despin-* binaries: `explicit_dir`, else DESPIN_SERVICE_DIR, else the
 // folder of the running binary.
 std::string service_dir(const std::string& explicit_dir);
+// Throws naming the first of `names` that is not an executable file in `dir`.
+void require_service_binaries(const std::string& dir, const std::vector<std::string>& names);
 
 }  // namespace despin::services

@@ -6,10 +6,12 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <stdexcept>
 #include <vector>
 
 namespace despin::services {
@@ -22,13 +24,36 @@ RecorderProcess::RecorderProcess(const std::string& dir, std::string record_path
   }
 }
 
-void RecorderProcess::start(int domain_id, const std::string& security_dir) {
+void RecorderProcess::start(int domain_id, const std::string& security_dir, bool with_ready) {
   ::setenv("DESPIN_DOMAIN_ID", std::to_string(domain_id).c_str(), 1);
   std::vector<std::string> args{"-o", record_path_};
   if (!security_dir.empty()) args.insert(args.end(), {"--security-dir", security_dir});
+  ready_.reset();
+  if (with_ready) {
+    ready_ = std::make_unique<ReadyPipe>();
+    args.insert(args.end(), {"--ready-fd", std::to_string(ready_->child_end())});
+  }
   LaunchCommand c{path_, args};
   if (launch_) c = launch_("despin-recorder", c.path, c.args);
-  child_ = std::make_unique<ChildProcess>("despin-recorder", c.path, c.args, record_path_ + ".counters.json");
+  const int fd = ready_ ? ready_->child_end() : -1;
+  try {
+    child_ = std::make_unique<ChildProcess>("despin-recorder", c.path, c.args, record_path_ + ".counters.json", -1, fd);
+  } catch (...) {
+    if (ready_) ready_->close_child_end();
+    throw;
+  }
+  if (ready_) ready_->close_child_end();  // the recorder's copy is the only writer: EOF once it exits
+}
+
+bool RecorderProcess::wait_ready(double timeout_s, const std::function<bool()>& stop_requested) {
+  if (!ready_) throw std::logic_error("RecorderProcess::wait_ready without start(..., with_ready)");
+  switch (ready_->wait(timeout_s, stop_requested, "despin-recorder")) {
+    case ReadyPipe::Outcome::kReady: return true;
+    case ReadyPipe::Outcome::kStopRequested: return false;
+    case ReadyPipe::Outcome::kEnded: break;
+  }
+  child_->wait_exit(std::chrono::milliseconds(2000));
+  throw std::runtime_error(description() + " before it was ready");
 }
 
 bool RecorderProcess::running() { return child_ && child_->running(); }

@@ -3,6 +3,7 @@
 // and stops last, after the services' writers have been acknowledged.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 
 #include "child_process.hpp"
 #include "launch_command.hpp"
+#include "ready_pipe.hpp"
 
 namespace despin::services {
 
@@ -18,7 +20,12 @@ class RecorderProcess {
  public:
   // Throws naming the binary when it is missing; does not start it.
   RecorderProcess(const std::string& dir, std::string record_path);
-  void start(int domain_id, const std::string& security_dir = {});  // security_dir: --security-dir
+  // security_dir: --security-dir. with_ready: with --ready-fd, for wait_ready (the first start
+  // of an insecure run, before the supervisor's participant; run_recording.hpp).
+  void start(int domain_id, const std::string& security_dir = {}, bool with_ready = false);
+  // Until it says it is ready: true, false once stop_requested(); throws if it exits first or is
+  // not ready within timeout_s. Only after start(..., true).
+  bool wait_ready(double timeout_s, const std::function<bool()>& stop_requested);
   void set_launcher(Launcher launch) { launch_ = std::move(launch); }  // on its host (host_placement.hpp)
   bool running();
   std::string description() const;  // "despin-recorder (pid N) exited with status 1"
@@ -40,6 +47,7 @@ class RecorderProcess {
   std::vector<std::string> files_;  // every file of the run, the current one last
   std::vector<std::string> cut_;    // files a killed recorder left cut
   std::unique_ptr<ChildProcess> child_;
+  std::unique_ptr<ReadyPipe> ready_;  // its --ready-fd, with_ready only
   Launcher launch_;
   bool exited_cleanly_ = false;
 };

@@ -27,12 +27,27 @@ const std::vector<std::string>& RunRecording::files() const {
   return recorder_ ? recorder_->files() : none;
 }
 
-void RunRecording::start(RunMonitor& monitor, int domain_id) {
-  if (!recorder_) return;
-  recorder_->start(domain_id, security_dir_);
+void RunRecording::launch(int domain_id, bool with_ready) {
+  recorder_->start(domain_id, security_dir_, with_ready);
   started_ = true;
   started_at_ = std::chrono::steady_clock::now();
   ++attempts_;
+}
+
+void RunRecording::spawn(int domain_id) {
+  if (!recorder_) return;
+  launch(domain_id, true);
+  spawned_unwaited_ = true;
+}
+
+bool RunRecording::wait_spawned(const std::function<bool()>& stop_requested) {
+  return !recorder_ || recorder_->wait_ready(discovery_s_, stop_requested);
+}
+
+void RunRecording::start(RunMonitor& monitor, int domain_id) {
+  if (!recorder_) return;
+  if (!spawned_unwaited_) launch(domain_id, false);  // else: spawned early, before our participant
+  spawned_unwaited_ = false;
   // The recorder listens before the scenario is announced and the run starts.
   if (!monitor.wait_for_recorder(std::chrono::milliseconds(static_cast<int64_t>(discovery_s_ * 1000)))) {
     throw std::runtime_error("despin-recorder did not subscribe within " + fmt_s(discovery_s_) +

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -35,7 +36,19 @@ class RunRecording {
   // message"). The recorder still gets the latched scenario and run state (the supervisor waits
   // for its readers), and the run starts only once the services have matched it.
   bool joins_last() const { return on() && !security_dir_.empty(); }
-  // Starts it and waits until it has subscribed the latched topics (throws after discovery_s).
+  // Starts it with --ready-fd: an insecure run does so before the supervisor's own participant
+  // exists (run_distributed), as with the console, and waits for it (wait_spawned): a Cyclone
+  // participant that meets an existing Fast DDS one drops that one's first endpoint
+  // announcements, which Fast DDS 2.9 repeats only a second later, so the recorder acknowledged
+  // the first announcement ~0.85 s late and every recorded run started that much later
+  // (docs/console.md, "The START acknowledgement"). start() then only waits for its readers.
+  void spawn(int domain_id);
+  bool spawned() const { return spawned_unwaited_; }  // spawn() ran, start() has not yet
+  // After spawn(): until the recorder's participant and readers exist (--ready-fd); false once
+  // stop_requested(); throws if it exits first or is not ready within discovery_s.
+  bool wait_spawned(const std::function<bool()>& stop_requested);
+  // Starts it unless spawned, and waits until it has subscribed the latched topics (throws after
+  // discovery_s).
   void start(RunMonitor& monitor, int domain_id);
   // Before START, on a secure domain: not ready 10 s after the recorder joined, a new recorder
   // authenticates afresh (at most kStartAttempts, said every time). `waiting`: what is missing.
@@ -51,11 +64,13 @@ class RunRecording {
  private:
   static constexpr int kStartAttempts = 3;
   void replace_dead(RunMonitor& monitor, int domain_id, bool lockstep);
+  void launch(int domain_id, bool with_ready);  // starts the process, counts the attempt
 
   std::optional<RecorderProcess> recorder_;
   std::string security_dir_;
   double discovery_s_, stop_s_;
   bool started_ = false;
+  bool spawned_unwaited_ = false;  // spawn() ran, start() has not waited for it yet
   int attempts_ = 0;
   std::chrono::steady_clock::time_point started_at_ = std::chrono::steady_clock::now();
 };
