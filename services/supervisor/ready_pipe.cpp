@@ -49,4 +49,15 @@ ReadyPipe::Outcome ReadyPipe::wait(double timeout_s, const std::function<bool()>
   }
 }
 
+bool ReadyPipe::wait_for(ChildProcess& child, double timeout_s, const std::function<bool()>& stop_requested,
+                         const std::function<std::string()>& describe) {
+  switch (wait(timeout_s, stop_requested, child.name())) {
+    case Outcome::kReady: return true;
+    case Outcome::kStopRequested: return false;
+    case Outcome::kEnded: break;
+  }
+  child.wait_exit(std::chrono::milliseconds(2000));
+  throw std::runtime_error(describe() + " before it was ready");
+}
+
 }  // namespace despin::services

@@ -6,6 +6,8 @@
 #include <functional>
 #include <string>
 
+#include "child_process.hpp"
+
 namespace despin::services {
 
 class ReadyPipe {
@@ -22,6 +24,10 @@ class ReadyPipe {
   // Until the child's line (kReady), its EOF (kEnded: it exited before it was ready) or
   // stop_requested() (polled every 50 ms); throws "<who> not ready within T s" after timeout_s.
   Outcome wait(double timeout_s, const std::function<bool()>& stop_requested, const std::string& who);
+  // wait() for `child`: true when ready, false once stop_requested(); when it ended first, waits
+  // up to 2 s for its exit and throws "<describe()> before it was ready".
+  bool wait_for(ChildProcess& child, double timeout_s, const std::function<bool()>& stop_requested,
+                const std::function<std::string()>& describe);
 
  private:
   int read_fd_ = -1, write_fd_ = -1;

@@ -47,13 +47,7 @@ void RecorderProcess::start(int domain_id, const std::string& security_dir, bool
 
 bool RecorderProcess::wait_ready(double timeout_s, const std::function<bool()>& stop_requested) {
   if (!ready_) throw std::logic_error("RecorderProcess::wait_ready without start(..., with_ready)");
-  switch (ready_->wait(timeout_s, stop_requested, "despin-recorder")) {
-    case ReadyPipe::Outcome::kReady: return true;
-    case ReadyPipe::Outcome::kStopRequested: return false;
-    case ReadyPipe::Outcome::kEnded: break;
-  }
-  child_->wait_exit(std::chrono::milliseconds(2000));
-  throw std::runtime_error(description() + " before it was ready");
+  return ready_->wait_for(*child_, timeout_s, stop_requested, [this] { return description(); });
 }
 
 bool RecorderProcess::running() { return child_ && child_->running(); }
