@@ -40,6 +40,12 @@ RollModel::RollModel(double roll_unit_rad, double elevation_unit_rad, Vec3 laser
                                   std::to_string(l.elevation_units) + ") must be >= 1");
     }
   }
+  for (const Lattice& l : lattices_) {
+    if (!(l.keep_above_fraction > 0.0 && l.keep_above_fraction <= 1.0)) {
+      throw std::invalid_argument("RollModel: a lookup lattice's keep_above_fraction (" +
+                                  std::to_string(l.keep_above_fraction) + ") must be in (0, 1]");
+    }
+  }
   for (size_t i = 1; i < lattices_.size(); ++i) {
     if (!(lattices_[i].min_sweep_rad >= lattices_[i - 1].min_sweep_rad)) {
       throw std::invalid_argument("RollModel: lookup lattices must be in ascending min_sweep_rad");
@@ -54,6 +60,13 @@ size_t RollModel::for_sweep(double sweep_rad) const {
     if (lattices_[i].min_sweep_rad <= sweep_rad) best = i;
   }
   return best;
+}
+
+size_t RollModel::for_sweep(double sweep_rad, size_t in_use) const {
+  const size_t fresh = for_sweep(sweep_rad);
+  if (in_use >= lattices_.size() || fresh >= in_use) return fresh;
+  const Lattice& l = lattices_[in_use];
+  return sweep_rad >= l.keep_above_fraction * l.min_sweep_rad ? in_use : fresh;
 }
 
 RollModel::RollModel(double roll_step_rad, double elevation_step_rad, Vec3 laser_position_N_m, CellMaker make_cell,

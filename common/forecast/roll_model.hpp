@@ -33,6 +33,10 @@ struct Lattice {
   bool interpolate = false;                 // bilinear between the four cells around; else the nearest
   // for_sweep() picks the last lattice (ascending) whose min_sweep_rad the sweep reaches.
   double min_sweep_rad = 0.0;
+  // Hysteresis: once in use, the lattice is kept while the sweep stays at or above this fraction
+  // of its min_sweep_rad (in (0, 1]; 1: none). A sweep that wavers about a threshold otherwise
+  // switches between two lattices, and each builds its own cells where the other had answered.
+  double keep_above_fraction = 1.0;
 };
 
 // Near the aligned attitude (roll 0, elevation 0) mirror-image aims tie, and a hair off it the
@@ -121,6 +125,9 @@ class RollModel {
   // The lattice for an attitude that swept `sweep_rad` of roll or elevation (the larger) over the
   // last revolution: the last one whose min_sweep_rad ≤ sweep_rad (0 if none).
   size_t for_sweep(double sweep_rad) const;
+  // The same for a source reading lattice `in_use` so far: a coarser in_use is kept while
+  // sweep_rad ≥ its keep_above_fraction · min_sweep_rad (hysteresis); else for_sweep(sweep_rad).
+  size_t for_sweep(double sweep_rad, size_t in_use) const;
   const Lattice& lattice(size_t i) const { return lattices_.at(i); }
   double roll_unit_rad() const { return step_; }
   double elevation_unit_rad() const { return el_step_; }

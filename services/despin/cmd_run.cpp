@@ -233,8 +233,8 @@ void add_run_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_flag("--no-model-cache", a->capture.no_model_cache, "--until-capture: build the response model, do not cache it");
   cmd->add_flag("--tie-rings", a->capture.tie_rings,
                 "--until-capture: the model reads tie cells within 0.02 deg of alignment and rings of them out to 0.5 deg "
-                "while the attitude circles it (follows the nutation the exact cycle pumps; slow: hundreds of cells once "
-                "it passes 0.5 deg; docs/forecast.md)");
+                "while the attitude circles it (follows the nutation the exact cycle pumps), and lookup lattices that "
+                "grow with the nutation's sweep (2 x 1 deg from 4 deg, 4 x 2 deg from 8 deg; docs/forecast.md)");
   cmd->add_option("--exact-windows", a->capture.exact_windows,
                   "--until-capture: exact windows checking the model, from the start to near capture (default 5; 0 = none)")
       ->check(CLI::Range(0, 100));

@@ -67,7 +67,8 @@ nlohmann::json lattices_json(const forecast::RollModel& m) {
     a.push_back({{"roll_step_deg", l.roll_units * m.roll_unit_rad() * 180.0 / M_PI},
                  {"elevation_step_deg", l.elevation_units * m.elevation_unit_rad() * 180.0 / M_PI},
                  {"lookup", l.interpolate ? "bilinear" : "nearest"},
-                 {"min_sweep_deg", l.min_sweep_rad * 180.0 / M_PI}, {"lookups", m.lookups(i)}});
+                 {"min_sweep_deg", l.min_sweep_rad * 180.0 / M_PI},
+                 {"keep_above_fraction", l.keep_above_fraction}, {"lookups", m.lookups(i)}});
   }
   return a;
 }
@@ -123,7 +124,10 @@ int run_capture(const scenario::LoadedScenario& scn, const CaptureArgs& a, const
     mo.spin_frame = mission::response_spin_frame(scn, model);
     mo.stop_requested = &stop;
     mo.max_cells_built = a.max_cells;
-    if (a.tie_rings) mo.tie = mission::tie_with_rings();
+    if (a.tie_rings) {
+      mo.tie = mission::tie_with_rings();
+      mo.lattices = mission::growing_lattices();  // the nutation it follows grows to degrees
+    }
     rm.emplace(mission::open_response_model(scn, model, mo));
     const mission::TwinConfig cfg = mission::twin_config(scn, model);
     source = std::make_unique<mission::ModelPulseSource>(*rm->model, scn, &cfg);
@@ -147,8 +151,10 @@ int run_capture(const scenario::LoadedScenario& scn, const CaptureArgs& a, const
     }
     o.on_window = [&](const mission::TwinState& s) {
       if (stop) return;
+      const auto* ms = dynamic_cast<const mission::ModelPulseSource*>(source.get());
       windows.push_back(mission::run_exact_window(scn, model, *rm->model, s,
-                                                  {a.window_samples, scn.proto.run().seed()}));
+                                                  {a.window_samples, scn.proto.run().seed(),
+                                                   ms != nullptr ? ms->lattice() : 0}));
       const auto& w = windows.back();
       std::fprintf(stderr, "\rdespin run: exact window at day %.2f (%.2f deg/s, elevation %.4f deg, roll %.4f deg, sweep %.2f deg, "
                    "lattice %d, %d x %llu pulses): model error per component of |dL| x %+.2f %% y %+.2f %% z %+.2f %% "

@@ -14,7 +14,7 @@ struct CaptureArgs {
   std::string rows = "per-revolution";  // per-pulse | per-revolution
   std::string model_cache;            // cache folder (default: $XDG_CACHE_HOME/despin)
   bool no_model_cache = false;
-  bool tie_rings = false;  // mission::tie_with_rings() instead of the default tie sectors
+  bool tie_rings = false;  // mission::tie_with_rings() and growing_lattices() instead of the defaults
   int exact_windows = 5;              // from the start to near capture; 0 = none
   int window_samples = 1520;          // pulses per exact window at least
   bool no_plots = false;

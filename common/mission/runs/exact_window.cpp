@@ -76,8 +76,9 @@ ExactWindow run_exact_window(const scenario::LoadedScenario& scn, const TargetMo
     s.omega_BN_B_rad_s = rb.state().omega_BN_B;
     exact_source.reset();
     const PhaseSums e = fire(exact_source, cfg, s, w.pulses_per_phase);
-    // The model picks its lattice from this phase's own coming revolution (pulse_sources.hpp).
-    ModelPulseSource model_source(response, scn, &cfg);
+    // The model picks its lattice from this phase's own coming revolution (pulse_sources.hpp),
+    // from the one the mission reads (hysteresis).
+    ModelPulseSource model_source(response, scn, &cfg, o.model_lattice_in_use);
     const PhaseSums m = fire(model_source, cfg, s, w.pulses_per_phase);
     w.model_lattice = std::max(w.model_lattice, static_cast<int>(model_source.lattice()));
     w.sweep_deg = std::max(w.sweep_deg, model_source.last_sweep_rad() * 180.0 / M_PI);

@@ -17,6 +17,9 @@ namespace despin::mission {
 struct ExactWindowOptions {
   int min_samples = 1520;  // pulses per window, at least one revolution per phase
   uint64_t seed = 0;       // the jitter of the exact pulses, drawn from the window's first pulse on
+  // The lookup lattice the mission's model reads at the window's start: the window's model starts
+  // from it, so that a lattice kept by hysteresis (forecast::Lattice) is the one measured.
+  size_t model_lattice_in_use = 0;
 };
 
 struct ExactWindow {

@@ -33,8 +33,9 @@ struct Sweep {
 }  // namespace
 
 ModelPulseSource::ModelPulseSource(forecast::RollModel& model, const scenario::LoadedScenario& scn,
-                                   const TwinConfig* twin)
-    : model_(model), pulse_energy_J_(scn.beam.pulse_energy_J), dt_s_(1.0 / scn.rep_rate_hz) {
+                                   const TwinConfig* twin, size_t lattice_in_use)
+    : model_(model), pulse_energy_J_(scn.beam.pulse_energy_J), dt_s_(1.0 / scn.rep_rate_hz),
+      lattice_(std::min(lattice_in_use, model.lattices() - 1)) {
   if (twin != nullptr) twin_ = *twin;
 }
 
@@ -70,7 +71,7 @@ forecast::ViewAngles ModelPulseSource::centre(const TwinState& state) const {
 
 void ModelPulseSource::choose(double sweep_rad) {
   last_sweep_ = sweep_rad;
-  const size_t l = model_.for_sweep(sweep_rad);
+  const size_t l = model_.for_sweep(sweep_rad, lattice_);
   if (started_ && l != lattice_) ++switches_;
   lattice_ = l;
 }

@@ -25,7 +25,8 @@ class PulseSource {
 // energy × the interpolated firing fraction; what is neither on target nor on restricted faces
 // is booked as missed (the grid does not split clipping from misses).
 //
-// The lookup lattice (forecast::RollModel::for_sweep) follows how far the attitude's roll and
+// The lookup lattice (forecast::RollModel::for_sweep, with the lattices' hysteresis from the
+// one in use) follows how far the attitude's roll and
 // view elevation swept over the last revolution (|ω| · Δt summed to 2π); before the first
 // revolution has passed, over the coming one, propagated torque-free from the first state
 // (with the twin's inertia; without a TwinConfig, lattice 0 until a revolution has passed).
@@ -42,8 +43,11 @@ class PulseSource {
 // tie cells and rings (on any lattice): its offset's direction turns through the sectors.
 class ModelPulseSource : public PulseSource {
  public:
-  // Keeps a reference to the model: it must outlive the source.
-  ModelPulseSource(forecast::RollModel& model, const scenario::LoadedScenario& scn, const TwinConfig* twin = nullptr);
+  // Keeps a reference to the model: it must outlive the source. lattice_in_use: the lattice a
+  // source reading on from here would hold (e.g. a mission's, for an exact window at its state):
+  // the first choice keeps it while the model's hysteresis does (RollModel::for_sweep).
+  ModelPulseSource(forecast::RollModel& model, const scenario::LoadedScenario& scn, const TwinConfig* twin = nullptr,
+                   size_t lattice_in_use = 0);
   PulseRecord pulse(const TwinState& state) override;
   size_t lattice() const { return lattice_; }  // the one in use
   double last_sweep_rad() const { return last_sweep_; }

@@ -46,6 +46,14 @@ forecast::TieSectors tie_with_rings() {
   return {16, 0.0005 * kDeg, 0.02 * kDeg, M_SQRT2, 0.5 * kDeg, true};
 }
 
+std::vector<forecast::Lattice> growing_lattices() {
+  constexpr double kDeg = M_PI / 180.0;
+  std::vector<forecast::Lattice> l = ResponseModelOptions{}.lattices;
+  l.push_back({2000, 1000, true, 4.0 * kDeg, 0.6});
+  l.push_back({4000, 2000, true, 8.0 * kDeg, 0.6});
+  return l;
+}
+
 std::string default_response_cache_dir() {
   if (const char* x = std::getenv("XDG_CACHE_HOME"); x != nullptr && *x != '\0') return std::string(x) + "/despin";
   if (const char* h = std::getenv("HOME"); h != nullptr && *h != '\0') return std::string(h) + "/.cache/despin";

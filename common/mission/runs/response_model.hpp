@@ -84,6 +84,13 @@ struct ResponseModel {
 // (`despin run --tie-rings`). Each cell's pose is part of its key; the radii are not.
 forecast::TieSectors tie_with_rings();
 
+// The lookup lattices of a --tie-rings run, growing with the sweep (docs/forecast.md, "Growing
+// lattices"): the default two (the 0.001° hold cell; bilinear 0.5° × 0.25° from a 0.1° sweep, out
+// to 4°), then bilinear 2° × 1° from a 4° sweep and 4° × 2° from 8°, each of those two kept
+// while the sweep stays above 0.6 of its threshold. Their cells are lattice cells (k, j) like any
+// other: the same content whichever lattice reads them, so the lattices are not in the cache key.
+std::vector<forecast::Lattice> growing_lattices();
+
 // The default cache folder: $XDG_CACHE_HOME/despin, else $HOME/.cache/despin, else "".
 std::string default_response_cache_dir();
 

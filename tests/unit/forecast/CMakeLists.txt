@@ -3,6 +3,7 @@ despin_add_test(NAME test_forecast
   SOURCES test_response_grid.cpp test_response_builder.cpp test_response_cache.cpp
           test_capture_run.cpp test_response_model.cpp test_lattice_choice.cpp
           test_spin_frame.cpp test_capture_stops.cpp test_tie_rings.cpp
+          test_growing_lattices.cpp
   LIBS despin_forecast despin_runs despin_outputs)
 # The model's error per component against exact windows on DMSP at the start, halved, near
 # capture and at nutating states: ≈ 170 s of CPU (≈ 70 cells of 1 021 exact pulses, ≈ 36 000
