@@ -30,6 +30,9 @@ RollModel::RollModel(double roll_unit_rad, double elevation_unit_rad, Vec3 laser
   }
   if (!make_) throw std::invalid_argument("RollModel: needs a cell maker");
   if (lattices_.empty()) throw std::invalid_argument("RollModel: needs at least one lookup lattice");
+  for (const Lattice& l : lattices_) {
+    if (l.azimuth_nodes < 0) throw std::invalid_argument("RollModel: a lattice's azimuth nodes must be >= 0");
+  }
   n_ = std::max(1, static_cast<int>(std::lround(2.0 * units::kPi / step_)));
   step_ = 2.0 * units::kPi / n_;
   for (const Lattice& l : lattices_) {
@@ -87,15 +90,24 @@ int RollModel::wrap(int k) const {
   return w;
 }
 
-const ResponseGrid& RollModel::cell(int k, int j) {
-  const std::pair<int, int> key = uniform_ ? std::pair{0, 0} : std::pair{wrap(k), j};
+const ResponseGrid& RollModel::cell(int k, int j) { return cell(k, j, 0); }
+
+const ResponseGrid& RollModel::cell(int k, int j, int nodes) {
+  const std::tuple<int, int, int> key = uniform_ ? std::tuple{0, 0, 0} : std::tuple{wrap(k), j, nodes};
   auto it = cells_.find(key);
   if (it == cells_.end()) {
-    it = cells_.emplace(key, make_(key.first, key.second, cell_roll_rad(key.first), cell_elevation_rad(key.second)))
+    const int kk = std::get<0>(key), jj = std::get<1>(key), nn = std::get<2>(key);
+    if (nn > 0 && !make_sized_) {
+      throw std::logic_error("RollModel: a lattice of " + std::to_string(nn) + " azimuth nodes needs a sized cell maker");
+    }
+    it = cells_.emplace(key, nn > 0 ? make_sized_(kk, jj, nn, cell_roll_rad(kk), cell_elevation_rad(jj))
+                                    : make_(kk, jj, cell_roll_rad(kk), cell_elevation_rad(jj)))
              .first;
   }
   return it->second;
 }
+
+void RollModel::set_sized_cell_maker(SizedCellMaker make) { make_sized_ = std::move(make); }
 
 void RollModel::set_spin_frame(const SpinFrame& frame) {
   if (!cells_.empty() || !tie_cells_.empty()) {
@@ -226,7 +238,7 @@ std::pair<int, int> RollModel::nearest_cell(double roll_rad, double elevation_ra
 PulseResponse RollModel::at_cell(const ViewAngles& a, int k, int j, size_t which) {
   note(a);
   ++lookups_.at(which);
-  return cell(k, j).at(a.view_S);
+  return cell(k, j, lattices_.at(which).azimuth_nodes).at(a.view_S);
 }
 
 PulseResponse RollModel::at(const ViewAngles& a, size_t which) {
@@ -237,7 +249,7 @@ PulseResponse RollModel::at(const ViewAngles& a, size_t which) {
   if (uniform_) return cell(0, 0).at(a.view_S);
   if (!l.interpolate) {
     const auto [k, j] = nearest_cell(roll, el, which);
-    return cell(k, j).at(a.view_S);
+    return cell(k, j, l.azimuth_nodes).at(a.view_S);
   }
   // Node i of the lattice is centred at (i · units + ½) units.
   const double x = (roll / step_ - 0.5) / l.roll_units, y = (el / el_step_ - 0.5) / l.elevation_units;
@@ -245,8 +257,9 @@ PulseResponse RollModel::at(const ViewAngles& a, size_t which) {
   const auto [j0, fe] = lattice_point(y);
   // Cells at a zero weight are not needed (and not built).
   auto along_roll = [&](int j) {
-    const PulseResponse lo = cell(k0 * l.roll_units, j * l.elevation_units).at(a.view_S);
-    return fr == 0.0 ? lo : blend(lo, cell((k0 + 1) * l.roll_units, j * l.elevation_units).at(a.view_S), fr);
+    const PulseResponse lo = cell(k0 * l.roll_units, j * l.elevation_units, l.azimuth_nodes).at(a.view_S);
+    return fr == 0.0 ? lo
+                     : blend(lo, cell((k0 + 1) * l.roll_units, j * l.elevation_units, l.azimuth_nodes).at(a.view_S), fr);
   };
   const PulseResponse low = along_roll(j0);
   return fe == 0.0 ? low : blend(low, along_roll(j0 + 1), fe);

@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -37,6 +38,9 @@ struct Lattice {
   // of its min_sweep_rad (in (0, 1]; 1: none). A sweep that wavers about a threshold otherwise
   // switches between two lattices, and each builds its own cells where the other had answered.
   double keep_above_fraction = 1.0;
+  // > 0: this lattice's cells are grids of this many azimuth nodes (made by the model's sized
+  // cell maker, kept apart from the cells of the model's own node count); 0: the model's own.
+  int azimuth_nodes = 0;
 };
 
 // Near the aligned attitude (roll 0, elevation 0) mirror-image aims tie, and a hair off it the
@@ -76,6 +80,9 @@ class RollModel {
   // (k in (−n/2, n/2], n = round(2π / roll_unit_rad)) and view elevation (j + ½) ·
   // elevation_unit_rad; called once per cell, in the order pulses need them.
   using CellMaker = std::function<ResponseGrid(int k, int j, double roll_rad, double elevation_rad)>;
+  // The same for a lattice of its own azimuth node count (Lattice::azimuth_nodes > 0).
+  using SizedCellMaker =
+      std::function<ResponseGrid(int k, int j, int azimuth_nodes, double roll_rad, double elevation_rad)>;
   // make_tie_cell(m, ring, sectors, roll_rad, elevation_rad) returns the cell of tie sector m in
   // ring `ring` (0: the tie disk), posed there.
   using TieCellMaker = std::function<ResponseGrid(int m, int ring, int sectors, double roll_rad, double elevation_rad)>;
@@ -94,6 +101,8 @@ class RollModel {
   void set_spin_frame(const SpinFrame& frame);
   const SpinFrame& spin_frame() const { return frame_; }
   ViewAngles angles(const Quat& q_BN) const;
+  // Needed (std::logic_error at the first lookup otherwise) when a lattice has azimuth_nodes > 0.
+  void set_sized_cell_maker(SizedCellMaker make);
   // Tie sectors (above); set before the first cell is built (std::logic_error after).
   // Throws std::invalid_argument for sectors or radii out of range or a missing maker.
   void set_tie_sectors(const TieSectors& tie, TieCellMaker make_tie_cell);
@@ -137,9 +146,10 @@ class RollModel {
   double view_elevation_min_rad() const { return el_min_; }
   double view_elevation_max_rad() const { return el_max_; }
   uint64_t lookups(size_t lattice) const { return lookups_.at(lattice); }
-  const ResponseGrid& cell(int k, int j);  // in units
+  const ResponseGrid& cell(int k, int j);  // in units, of the model's own azimuth nodes
 
  private:
+  const ResponseGrid& cell(int k, int j, int azimuth_nodes);  // 0: the model's own
   int wrap(int k) const;
   const ResponseGrid& tie_cell(int m, int ring);  // built when first needed
   void note(const ViewAngles& a);  // the ranges met
@@ -147,9 +157,10 @@ class RollModel {
   int n_;
   Vec3 laser_N_;
   CellMaker make_;
+  SizedCellMaker make_sized_;
   std::vector<Lattice> lattices_;
   std::vector<uint64_t> lookups_;
-  std::map<std::pair<int, int>, ResponseGrid> cells_;
+  std::map<std::tuple<int, int, int>, ResponseGrid> cells_;  // by (k, j, azimuth nodes or 0)
   TieSectors tie_;
   TieCellMaker make_tie_;
   std::map<std::pair<int, int>, ResponseGrid> tie_cells_;  // by (sector, ring)

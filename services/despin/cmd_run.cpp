@@ -112,13 +112,16 @@ int run_mission(const RunArgs& args, CLI::App* cmd) {
   const mission::StopRule stop = mission::stop_rule(scn);
   const bool whole_despin = !distributed && stop.until_capture && mission::resync_policy(scn) == mission::ResyncPolicy::kNone;
   for (const char* flag : {"--exact", "--rows", "--model-cache", "--no-model-cache", "--exact-windows", "--window-samples",
-                           "--max-cells"}) {
+                           "--max-cells", "--coarse-azimuth-nodes"}) {
     if (!whole_despin && cmd->count(flag)) {
       throw std::invalid_argument(std::string(flag) + ": only for an in-process, open-loop --until-capture run");
     }
   }
   if (whole_despin) {
     if (!a->map_pictures_at_s.empty()) throw std::invalid_argument("--map-pictures-at: not with --until-capture");
+    if (cmd->count("--coarse-azimuth-nodes") && !a->capture.tie_rings) {
+      throw std::invalid_argument("--coarse-azimuth-nodes: only with --tie-rings (the growing lattices' cells)");
+    }
     CaptureArgs c = a->capture;
     c.no_plots = a->no_plots;
     std::vector<scenario::Override> first = mission_cycle_overrides();
@@ -235,6 +238,9 @@ void add_run_command(CLI::App& app, std::function<int()>& run) {
                 "--until-capture: the model reads tie cells within 0.02 deg of alignment and rings of them out to 0.5 deg "
                 "while the attitude circles it (follows the nutation the exact cycle pumps), and lookup lattices that "
                 "grow with the nutation's sweep (2 x 1 deg from 4 deg, 4 x 2 deg from 8 deg; docs/forecast.md)");
+  cmd->add_option("--coarse-azimuth-nodes", a->capture.coarse_azimuth_nodes,
+                  "--tie-rings: azimuth nodes of the nutating lattices' cells (default 0: the model's 1021)")
+      ->check(CLI::Range(0, 100000));
   cmd->add_option("--exact-windows", a->capture.exact_windows,
                   "--until-capture: exact windows checking the model, from the start to near capture (default 5; 0 = none)")
       ->check(CLI::Range(0, 100));

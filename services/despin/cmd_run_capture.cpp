@@ -68,7 +68,9 @@ nlohmann::json lattices_json(const forecast::RollModel& m) {
                  {"elevation_step_deg", l.elevation_units * m.elevation_unit_rad() * 180.0 / M_PI},
                  {"lookup", l.interpolate ? "bilinear" : "nearest"},
                  {"min_sweep_deg", l.min_sweep_rad * 180.0 / M_PI},
-                 {"keep_above_fraction", l.keep_above_fraction}, {"lookups", m.lookups(i)}});
+                 {"keep_above_fraction", l.keep_above_fraction},
+                 {"azimuth_nodes", l.azimuth_nodes},  // 0: the model's own
+                 {"lookups", m.lookups(i)}});
   }
   return a;
 }
@@ -126,7 +128,7 @@ int run_capture(const scenario::LoadedScenario& scn, const CaptureArgs& a, const
     mo.max_cells_built = a.max_cells;
     if (a.tie_rings) {
       mo.tie = mission::tie_with_rings();
-      mo.lattices = mission::growing_lattices();  // the nutation it follows grows to degrees
+      mo.lattices = mission::growing_lattices(a.coarse_azimuth_nodes);  // the nutation it follows grows to degrees
     }
     rm.emplace(mission::open_response_model(scn, model, mo));
     const mission::TwinConfig cfg = mission::twin_config(scn, model);

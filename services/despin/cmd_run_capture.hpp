@@ -15,6 +15,7 @@ struct CaptureArgs {
   std::string model_cache;            // cache folder (default: $XDG_CACHE_HOME/despin)
   bool no_model_cache = false;
   bool tie_rings = false;  // mission::tie_with_rings() and growing_lattices() instead of the defaults
+  int coarse_azimuth_nodes = 0;  // with tie_rings: the nutating lattices' cells' nodes (0: the model's)
   int exact_windows = 5;              // from the start to near capture; 0 = none
   int window_samples = 1520;          // pulses per exact window at least
   bool no_plots = false;

@@ -46,11 +46,12 @@ forecast::TieSectors tie_with_rings() {
   return {16, 0.0005 * kDeg, 0.02 * kDeg, M_SQRT2, 0.5 * kDeg, true};
 }
 
-std::vector<forecast::Lattice> growing_lattices() {
+std::vector<forecast::Lattice> growing_lattices(int coarse_azimuth_nodes) {
   constexpr double kDeg = M_PI / 180.0;
   std::vector<forecast::Lattice> l = ResponseModelOptions{}.lattices;
   l.push_back({2000, 1000, true, 4.0 * kDeg, 0.6});
   l.push_back({4000, 2000, true, 8.0 * kDeg, 0.6});
+  for (size_t i = 1; i < l.size(); ++i) l[i].azimuth_nodes = coarse_azimuth_nodes;
   return l;
 }
 
@@ -125,15 +126,16 @@ ResponseModel open_response_model(const scenario::LoadedScenario& scn, const Tar
   stats->build_threads = static_cast<int>(threads);
   const forecast::CacheKey key = m.key;
   // A cell named `name` (its file: <scenario name>-<key>-<name>.grid, its key the scenario's +
-  // "-<name><key_extra>"), posed at roll_rad and el_rad: loaded from the cache or built and stored.
+  // "-<name><key_extra>"), posed at roll_rad and el_rad, of `nodes` azimuth nodes: loaded from the
+  // cache or built and stored.
   auto load_or_build = [&scn, &model, o, optimisers, stats, key](const std::string& name, const std::string& key_extra,
-                                                                 double roll_rad, double el_rad) {
+                                                                 double roll_rad, double el_rad, int nodes) {
     auto note = [&](const std::string& s) {
       if (o.note) o.note(s);
     };
     const std::string path = o.cache_dir.empty() ? "" : response_cell_file(scn, o, name);
     const forecast::CacheKey cell_key{key.scenario_hash + "-" + name + key_extra, key.code_version};
-    const forecast::ResponseGridSpec spec{o.azimuth_nodes, 1, el_rad, el_rad};
+    const forecast::ResponseGridSpec spec{nodes, 1, el_rad, el_rad};
     int* count = &stats->built;
     if (!path.empty()) {
       forecast::CacheRead read = forecast::read_response_cache(path, cell_key);
@@ -147,7 +149,7 @@ ResponseModel open_response_model(const scenario::LoadedScenario& scn, const Tar
     }
     char what[200];
     std::snprintf(what, sizeof what, "the cell %s at roll %+.4f deg, elevation %+.4f deg (%d nodes)", name.c_str(),
-                  roll_rad * 180.0 / M_PI, el_rad * 180.0 / M_PI, o.azimuth_nodes);
+                  roll_rad * 180.0 / M_PI, el_rad * 180.0 / M_PI, nodes);
     const auto stop_requested = [&] { return o.stop_requested != nullptr && o.stop_requested->load(); };
     if (stop_requested()) throw RunStopped("interrupted", std::string("interrupted before building ") + what);
     const int builds = stats->built + stats->rebuilt_stale + stats->rebuilt_corrupt;
@@ -189,18 +191,25 @@ ResponseModel open_response_model(const scenario::LoadedScenario& scn, const Tar
     }
     return grid;
   };
-  auto make = [load_or_build](int k, int j, double roll_rad, double el_rad) {
-    return load_or_build("roll" + std::to_string(k) + "-el" + std::to_string(j), "", roll_rad, el_rad);
+  auto make = [load_or_build, o](int k, int j, double roll_rad, double el_rad) {
+    return load_or_build("roll" + std::to_string(k) + "-el" + std::to_string(j), "", roll_rad, el_rad,
+                         o.azimuth_nodes);
+  };
+  // A cell of a lattice with its own node count: the count is in its name, file and key.
+  auto make_sized = [load_or_build](int k, int j, int nodes, double roll_rad, double el_rad) {
+    return load_or_build("roll" + std::to_string(k) + "-el" + std::to_string(j) + "-az" + std::to_string(nodes), "",
+                         roll_rad, el_rad, nodes);
   };
   // A tie cell's pose radius is in its key (a cell posed elsewhere is stale), not in its name.
   auto make_tie = [load_or_build, o](int mm, int ring, int sectors, double roll_rad, double el_rad) {
     char r[48];
     std::snprintf(r, sizeof r, "-r%.17g", ring == 0 ? o.tie.pose_radius_rad : std::hypot(roll_rad, el_rad));
-    return load_or_build(response_tie_cell_name(mm, ring, sectors), r, roll_rad, el_rad);
+    return load_or_build(response_tie_cell_name(mm, ring, sectors), r, roll_rad, el_rad, o.azimuth_nodes);
   };
   m.model = std::make_unique<forecast::RollModel>(o.roll_step_rad, o.elevation_step_rad, scn.laser_position_N_m, make,
                                                    o.lattices);
   m.model->set_spin_frame(o.spin_frame);
+  m.model->set_sized_cell_maker(make_sized);
   m.model->set_tie_sectors(o.tie, make_tie);
   return m;
 }

@@ -5,7 +5,8 @@
 // from there by later runs. The key hashes what a cell depends on — the resolved scenario
 // without its run block (and without the initial spin and attitude unless the merit reads the
 // body rates), the mesh and material-library files, the azimuth nodes and the roll and
-// elevation steps — plus the code version of the physics sources. A file with another code
+// elevation steps — plus the code version of the physics sources; a cell of a lattice with its
+// own azimuth node count is roll<k>-el<j>-az<n> (forecast::Lattice::azimuth_nodes). A file with another code
 // version is stale and rebuilt; a damaged file is reported and rebuilt; an unwritable cache
 // folder is reported and the run goes on.
 #pragma once
@@ -89,7 +90,9 @@ forecast::TieSectors tie_with_rings();
 // to 4°), then bilinear 2° × 1° from a 4° sweep and 4° × 2° from 8°, each of those two kept
 // while the sweep stays above 0.6 of its threshold. Their cells are lattice cells (k, j) like any
 // other: the same content whichever lattice reads them, so the lattices are not in the cache key.
-std::vector<forecast::Lattice> growing_lattices();
+// coarse_azimuth_nodes > 0: the cells of lattices 1–3 have that many azimuth nodes (their own
+// cells, "-az<n>" in name and key), not the model's.
+std::vector<forecast::Lattice> growing_lattices(int coarse_azimuth_nodes = 0);
 
 // The default cache folder: $XDG_CACHE_HOME/despin, else $HOME/.cache/despin, else "".
 std::string default_response_cache_dir();

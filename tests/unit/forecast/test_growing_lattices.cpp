@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <set>
+#include <tuple>
 #include <vector>
 
 #include "forecast/response_builder.hpp"
@@ -145,4 +146,32 @@ TEST(GrowingLattices, ASourceStartedFromAHeldLatticeKeepsItInsideTheBand) {
       EXPECT_EQ(j % 1000, 0) << j;
     }
   }
+}
+
+// Fewer azimuth nodes on the nutating lattices (growing_lattices(n)): their cells are made by the
+// sized maker with n nodes and kept apart from the hold lattice's cell of the same (k, j).
+TEST(GrowingLattices, CoarseLatticesOfTheirOwnAzimuthNodesHaveCellsOfTheirOwn) {
+  const std::vector<forecast::Lattice> l = mission::growing_lattices(509);
+  EXPECT_EQ(l[0].azimuth_nodes, 0);
+  for (size_t i = 1; i < l.size(); ++i) EXPECT_EQ(l[i].azimuth_nodes, 509) << i;
+  for (const forecast::Lattice& d : mission::growing_lattices()) EXPECT_EQ(d.azimuth_nodes, 0);
+  const mission::ResponseModelOptions o;
+  std::set<std::tuple<int, int, int>> made;  // (k, j, nodes; 0: the plain maker)
+  forecast::RollModel m(o.roll_step_rad, o.elevation_step_rad, {-80.0, 0.0, 0.0},
+                        [&made](int k, int j, double, double) {
+                          made.insert({k, j, 0});
+                          return forecast::ResponseGrid({8, 1, 0.0, 0.0});
+                        },
+                        l);
+  // A node of lattice 1 (0.5° × 0.25°: k = 500, j = 250) read on lattice 1 and on lattice 0.
+  const forecast::ViewAngles a{Vec3::UnitX(), m.cell_roll_rad(500), m.cell_elevation_rad(250)};
+  EXPECT_THROW(m.at(a, 1), std::logic_error);  // no sized maker
+  m.set_sized_cell_maker([&made](int k, int j, int nodes, double, double) {
+    made.insert({k, j, nodes});
+    return forecast::ResponseGrid({nodes, 1, 0.0, 0.0});
+  });
+  m.at(a, 1);
+  m.at(a, 0);
+  EXPECT_EQ(made, (std::set<std::tuple<int, int, int>>{{500, 250, 509}, {500, 250, 0}}));
+  EXPECT_EQ(m.cells(), 2u);
 }
