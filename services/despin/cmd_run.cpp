@@ -122,6 +122,10 @@ int run_mission(const RunArgs& args, CLI::App* cmd) {
     if (cmd->count("--coarse-azimuth-nodes") && !a->capture.tie_rings) {
       throw std::invalid_argument("--coarse-azimuth-nodes: only with --tie-rings (the growing lattices' cells)");
     }
+    if (a->capture.coarse_azimuth_nodes != 0 && a->capture.coarse_azimuth_nodes < 4) {
+      throw std::invalid_argument("--coarse-azimuth-nodes " + std::to_string(a->capture.coarse_azimuth_nodes) +
+                                  ": a cell needs at least 4 azimuth nodes (0: the model's own)");
+    }
     CaptureArgs c = a->capture;
     c.no_plots = a->no_plots;
     std::vector<scenario::Override> first = mission_cycle_overrides();
