@@ -112,7 +112,7 @@ int run_mission(const RunArgs& args, CLI::App* cmd) {
   const mission::StopRule stop = mission::stop_rule(scn);
   const bool whole_despin = !distributed && stop.until_capture && mission::resync_policy(scn) == mission::ResyncPolicy::kNone;
   for (const char* flag : {"--exact", "--rows", "--model-cache", "--no-model-cache", "--exact-windows", "--window-samples",
-                           "--max-cells", "--coarse-azimuth-nodes"}) {
+                           "--max-cells", "--coarse-azimuth-nodes", "--tie-rings"}) {
     if (!whole_despin && cmd->count(flag)) {
       throw std::invalid_argument(std::string(flag) + ": only for an in-process, open-loop --until-capture run");
     }

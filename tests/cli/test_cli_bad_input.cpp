@@ -97,6 +97,16 @@ TEST(BadInputCli, StopFlagsAreBoundedNeverWrapped) {
   EXPECT_TRUE(contains(rev, "run.revolutions = 1e+300: allowed range")) << rev.out;
 }
 
+// A whole-de-spin flag on a run that is not one is refused, not silently ignored.
+TEST(BadInputCli, ModelFlagsOutsideAnUntilCaptureRunRefused) {
+  for (const char* flag : {"--tie-rings", "--max-cells 5", "--exact-windows 2"}) {
+    const Result r = despin("run " + kDmsp + " --pulses 1 --no-plots " + flag);
+    EXPECT_EQ(r.status, 1) << flag << ": " << r.out;
+    const std::string name = std::string(flag).substr(0, std::string(flag).find(' '));
+    EXPECT_TRUE(contains(r, name + ": only for an in-process, open-loop --until-capture run")) << r.out;
+  }
+}
+
 TEST(BadInputCli, FifoScenarioRefusedAtOnce) {
   const std::string fifo = std::filesystem::temp_directory_path() /
                            ("despin_cli_fifo_" + std::to_string(::getpid()) + ".pbtxt");
