@@ -8,6 +8,7 @@
 #include <tuple>
 #include <vector>
 
+#include "empty_cell_model.hpp"
 #include "forecast/response_builder.hpp"
 #include "mission/runs/pulse_sources.hpp"
 #include "mission/runs/response_model.hpp"
@@ -19,19 +20,8 @@ namespace {
 const std::string kDmsp = std::string(DESPIN_SOURCE_DIR) + "/deploy/scenarios/dmsp-5d2-f11.pbtxt";
 constexpr double kDeg = M_PI / 180.0;
 
-// A model of empty cells on the run's 0.001° unit lattice; records which (k, j) were made.
-struct Recorder {
-  std::set<std::pair<int, int>> made;
-  forecast::RollModel model(const std::vector<forecast::Lattice>& lattices) {
-    const mission::ResponseModelOptions o;
-    return forecast::RollModel(o.roll_step_rad, o.elevation_step_rad, {-80.0, 0.0, 0.0},
-                               [this](int k, int j, double, double) {
-                                 made.insert({k, j});
-                                 return forecast::ResponseGrid({8, 1, 0.0, 0.0});
-                               },
-                               lattices);
-  }
-};
+// A model of empty cells that records which (k, j) were made (empty_cell_model.hpp).
+using Recorder = despin::testing::EmptyCellModel;
 
 // The lattice read after each revolution of a sweep history (degrees), from lattice 0.
 std::vector<size_t> read(const forecast::RollModel& m, const std::vector<double>& sweeps_deg) {
