@@ -68,10 +68,10 @@ constexpr int kBelowRunNice = 10;
 // SIGUSR1 (`despin run --console` sends it with its RunControl STOP): the run's processes are
 // stopping, each after its readers (this console's among them) acknowledged its last samples.
 // Once every writer of theirs has left, everything they wrote is in this console's readers
-// (docs/console.md, "Stop"), so it stops then, while they are still tearing down, instead of
-// after they have exited; and once their participants have left too (console.hpp: a writer
-// whose announcement Cyclone dropped is known only by its participant until Fast DDS repeats
-// it). SIGINT or SIGTERM meanwhile stops it at once.
+// (docs/console-performance-log.md, "What the stop is made of"), so it stops then, while they
+// are still tearing down, instead of after they have exited; and once their participants have
+// left too (console.hpp: a writer whose announcement Cyclone dropped is known only by its
+// participant until Fast DDS repeats it). SIGINT or SIGTERM meanwhile stops it at once.
 void wait_for_the_run_to_leave(Console& console, const sigset_t& stop_set) {
   const timespec tick{0, 5'000'000};
   while (console.run_writers() > 0 || !console.run_participants().empty()) {

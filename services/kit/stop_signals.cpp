@@ -62,7 +62,8 @@ StopSignals::StopSignals(std::function<void(int)> on_signal) : on_signal_(std::m
   // The signals through a signalfd, the destructor through an eventfd: the thread sleeps in
   // poll() until either, so the destructor ends it at once. (It used to poll sigtimedwait every
   // 100 ms, and every process's exit waited up to that long for it: 0-100 ms at the end of
-  // every despin run and every service's stop, docs/console.md, "Session 8".)
+  // every despin run and every service's stop; docs/console-performance-log.md, "Every run's
+  // end was on a 100 ms tick".)
   signal_fd_ = signalfd(-1, &set, SFD_CLOEXEC);
   wake_fd_ = eventfd(0, EFD_CLOEXEC);
   if (signal_fd_ < 0 || wake_fd_ < 0) {

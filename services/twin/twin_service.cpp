@@ -49,7 +49,8 @@ TwinService::TwinService(dds::Participant& participant, ServiceShell& shell,
                          const scenario::LoadedScenario& scn, TwinOptions options)
     // MissionForecast's readers are the console and the recorder (Cyclone: they acknowledge on a
     // heartbeat), and the twin waits for them at its stop: with the profile's 100 ms heartbeat
-    // the end-of-run forecast held the twin's exit up to 0.1 s (docs/console.md, "Session 8").
+    // the end-of-run forecast held the twin's exit up to 0.1 s
+    // (docs/console-performance-log.md, "Session 8, in short").
     // Low rate, so a 10 ms heartbeat while a forecast is unacknowledged costs nothing.
     : state_out_(participant),
       forecast_out_(participant, dds::topic_name<despin::MissionForecast>(), dds::profile_name<despin::MissionForecast>(),
