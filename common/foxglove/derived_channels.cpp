@@ -32,12 +32,12 @@ std::vector<DerivedMessage> DerivedChannels::on_sample(std::string_view topic, B
       const AimFields a = decode_aim(cdr);
       aims_[a.seq] = a;
       trim_waiting();
-      emit_ready(out);
+      emit_ready(log_ns, out);
     } else if (topic == "despin_PulseResult") {
       const ResultFields r = decode_result(cdr);
-      results_[r.seq] = r;
+      results_[r.seq] = {r, log_ns};
       trim_waiting();
-      emit_ready(out);
+      emit_ready(log_ns, out);
     } else if (topic == "despin_ScenarioAnnouncement") {
       on_scenario(cdr, log_ns, out);
     } else if (topic == "despin_ServiceStatus") {
@@ -81,24 +81,25 @@ void DerivedChannels::on_scenario(Bytes cdr, std::uint64_t log_ns, std::vector<D
       "scenario announced: target " + s.target_id + ", mesh of " + std::to_string(scene_->triangles.size()) + " triangles, " +
           std::to_string(scene_->material_names.size()) + " materials",
       "despin");
-  emit_ready(out);  // the pulses that waited for the scene
+  emit_ready(log_ns, out);  // the pulses that waited for the scene
 }
 
 void DerivedChannels::trim_waiting() {
   // Without a scene every aim and result waits (bounded); with one, a result waits for its aim
-  // only briefly (emit_ready), so the last 64 aims are enough.
-  const std::size_t keep = scene_ ? 64 : kMaxBeforeScene;
+  // a bounded time (emit_ready), and as many aims as results may wait are kept.
+  const std::size_t keep = scene_ ? kMaxWaiting : kMaxBeforeScene;
   while (aims_.size() > keep) aims_.erase(aims_.begin());
   while (results_.size() > kMaxBeforeScene) results_.erase(results_.begin());
 }
 
-void DerivedChannels::emit_ready(std::vector<DerivedMessage>& out) {
+void DerivedChannels::emit_ready(std::uint64_t now_ns, std::vector<DerivedMessage>& out) {
   if (!scene_) return;  // nothing to place the marks in yet: they wait (trim_waiting)
   while (!results_.empty()) {
     const auto first = results_.begin();
     const auto aim = aims_.find(first->first);
-    if (aim == aims_.end() && results_.size() <= kMaxWaiting) return;
-    emit(first->second, aim == aims_.end() ? nullptr : &aim->second, out);
+    const bool waited_enough = now_ns >= first->second.arrived_ns + kAimWaitNs;
+    if (aim == aims_.end() && results_.size() <= kMaxWaiting && !waited_enough) return;
+    emit(first->second.fields, aim == aims_.end() ? nullptr : &aim->second, out);
     results_.erase(first);
   }
 }

@@ -52,7 +52,13 @@ using MeshLoader = std::function<SceneMesh(const std::string& scenario_text)>;
 class DerivedChannels {
  public:
   static constexpr std::size_t kRecentHits = 32;
-  static constexpr std::size_t kMaxWaiting = 8;  // results waiting for their aims (below)
+  // A result waits for its aim (below) until kMaxWaiting later results have arrived or it has
+  // waited kAimWaitNs of log time: a reliable AimCommand lost on the way is repaired only at its
+  // writer's next heartbeat (100 ms, deploy/dds), and until then the ones after it are held
+  // back too; at a light run's ~1000 pulses/s that is ~100 results (8 were too few: unaimed
+  // marks in integration_console_derived under ctest -j2).
+  static constexpr std::size_t kMaxWaiting = 1024;
+  static constexpr std::uint64_t kAimWaitNs = 1'000'000'000;
   // Results (and aims) kept while no scene is loaded: the pulses that arrive before their
   // ScenarioAnnouncement (a reader matched to its writer late) are placed once it comes.
   static constexpr std::size_t kMaxBeforeScene = 4096;
@@ -72,7 +78,7 @@ class DerivedChannels {
 
  private:
   void on_scenario(Bytes cdr, std::uint64_t log_ns, std::vector<DerivedMessage>& out);
-  void emit_ready(std::vector<DerivedMessage>& out);
+  void emit_ready(std::uint64_t now_ns, std::vector<DerivedMessage>& out);
   void trim_waiting();
   void emit(const ResultFields& r, const AimFields* aim, std::vector<DerivedMessage>& out);
   void on_status(Bytes cdr, std::uint64_t log_ns, std::vector<DerivedMessage>& out);
@@ -83,10 +89,14 @@ class DerivedChannels {
   std::optional<SceneMesh> scene_;
   std::optional<std::uint64_t> scenario_hash_;
   // Pulse marks go out in seq order once a result's aim is in: DDS delivers AimCommand k and
-  // PulseResult k on different topics, in either order; a result waits for its aim until
-  // kMaxWaiting later results have arrived (a lost aim must not stop the marks).
-  std::map<std::uint64_t, AimFields> aims_;       // by seq, the last few
-  std::map<std::uint64_t, ResultFields> results_;  // waiting for their aim, by seq
+  // PulseResult k on different topics, in either order; a result waits for its aim a bounded
+  // time (kMaxWaiting, kAimWaitNs: a lost aim must not stop the marks).
+  struct WaitingResult {
+    ResultFields fields;
+    std::uint64_t arrived_ns;  // its log time
+  };
+  std::map<std::uint64_t, AimFields> aims_;          // by seq, the last few
+  std::map<std::uint64_t, WaitingResult> results_;  // waiting for their aim, by seq
   std::deque<P3> hits_;
   std::uint64_t pulse_scenes_ = 0;
   std::map<std::string, std::uint32_t> service_state_;

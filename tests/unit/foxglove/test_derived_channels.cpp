@@ -183,6 +183,30 @@ TEST(DerivedChannels, AResultBeforeItsAimWaitsForItMarksInSeqOrder) {
   ASSERT_EQ(rest.size(), 1u);  // 4 aimed; 5.. still wait
 }
 
+// A lost AimCommand is repaired at its writer's next heartbeat: a result waits up to
+// kAimWaitNs of log time for its aim (the later ones behind it), then goes out unaimed.
+TEST(DerivedChannels, AResultWaitsForItsAimABoundedTime) {
+  auto d = with_box();
+  on(d, "despin_ScenarioAnnouncement", scenario_sample(1), fx::kTargetScene);
+  const std::uint64_t t0 = 1'700'000'000'000'000'000ULL;
+  auto result = [&](std::uint64_t k, std::uint64_t t_ns) {
+    despin::PulseResult r;
+    r.seq(k);
+    r.hits(5);
+    std::size_t marks = 0;
+    for (auto& m : d.on_sample("despin_PulseResult", cdr_of<despin::PulseResult, despin::PulseResultPubSubType>(r), t_ns))
+      marks += m.channel == fx::kPulseScene;
+    return marks;
+  };
+  EXPECT_EQ(result(1, t0), 0u);  // its aim is late
+  for (std::uint64_t k = 2; k <= 200; ++k)  // 200 results within 0.2 s: all still wait
+    EXPECT_EQ(result(k, t0 + k * 1'000'000), 0u) << k;
+  // The next result 1 s after the first: the first goes out unaimed, and with it each one that
+  // has waited as long (none else: they came later).
+  EXPECT_EQ(result(201, t0 + fx::DerivedChannels::kAimWaitNs), 1u);
+  EXPECT_EQ(result(202, t0 + fx::DerivedChannels::kAimWaitNs + 150'000'000), 149u);  // 2..150
+}
+
 // A reader may match the scenario's writer after the first pulses' writers (the console under
 // load): those pulses wait and are placed, in seq order and aimed, once the scene is there.
 TEST(DerivedChannels, PulsesBeforeTheScenarioArePlacedWhenItComes) {
