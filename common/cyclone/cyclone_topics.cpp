@@ -124,6 +124,17 @@ int domain_id_from_env() {
   return static_cast<int>(v);
 }
 
+int participant_index_max_from_env() {
+  const char* s = std::getenv(kParticipantIndexMaxEnv);
+  if (!s || !*s) return -1;
+  char* end = nullptr;
+  const long v = std::strtol(s, &end, 10);
+  if (*end || v < 0 || v > kParticipantIndexMaxLimit)
+    throw std::invalid_argument(std::string(kParticipantIndexMaxEnv) + " \"" + s + "\": allowed range 0.." +
+                                std::to_string(kParticipantIndexMaxLimit));
+  return static_cast<int>(v);
+}
+
 dds_return_t check(dds_return_t rc, const std::string& what) {
   if (rc < 0) throw std::runtime_error(what + ": " + dds_strretcode(rc));
   return rc;
@@ -150,6 +161,15 @@ dds_entity_t create_participant(const std::string& security_dir, const std::stri
   static const std::string kSpdpPeriod = "<Discovery><SPDPInterval>20 ms</SPDPInterval></Discovery>,";
   if (const std::string uri = std::getenv("CYCLONEDDS_URI"); uri.rfind(kSpdpPeriod, 0) != 0)
     ::setenv("CYCLONEDDS_URI", (kSpdpPeriod + uri).c_str(), 1);
+  // The participant indices to probe (docs/dds.md, "Ground discovery"): the supervisor sets
+  // DESPIN_PARTICIPANT_INDEX_MAX from the run's size; appended, so it wins over the profile's 30.
+  if (const int max_index = participant_index_max_from_env(); max_index >= 0) {
+    const std::string bound = ",<Discovery><MaxAutoParticipantIndex>" + std::to_string(max_index) +
+                              "</MaxAutoParticipantIndex></Discovery>";
+    if (const std::string uri = std::getenv("CYCLONEDDS_URI");
+        uri.size() < bound.size() || uri.compare(uri.size() - bound.size(), bound.size(), bound) != 0)
+      ::setenv("CYCLONEDDS_URI", (uri + bound).c_str(), 1);
+  }
   if (!security_dir.empty()) enable_security(security_dir, process);
   const int domain = domain_id_from_env();
   // The participant's name in discovery is its topology process: the onboard services accept

@@ -6,6 +6,8 @@
 
 #include <dds/dds.h>
 
+#include "participant_index_env.hpp"
+
 #include <string>
 #include <string_view>
 #include <vector>
@@ -38,8 +40,12 @@ dds_qos_t* writer_qos(const CycloneTopic& t);
 // segment never binds to a non-loopback interface by default. With a security_dir
 // (--security-dir, deploy/security/make-pki.sh) the participant uses DDS Security with the
 // identity of topology process `process` (cyclone/cyclone_security.hpp). Throws on failure.
+// DESPIN_PARTICIPANT_INDEX_MAX, when set, bounds the participant indices it probes and may take.
 dds_entity_t create_participant(const std::string& security_dir = {}, const std::string& process = {});
 int domain_id_from_env();
+// DESPIN_PARTICIPANT_INDEX_MAX (participant_index_env.hpp): -1 when unset; throws
+// std::invalid_argument outside 0..kParticipantIndexMaxLimit.
+int participant_index_max_from_env();
 
 // Throws std::runtime_error("<what>: <dds_strretcode>") when rc < 0; returns rc.
 dds_return_t check(dds_return_t rc, const std::string& what);

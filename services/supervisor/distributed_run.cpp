@@ -1,11 +1,14 @@
 #include "distributed_run.hpp"
 
+#include <algorithm>
+#include <cstdlib>
 #include <functional>
 #include <iostream>
 #include <optional>
 #include <sstream>
 #include <thread>
 
+#include "cyclone/participant_index_env.hpp"
 #include "dds/participant.hpp"
 #include "kit/service_shell.hpp"
 #include "kit/stop_signals.hpp"
@@ -347,6 +350,16 @@ std::vector<std::string> services_for(const scenario::LoadedScenario& scn) {
   return names;
 }
 
+void bound_ground_participant_indices(const scenario::LoadedScenario& scn, const DistributedOptions& options) {
+  // Our participants on one host are at most us, the services, the recorder and the console;
+  // the margin is for what else may join the domain there (a second console, a test's peer).
+  constexpr int kMargin = 6;
+  const int ours = 1 + static_cast<int>(services_for(scn).size()) + (options.record_path.empty() ? 0 : 1) +
+                   (options.console ? 1 : 0);
+  const int max_index = std::min(ours - 1 + kMargin, ground::kParticipantIndexMaxLimit);
+  ::setenv(ground::kParticipantIndexMaxEnv, std::to_string(max_index).c_str(), 1);
+}
+
 DistributedResult run_distributed(const scenario::LoadedScenario& scn, const mission::StopRule& stop,
                                   const DistributedOptions& options, const mission::ProgressFn& progress) {
   const Clock::time_point begun = Clock::now();
@@ -360,6 +373,7 @@ DistributedResult run_distributed(const scenario::LoadedScenario& scn, const mis
   StopSignals signals([&](int) { wakeup.request_stop(); });
   const SupervisorTimeouts& t = options.timeouts;
   require_service_binaries(service_dir(options.service_dir), services_for(scn));  // named before the observers
+  bound_ground_participant_indices(scn, options);
   RunRecording recording(service_dir(options.service_dir), options.record_path, options.security_dir, t.discovery_s,
                          t.recorder_stop_s, run_launcher(hosts, options.rt_priority));
   std::optional<ConsoleProcess> console;

@@ -179,3 +179,37 @@ TEST(Recorder, UnknownTopicIsRefusedWithTheAllowedList) {
     EXPECT_NE(std::string(e.what()).find("despin_TwinState"), std::string::npos) << e.what();
   }
 }
+
+// DESPIN_PARTICIPANT_INDEX_MAX (cyclone/participant_index_env.hpp): parsed with its range, and
+// appended to CYCLONEDDS_URI after the profile (Cyclone reads the list in order, the last
+// setting wins over the profile's MaxAutoParticipantIndex 30), once per process.
+TEST(GroundParticipant, TheParticipantIndexBoundIsCheckedAndWinsOverTheProfile) {
+  namespace g = despin::ground;
+  ::unsetenv(g::kParticipantIndexMaxEnv);
+  EXPECT_EQ(g::participant_index_max_from_env(), -1);
+  ::setenv(g::kParticipantIndexMaxEnv, "62", 1);
+  EXPECT_EQ(g::participant_index_max_from_env(), 62);
+  for (const char* bad : {"63", "-1", "7x", "1e3"}) {
+    ::setenv(g::kParticipantIndexMaxEnv, bad, 1);
+    try {
+      g::participant_index_max_from_env();
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("allowed range 0..62"), std::string::npos) << e.what();
+    }
+  }
+  loopback_domain(187);
+  ::setenv(g::kParticipantIndexMaxEnv, "4", 1);
+  const std::string bound = "<Discovery><MaxAutoParticipantIndex>4</MaxAutoParticipantIndex></Discovery>";
+  for (int i = 0; i < 2; ++i) {
+    const dds_entity_t pp = g::create_participant();
+    ASSERT_GT(pp, 0);
+    dds_delete(pp);
+    const std::string uri = std::getenv("CYCLONEDDS_URI");
+    const std::string profile = "file://" DESPIN_SOURCE_DIR "/deploy/dds/cyclonedds-loopback.xml";
+    ASSERT_NE(uri.find(profile), std::string::npos) << uri;
+    EXPECT_EQ(uri.find(bound), uri.size() - bound.size()) << uri;  // last, after the profile
+    EXPECT_EQ(uri.find(bound), uri.rfind(bound)) << uri;           // once, however many participants
+  }
+  ::unsetenv(g::kParticipantIndexMaxEnv);
+}
