@@ -319,6 +319,12 @@ void ServiceShell::beat(despin::ServiceState state, const ServiceCounters& c,
     s.rejected_counts().push_back(n);
   }
   status_out_.write(s);
+  // The last heartbeat holds the final counters the supervisor reports (summary.json): a service
+  // exiting right after it could leave it unsent or unrepaired, and the supervisor would keep the
+  // one before, up to 250 ms older (a 100 Hz rig: 14 PulseResults short, 1 CI run in 4). Bounded:
+  // a reader that died does not hold the stop.
+  if (state == despin::SERVICE_STOPPING || state == despin::SERVICE_FAILED)
+    status_out_.wait_for_acknowledgments(std::chrono::seconds(1));
 }
 
 }  // namespace despin::services

@@ -198,7 +198,7 @@ TEST(GroundParticipant, TheParticipantIndexBoundIsCheckedAndWinsOverTheProfile) 
       EXPECT_NE(std::string(e.what()).find("allowed range 0..62"), std::string::npos) << e.what();
     }
   }
-  loopback_domain(187);
+  loopback_domain(181);  // no other test of the suite uses it
   ::setenv(g::kParticipantIndexMaxEnv, "4", 1);
   const std::string bound = "<Discovery><MaxAutoParticipantIndex>4</MaxAutoParticipantIndex></Discovery>";
   for (int i = 0; i < 2; ++i) {
