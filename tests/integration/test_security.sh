@@ -4,7 +4,8 @@
 #     Fast DDS one (Cyclone initiates the handshakes);
 #  2. a secure distributed lockstep run gives pulses.csv byte-identical to the plain run, and
 #     the Cyclone recorder (secure, cross-vendor) records every pulse-cycle sample; with the
-#     operator console too (the main job's shape) the console sees every sample and stops cleanly;
+#     operator console too (the main job's shape) the console sees every sample and stops cleanly,
+#     and its PAUSE, RESUME and STOP are obeyed on the secure domain;
 #  3. an expired, a wrongly signed certificate and a permissions file not signed by the CA
 #     stop a service (Fast DDS and Cyclone DDS) at start with a clear message;
 #  4. injectors without credentials, or with a valid identity that has no permission,
@@ -122,6 +123,51 @@ assert t["despin_AimCommand"]["received"] >= n and t["despin_PulseResult"]["rece
 assert all(v["writers"] == 0 for v in t.values()), t  # it stopped once the run's writers had left
 print(f"secure console: {t['despin_PulseResult']['received']} PulseResults, exited cleanly")
 PY
+
+# 2c. Operator commands on the secure domain (docs/console.md, "Commands"): the console's
+# RunControl, with the console's identity and the topology's grant, is obeyed. PAUSE freezes the
+# twin (its PAUSED heartbeats in the recording keep one last_seq), RESUME continues, STOP ends the
+# run as the operator's stop; pulses.csv is the plain run's as far as it goes.
+NC=50000  # far more than the commands' few seconds at any speed: STOP ends it
+cport2="$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')"
+DESPIN_PKI_DIR="$PKI" "$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses $NC --no-plots --mode distributed \
+  --pacing lockstep --discovery-timeout 60 --out "$WORK/secure-cmd" --console --console-port "$cport2" \
+  >/dev/null 2>"$WORK/secure-cmd.err" &
+cmd_run=$!
+PIDS+=("$cmd_run")
+wait_started "$WORK/secure-cmd.err" 120
+auth="Authorization: Bearer $(cat "$WORK/secure-cmd/console.token")"
+post() {  # post COMMAND: the HTTP status of the console's answer
+  curl -s -o "$WORK/answer.json" -w '%{http_code}' -X POST -H "$auth" \
+    -d "{\"command\":\"$1\",\"operator\":\"secure-op\"}" "http://127.0.0.1:$cport2/api/command"
+}
+[[ "$(post PAUSE)" == 200 ]] || fail "secure PAUSE refused: $(cat "$WORK/answer.json")"
+sleep 1.5
+[[ "$(post RESUME)" == 200 ]] || fail "secure RESUME refused: $(cat "$WORK/answer.json")"
+sleep 0.5
+[[ "$(post STOP)" == 200 ]] || fail "secure STOP refused: $(cat "$WORK/answer.json")"
+wait $cmd_run || { cat "$WORK/secure-cmd.err" >&2; fail "the commanded secure run failed"; }
+grep -q "stopped by the operator (despin-console)" "$WORK/secure-cmd.err" || fail "no operator stop: $(cat "$WORK/secure-cmd.err")"
+[[ "$(json "$WORK/secure-cmd/summary.json" 'j["complete"], j["stop_reason"], j["distributed"]["rejected_samples"], j["distributed"]["operator"]')" \
+   == "False operator_stop {} {'commands': 3, 'stopped': True}" ]] || fail "commanded secure run: $(cat "$WORK/secure-cmd/summary.json")"
+python3 - "$WORK/plain/pulses.csv" "$WORK/secure-cmd/pulses.csv" $N <<'PY' || fail "the commanded secure run's pulses"
+import sys
+plain, cmd = (open(p).read().splitlines() for p in sys.argv[1:3])
+assert len(cmd) > len(plain), f"{len(cmd) - 1} pulses before the STOP: fewer than the plain run's {sys.argv[3]}"
+assert cmd[:len(plain)] == plain, "PAUSE / RESUME changed the pulses"
+PY
+if [[ -n "${DESPIN_NODE_CHECK:-}" ]]; then
+  $DESPIN_NODE_CHECK "$WORK/secure-cmd/run.mcap" --expect despin_OperatorAction=3 --dump despin_ServiceStatus \
+    >"$WORK/secure-cmd.json" || fail "the commanded secure recording"
+  python3 - "$WORK/secure-cmd.json" <<'PY' || fail "PAUSE did not freeze the twin"
+import json, sys
+beats = [b for b in json.load(open(sys.argv[1]))["dump"]["despin_ServiceStatus"] if b["service_name"] == "despin-twin"]
+paused = [int(b["last_seq"]) for b in beats if b["state"] in (3, "SERVICE_PAUSED")]  # ServiceState SERVICE_PAUSED
+assert len(paused) >= 3, f"{len(paused)} PAUSED heartbeats of the twin in a 1.5 s pause (it beats at 4 Hz)"
+assert len(set(paused)) == 1, f"the twin's last_seq moved while paused: {sorted(set(paused))}"
+print(f"secure commands: the twin paused at seq {paused[0]} for {len(paused)} heartbeats")
+PY
+fi
 
 # 3. Bad identities stop a service at start, with a message naming what is wrong.
 BAD="$WORK/pki-bad"; cp -a "$PKI" "$BAD"
