@@ -9,7 +9,7 @@ find_path(DESPIN_CYCLONE_SECURITY_PLUGIN_DIR libdds_security_auth.so
 if(NOT DESPIN_CYCLONE_SECURITY_PLUGIN_DIR)
   message(FATAL_ERROR "Cyclone DDS security plugins (libdds_security_auth.so) not found: install libddsc0debian")
 endif()
-add_library(despin_cyclone STATIC cyclone_topics.cpp cyclone_security.cpp raw_sample_readers.cpp ready_fd.cpp)
+add_library(despin_cyclone STATIC cyclone_topics.cpp cyclone_security.cpp discovery_nudger.cpp raw_sample_readers.cpp ready_fd.cpp)
 target_include_directories(despin_cyclone PUBLIC ${DESPIN_SOURCE_DIR}/common)
 target_compile_definitions(despin_cyclone PRIVATE
                            DESPIN_CYCLONE_SECURITY_PLUGIN_DIR="${DESPIN_CYCLONE_SECURITY_PLUGIN_DIR}")

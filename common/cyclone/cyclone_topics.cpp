@@ -6,6 +6,7 @@
 
 #include "despin.h"   // idlc output (despin_idl_cyclone)
 #include "cyclone/cyclone_security.hpp"
+#include "cyclone/discovery_nudger.hpp"
 #include "paths/share_dir.hpp"
 #include "topology/topology.hpp"
 
@@ -148,19 +149,14 @@ dds_entity_t create_participant(const std::string& security_dir, const std::stri
                                "cyclonedds-loopback.xml beside the binary, or DESPIN_SHARE_DIR)");
     ::setenv("CYCLONEDDS_URI", ("file://" + def).c_str(), 1);
   }
-  // Participant discovery every 20 ms instead of Cyclone's 30 s (100 ms until session 8: the
-  // services' wait for the console's readers then cost a light run 0.03-0.06 s at its start,
-  // 0-0.01 s at 20 ms; the announcements go to 31 probed ports). Fast DDS 2.9 sends a new
-  // participant's first SPDP before it listens (RTPSParticipantImpl::enable starts the builtin
-  // protocols, then the receivers); Cyclone answers a new participant within ~0.1 ms, so under
-  // load that answer is lost, its directed repeat comes 1 s later, and the peer's next
-  // announcements are "known" and not answered again: every service waiting for the recorder's
-  // or the console's readers started ~1 s late (docs/console.md, "Performance"). Below 1 s
-  // Cyclone replaces the directed repeats by this period. First in the list: a CYCLONEDDS_URI
-  // file that sets SPDPInterval itself wins.
-  static const std::string kSpdpPeriod = "<Discovery><SPDPInterval>20 ms</SPDPInterval></Discovery>,";
-  if (const std::string uri = std::getenv("CYCLONEDDS_URI"); uri.rfind(kSpdpPeriod, 0) != 0)
-    ::setenv("CYCLONEDDS_URI", (kSpdpPeriod + uri).c_str(), 1);
+  // Periodic participant announcements every 1 s (Cyclone's default 30 s; 20 ms until session
+  // 10), and where a newcomer needs them, right after it appears: the DiscoveryNudger of each
+  // ground process (discovery_nudger.hpp: why). First in the list: a CYCLONEDDS_URI file that
+  // sets SPDPInterval itself wins.
+  static const std::string spdp_setting = "<Discovery><SPDPInterval>" + std::to_string(kSpdpPeriod.count()) +
+                                          " ms</SPDPInterval></Discovery>,";
+  if (const std::string uri = std::getenv("CYCLONEDDS_URI"); uri.rfind(spdp_setting, 0) != 0)
+    ::setenv("CYCLONEDDS_URI", (spdp_setting + uri).c_str(), 1);
   // The participant indices to probe (docs/dds.md, "Ground discovery"): the supervisor sets
   // DESPIN_PARTICIPANT_INDEX_MAX from the run's size; appended, so it wins over the profile's 30.
   if (const int max_index = participant_index_max_from_env(); max_index >= 0) {

@@ -32,11 +32,12 @@ Console::Console(ConsoleOptions options) : opt_(std::move(options)) {
     if (!opt_.token) throw std::logic_error("despin-console: a live console needs its command token");
     participant_ = ground::create_participant(opt_.security_dir, "despin-console");
     try {
+      nudger_ = std::make_unique<ground::DiscoveryNudger>(participant_);
       commands_ = std::make_unique<RunCommands>(participant_, *opt_.token);
       alarms_ = std::make_unique<AlarmWatch>(participant_, *opt_.token, *commands_);
       participants_ = std::make_unique<RunParticipants>(participant_);
     } catch (...) {
-      dds_delete(participant_);
+      delete_participant();
       throw;
     }
   }
@@ -59,7 +60,7 @@ Console::Console(ConsoleOptions options) : opt_(std::move(options)) {
     server_ = std::make_unique<WsServer>(opt_.server, std::move(hooks));
   } catch (...) {
     if (alarms_) alarms_->stop();
-    if (participant_) dds_delete(participant_);
+    if (participant_) delete_participant();
     throw;
   }
   const auto first_derived = static_cast<std::uint32_t>(channels_.size() + 1);
@@ -78,13 +79,18 @@ Console::Console(ConsoleOptions options) : opt_(std::move(options)) {
         opt_.take_interval);
   } catch (...) {
     alarms_->stop();
-    dds_delete(participant_);
+    delete_participant();
     throw;
   }
   readers_->start();
 }
 
 Console::~Console() { stop(); }
+
+void Console::delete_participant() {
+  nudger_.reset();  // its reader and thread first
+  dds_delete(participant_);
+}
 
 void Console::stop() {
   if (stopped_) return;
@@ -93,7 +99,7 @@ void Console::stop() {
   if (readers_) {
     readers_->stop();
     alarms_->stop();
-    dds_delete(participant_);
+    delete_participant();
   }
   server_->stop();
 }

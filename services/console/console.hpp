@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "alarm_watch.hpp"
+#include "cyclone/discovery_nudger.hpp"
 #include "cyclone/raw_sample_readers.hpp"
 #include "derived_feed.hpp"
 #include "foxglove_protocol.hpp"
@@ -103,6 +104,8 @@ class Console {
   HttpReply acknowledge(std::string_view authorization, std::string_view body);
 
   dds_entity_t participant_ = 0;                     // deleted by stop(), after the readers
+  std::unique_ptr<ground::DiscoveryNudger> nudger_;  // live: its announcements (cyclone/discovery_nudger.hpp)
+  void delete_participant();
   std::unique_ptr<RunCommands> commands_;            // live: before the server, entities owned by participant_
   std::unique_ptr<AlarmWatch> alarms_;               // live: after commands_ (it publishes through it)
   std::unique_ptr<RunParticipants> participants_;    // live: its reader owned by participant_

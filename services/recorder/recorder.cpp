@@ -12,6 +12,7 @@ Recorder::Recorder(mcap::MessageSink& sink, RecorderOptions options) : sink_(sin
   const auto selected = select_topics(opt_.topics);
   participant_ = create_participant(opt_.security_dir, "despin-recorder");
   try {
+    nudger_ = std::make_unique<DiscoveryNudger>(participant_);  // first: it follows discovery from the start
     for (const CycloneTopic* t : selected) {
       Input in;
       in.topic = t;
@@ -42,6 +43,7 @@ Recorder::Recorder(mcap::MessageSink& sink, RecorderOptions options) : sink_(sin
       status_writer_ = 0;
     }
   } catch (...) {
+    nudger_.reset();
     dds_delete(participant_);
     throw;
   }
@@ -141,6 +143,7 @@ void Recorder::stop() {
     cv_.notify_one();
   }
   if (writer_.joinable()) writer_.join();
+  nudger_.reset();
   dds_delete(participant_);
   if (!error_.empty()) throw std::runtime_error("recorder: writing the recording failed: " + error_);
 }

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "cyclone/cyclone_topics.hpp"
+#include "cyclone/discovery_nudger.hpp"
 #include "cyclone/raw_sample_readers.hpp"
 #include "mcap/message_sink.hpp"
 #include "recorded_derived.hpp"
@@ -82,6 +83,7 @@ class Recorder {
   mcap::MessageSink& sink_;
   RecorderOptions opt_;
   dds_entity_t participant_ = 0;
+  std::unique_ptr<DiscoveryNudger> nudger_;     // its announcements (cyclone/discovery_nudger.hpp)
   dds_entity_t status_writer_ = 0;             // the heartbeat (beat())
   std::uint64_t beat_seq_ = 0;
   std::vector<Input> inputs_;

@@ -9,11 +9,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 #include <vector>
 
 #include "cyclone/cyclone_topics.hpp"
+#include "cyclone/discovery_nudger.hpp"
 #include "despin.h"  // idlc output: despin_ServiceStatus of the live-run probe
 
 namespace despin::ground {
@@ -153,7 +155,9 @@ ReplayReport replay(const mcap::Reader& rec, const ReplayOptions& opt) {
   if (items.empty()) return rep;
 
   const dds_entity_t participant = create_participant(opt.security_dir, "despin-replay");
+  std::optional<DiscoveryNudger> nudger;  // its announcements (cyclone/discovery_nudger.hpp)
   try {
+    nudger.emplace(participant);
     if (opt.partition.empty()) {
       const std::string live = live_run_on_domain(participant, opt.live_probe_s);
       if (!live.empty())
@@ -220,9 +224,11 @@ ReplayReport replay(const mcap::Reader& rec, const ReplayOptions& opt) {
     // Reliable delivery of the tail before the participant goes away.
     for (const auto& o : outputs) dds_wait_for_acks(o.writer, DDS_SECS(5));
   } catch (...) {
+    nudger.reset();
     dds_delete(participant);
     throw;
   }
+  nudger.reset();
   dds_delete(participant);
   return rep;
 }
