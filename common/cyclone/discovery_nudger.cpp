@@ -44,7 +44,9 @@ void DiscoveryNudger::announce() {
   dds_qset_userdata(q, value.data(), value.size());
   const dds_return_t rc = dds_set_qos(participant_, q);
   dds_delete_qos(q);
-  if (rc == DDS_RETCODE_OK) ++announcements_;
+  if (rc != DDS_RETCODE_OK) return;
+  last_announcement_ = Clock::now().time_since_epoch().count();
+  ++announcements_;
 }
 
 void DiscoveryNudger::run() {

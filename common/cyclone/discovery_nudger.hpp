@@ -37,6 +37,9 @@ class DiscoveryNudger {
 
   std::uint64_t participants_seen() const { return seen_count_.load(); }  // other than our own
   std::uint64_t announcements() const { return announcements_.load(); }
+  std::chrono::steady_clock::time_point last_announcement() const {
+    return std::chrono::steady_clock::time_point(std::chrono::steady_clock::duration(last_announcement_.load()));
+  }
 
  private:
   void run();
@@ -44,6 +47,7 @@ class DiscoveryNudger {
 
   dds_entity_t participant_, reader_ = 0, waitset_ = 0, stop_ = 0;
   std::atomic<std::uint64_t> seen_count_{0}, announcements_{0};
+  std::atomic<std::chrono::steady_clock::rep> last_announcement_{0};
   std::thread thread_;
 };
 

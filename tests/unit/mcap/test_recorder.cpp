@@ -213,3 +213,50 @@ TEST(GroundParticipant, TheParticipantIndexBoundIsCheckedAndWinsOverTheProfile) 
   }
   ::unsetenv(g::kParticipantIndexMaxEnv);
 }
+
+// DiscoveryNudger (cyclone/discovery_nudger.hpp): a participant seen for the first time gets the
+// ground participant's announcement again at 20, 40, ..., 1 280 ms (kNudges of them; due times
+// that a late wake-up finds passed share one), each a new USER_DATA value that the newcomer
+// sees, and then no more: a participant already seen gets none.
+TEST(GroundParticipant, ANewcomerGetsTheAnnouncementsOfTheNudgeSchedule) {
+  namespace g = despin::ground;
+  loopback_domain(181);
+  const dds_entity_t ground = g::create_participant();
+  ASSERT_GT(ground, 0);
+  {
+    g::DiscoveryNudger nudger(ground);
+    std::this_thread::sleep_for(200ms);
+    EXPECT_EQ(nudger.participants_seen(), 0u);  // only our own participant so far
+    EXPECT_EQ(nudger.announcements(), 0u);
+    const auto t0 = std::chrono::steady_clock::now();
+    const dds_entity_t newcomer = dds_create_participant(181, nullptr, nullptr);
+    ASSERT_GT(newcomer, 0);
+    const dds_entity_t seen = dds_create_reader(newcomer, DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr);
+    const auto last_due = g::kFirstNudge * (1 << (g::kNudges - 1));  // 1.28 s
+    std::this_thread::sleep_for(last_due + 400ms);
+    const std::uint64_t made = nudger.announcements();
+    EXPECT_EQ(nudger.participants_seen(), 1u);
+    EXPECT_GE(made, 3u);  // 7 when the thread wakes on time; fewer only if a late wake-up finds several due
+    EXPECT_LE(made, static_cast<std::uint64_t>(g::kNudges));
+    EXPECT_GE(nudger.last_announcement() - t0, last_due - 10ms);  // the schedule's last one was made
+    std::this_thread::sleep_for(500ms);
+    EXPECT_EQ(nudger.announcements(), made);  // and then no more
+    // The newcomer sees the ground participant's latest USER_DATA.
+    void* samples[8] = {};
+    dds_sample_info_t infos[8];
+    const int n = dds_read(seen, samples, infos, 8, 8);
+    std::string last;
+    for (int i = 0; i < n; ++i) {
+      void* ud = nullptr;
+      size_t size = 0;
+      const auto* p = static_cast<const dds_builtintopic_participant_t*>(samples[i]);
+      if (infos[i].valid_data && dds_qget_userdata(p->qos, &ud, &size) && size > 0)
+        last = std::string(static_cast<const char*>(ud), size);
+      dds_free(ud);
+    }
+    if (n > 0) dds_return_loan(seen, samples, n);
+    EXPECT_EQ(last, "despin announce " + std::to_string(made));
+    dds_delete(newcomer);
+  }
+  dds_delete(ground);
+}
