@@ -1,7 +1,6 @@
 #include "discovery_nudger.hpp"
 
 #include <algorithm>
-#include <cstring>
 #include <set>
 #include <stdexcept>
 #include <string>

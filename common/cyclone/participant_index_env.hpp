@@ -1,8 +1,8 @@
 // DESPIN_PARTICIPANT_INDEX_MAX: the participant indices a ground (Cyclone DDS) process probes on
 // its peers' ports and may take itself, 0..N instead of the loopback profile's 0..30. Each probed
-// port gets the participant's announcement every 20 ms (cyclone_topics.cpp), which was a third of
-// the console's CPU in a run; `despin run` sets it from the run's size (docs/dds.md, "Ground
-// discovery"). Header only and DDS-free: the supervisor (Fast DDS) sets what Cyclone reads.
+// port gets every announcement of the participant (discovery_nudger.hpp), most of them closed
+// ports; `despin run` sets it from the run's size (docs/dds.md, "Ground discovery"). Header only
+// and DDS-free: the supervisor (Fast DDS) sets what Cyclone reads.
 #pragma once
 
 namespace despin::ground {
