@@ -350,6 +350,8 @@ std::vector<std::string> services_for(const scenario::LoadedScenario& scn) {
   return names;
 }
 
+namespace {
+// DESPIN_PARTICIPANT_INDEX_MAX for our Cyclone children (docs/dds.md, "Ground discovery").
 void bound_ground_participant_indices(const scenario::LoadedScenario& scn, const DistributedOptions& options) {
   // Our participants on one host are at most us, the services, the recorder and the console;
   // the margin is for what else may join the domain there (a second console, a test's peer).
@@ -359,6 +361,7 @@ void bound_ground_participant_indices(const scenario::LoadedScenario& scn, const
   const int max_index = std::min(ours - 1 + kMargin, ground::kParticipantIndexMaxLimit);
   ::setenv(ground::kParticipantIndexMaxEnv, std::to_string(max_index).c_str(), 1);
 }
+}  // namespace
 
 DistributedResult run_distributed(const scenario::LoadedScenario& scn, const mission::StopRule& stop,
                                   const DistributedOptions& options, const mission::ProgressFn& progress) {
