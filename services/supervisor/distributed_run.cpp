@@ -1,14 +1,11 @@
 #include "distributed_run.hpp"
 
-#include <algorithm>
-#include <cstdlib>
 #include <functional>
 #include <iostream>
 #include <optional>
 #include <sstream>
 #include <thread>
 
-#include "cyclone/participant_index_env.hpp"
 #include "dds/participant.hpp"
 #include "kit/service_shell.hpp"
 #include "kit/stop_signals.hpp"
@@ -18,6 +15,7 @@
 #include "machine_latency.hpp"
 #include "process_group.hpp"
 #include "console_process.hpp"
+#include "ground_participant_indices.hpp"
 #include "operator_stop.hpp"
 #include "run_monitor.hpp"
 #include "run_recording.hpp"
@@ -349,19 +347,6 @@ std::vector<std::string> services_for(const scenario::LoadedScenario& scn) {
   for (const auto* p : topology::services_to_launch(run)) names.push_back(p->name());
   return names;
 }
-
-namespace {
-// DESPIN_PARTICIPANT_INDEX_MAX for our Cyclone children (docs/dds.md, "Ground discovery").
-void bound_ground_participant_indices(const scenario::LoadedScenario& scn, const DistributedOptions& options) {
-  // Our participants on one host are at most us, the services, the recorder and the console;
-  // the margin is for what else may join the domain there (a second console, a test's peer).
-  constexpr int kMargin = 6;
-  const int ours = 1 + static_cast<int>(services_for(scn).size()) + (options.record_path.empty() ? 0 : 1) +
-                   (options.console ? 1 : 0);
-  const int max_index = std::min(ours - 1 + kMargin, ground::kParticipantIndexMaxLimit);
-  ::setenv(ground::kParticipantIndexMaxEnv, std::to_string(max_index).c_str(), 1);
-}
-}  // namespace
 
 DistributedResult run_distributed(const scenario::LoadedScenario& scn, const mission::StopRule& stop,
                                   const DistributedOptions& options, const mission::ProgressFn& progress) {
