@@ -47,13 +47,9 @@ void ConsoleProcess::start(int domain_id, const std::string& security_dir) {
   if (!counters_path_.empty())
     args.insert(args.end(), {"--token-file", (std::filesystem::path(counters_path_).parent_path() / "console.token").string()});
   if (!security_dir.empty()) args.insert(args.end(), {"--security-dir", security_dir});
-  try {
+  ready_->hand_over([&] {
     child_ = std::make_unique<ChildProcess>("despin-console", path_, args, counters_path_, kConsoleStartNice, ready_->child_end());
-  } catch (...) {
-    ready_->close_child_end();
-    throw;
-  }
-  ready_->close_child_end();  // the console's own copy is the only writer: EOF once it exits
+  });
 }
 
 bool ConsoleProcess::wait_ready(double timeout_s, const std::function<bool()>& stop_requested) {

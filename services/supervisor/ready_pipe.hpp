@@ -20,6 +20,18 @@ class ReadyPipe {
   int child_end() const { return write_fd_; }
   // After the child was started (or failed to start): the child's copy is then the only writer.
   void close_child_end();
+  // Runs start() (which starts the child with child_end() inherited), then closes our copy of the
+  // child end whether start() returned or threw: EOF once the child exits.
+  template <class Start>
+  void hand_over(Start&& start) {
+    try {
+      start();
+    } catch (...) {
+      close_child_end();
+      throw;
+    }
+    close_child_end();
+  }
   enum class Outcome { kReady, kEnded, kStopRequested };
   // Until the child's line (kReady), its EOF (kEnded: it exited before it was ready) or
   // stop_requested() (polled every 50 ms); throws "<who> not ready within T s" after timeout_s.

@@ -35,14 +35,14 @@ void RecorderProcess::start(int domain_id, const std::string& security_dir, bool
   }
   LaunchCommand c{path_, args};
   if (launch_) c = launch_("despin-recorder", c.path, c.args);
-  const int fd = ready_ ? ready_->child_end() : -1;
-  try {
-    child_ = std::make_unique<ChildProcess>("despin-recorder", c.path, c.args, record_path_ + ".counters.json", -1, fd);
-  } catch (...) {
-    if (ready_) ready_->close_child_end();
-    throw;
-  }
-  if (ready_) ready_->close_child_end();  // the recorder's copy is the only writer: EOF once it exits
+  const auto launch = [&] {
+    child_ = std::make_unique<ChildProcess>("despin-recorder", c.path, c.args, record_path_ + ".counters.json", -1,
+                                            ready_ ? ready_->child_end() : -1);
+  };
+  if (ready_)
+    ready_->hand_over(launch);
+  else
+    launch();
 }
 
 bool RecorderProcess::wait_ready(double timeout_s, const std::function<bool()>& stop_requested) {
