@@ -249,11 +249,15 @@ echo "injectors: 0 readers matched without credentials; writers refused without 
 
 # Control: on a plain domain the same injector's samples do arrive, and the validators refuse
 # them (docs/security.md): counted as unexpected_writer, pulses.csv still identical.
+# 2000 pulses (~2.5 s): a new Fast DDS participant may learn of the injector only from its next
+# announcement (every 0.5 s, deploy/dds), so a 50-pulse run (0.26 s) could end before the tracer
+# had matched it (1 CI run); pulses.csv is compared as far as the plain run goes.
 "$BIN/security_injector" "$TARGET" 40 >"$WORK/inj-plain.json" 2>&1 & PIDS+=($!); inj3=$!
 sleep 2
-run "$WORK/plain-attacked" --insecure || { cat "$WORK/plain-attacked.err" >&2; fail "plain run under attack failed"; }
+N=2000 run "$WORK/plain-attacked" --insecure || { cat "$WORK/plain-attacked.err" >&2; fail "plain run under attack failed"; }
 kill $inj3 2>/dev/null || true
-cmp "$WORK/plain/pulses.csv" "$WORK/plain-attacked/pulses.csv" || fail "the injector changed a plain run"
+cmp -n "$(stat -c %s "$WORK/plain/pulses.csv")" "$WORK/plain/pulses.csv" "$WORK/plain-attacked/pulses.csv" ||
+  fail "the injector changed a plain run"
 for p in despin-tracer despin-twin; do
   n=$(json "$WORK/plain-attacked/summary.json" "j['distributed']['rejected_samples'].get('$p', {}).get('unexpected_writer', 0)")
   [[ $n -gt 0 ]] || fail "$p refused none of the plain injector's samples: the test above proves nothing"
