@@ -260,3 +260,30 @@ TEST(GroundParticipant, ANewcomerGetsTheAnnouncementsOfTheNudgeSchedule) {
   }
   dds_delete(ground);
 }
+
+// A newcomer whose endpoints have arrived has heard the ground participant (it announces them to
+// us only once it knows us), so its schedule ends there: announcing on could only reach the
+// next newcomer before Cyclone has processed it, which then loses its endpoint announcements
+// for a second (discovery_nudger.hpp). The property: no announcement after the answer, up to
+// the end of the schedule it would have had.
+TEST(GroundParticipant, ANewcomerWhoseEndpointsArriveGetsNoMoreAnnouncements) {
+  namespace g = despin::ground;
+  loopback_domain(181);
+  const dds_entity_t ground = g::create_participant();
+  ASSERT_GT(ground, 0);
+  {
+    g::DiscoveryNudger nudger(ground);
+    std::this_thread::sleep_for(200ms);
+    TwinPublisher newcomer;  // a participant with a writer: its endpoint is announced to us
+    const auto deadline = std::chrono::steady_clock::now() + 5s;
+    while (nudger.participants_answered() == 0 && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(2ms);
+    ASSERT_EQ(nudger.participants_answered(), 1u);
+    EXPECT_EQ(nudger.participants_seen(), 1u);
+    const std::uint64_t made = nudger.announcements();  // 0 unless discovery took over 20 ms
+    EXPECT_LT(made, static_cast<std::uint64_t>(g::kNudges));
+    std::this_thread::sleep_for(g::kFirstNudge * (1 << (g::kNudges - 1)) + 400ms);
+    EXPECT_EQ(nudger.announcements(), made);
+  }
+  dds_delete(ground);
+}
