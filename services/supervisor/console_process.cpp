@@ -41,6 +41,7 @@ ConsoleProcess::~ConsoleProcess() = default;
 void ConsoleProcess::start(int domain_id, const std::string& security_dir) {
   ::setenv("DESPIN_DOMAIN_ID", std::to_string(domain_id).c_str(), 1);
   ready_ = std::make_unique<ReadyPipe>();
+  stop_requested_ = false;
   // --below-run: its own threads SCHED_IDLE during the run (services/console/own_threads.hpp).
   std::vector<std::string> args{"--port", std::to_string(port_), "--below-run", "--ready-fd", std::to_string(ready_->child_end())};
   // The operator's command token beside the run's outputs (OUT/console.token, 0600; docs/console.md).
@@ -73,9 +74,15 @@ void ConsoleProcess::run_stopping() {
   if (child_) child_->signal(SIGUSR1);
 }
 
+void ConsoleProcess::request_stop() {
+  if (!child_ || stop_requested_) return;
+  child_->signal(SIGINT);
+  stop_requested_ = true;
+}
+
 void ConsoleProcess::stop(double timeout_s) {
   if (!child_) return;
-  child_->signal(SIGINT);
+  request_stop();
   if (!child_->wait_exit(std::chrono::milliseconds(static_cast<int64_t>(timeout_s * 1000)))) {
     std::cerr << "despin run: despin-console did not stop within " << timeout_s << " s; killing it" << std::endl;
     child_->signal(SIGKILL);

@@ -1,6 +1,7 @@
 // despin-console as a child of the distributed run (`despin run --console`): it joins before
 // the services, as one more observer of every topic (the services wait for its readers, so
-// the operator sees the whole run), and stops after the recorder.
+// the operator sees the whole run), and stops once the services have exited, while the recorder
+// finishes its file.
 #pragma once
 
 #include <functional>
@@ -38,7 +39,12 @@ class ConsoleProcess {
   // SIGUSR1 with the run's STOP: the console stops by itself once the services' writers have
   // left (it has their last samples then), in parallel with their teardown.
   void run_stopping();
-  // SIGINT (the console drains its clients and prints its counters), SIGKILL after timeout_s.
+  // SIGINT: the console drains its clients, prints its counters and exits; not waited for.
+  // Once every service has exited it has their last samples (each waited for its readers'
+  // acknowledgements), so the run sends this before it stops the recorder: the two stop
+  // together instead of one after the other (0.03-0.04 s of a secure main job's stop).
+  void request_stop();
+  // request_stop() unless done, then waits; SIGKILL after timeout_s.
   void stop(double timeout_s);
   // summary.json "console": url, clean exit, the console's counters.
   nlohmann::json report() const;
@@ -49,6 +55,7 @@ class ConsoleProcess {
   std::unique_ptr<ChildProcess> child_;
   std::unique_ptr<ReadyPipe> ready_;  // its --ready-fd
   bool exited_cleanly_ = false;
+  bool stop_requested_ = false;
 };
 
 // `despin run --console`'s console into `out` (none without --console). An insecure run's is

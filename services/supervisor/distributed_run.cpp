@@ -281,6 +281,7 @@ class DistributedRun {
         if (started_) std::cerr << "despin run: " << what << " while stopping" << std::endl;
       monitor_.take_final_status(services_.names(), std::chrono::seconds(1));  // final counters
     }
+    if (console_) console_->request_stop();  // it has the services' last samples: stops with the recorder
     recording_.stop();
     if (console_) console_->stop(t_.stop_s);
   }
@@ -333,8 +334,7 @@ class DistributedRun {
   std::optional<ConsoleProcess>& console_;
   std::optional<MachineLatency> probe_;  // --latency-probe, real time
   std::vector<std::string> dead_;
-  bool started_ = false;
-  bool console_started_ = false;  // a secure run starts it after the services' first heartbeats
+  bool started_ = false, console_started_ = false;  // a secure run starts the console after the first heartbeats
   Clock::time_point t_start_ = Clock::now();
   double startup_s_ = 0.0, stop_s_ = 0.0;
 };
