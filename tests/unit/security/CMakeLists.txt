@@ -1,1 +1,2 @@
 despin_add_test(NAME test_identity_files SOURCES test_identity_files.cpp LIBS despin_security)
+despin_add_test(NAME test_guid_prefix SOURCES test_guid_prefix.cpp LIBS despin_security)
