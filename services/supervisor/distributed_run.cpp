@@ -15,6 +15,7 @@
 #include "machine_latency.hpp"
 #include "process_group.hpp"
 #include "console_process.hpp"
+#include "handshake_order.hpp"
 #include "ground_participant_indices.hpp"
 #include "operator_stop.hpp"
 #include "run_monitor.hpp"
@@ -59,7 +60,8 @@ class DistributedRun {
     try {
       if (recording_.joins_last()) {
         monitor_.announce();
-        services_.start(service_args(), per_service_args(), launcher());
+        services_.start(service_args(), per_service_args(), launcher(),
+                        secure_start_order(services_.names(), options_.security_dir));  // handshake_order.hpp
         wait_for_heartbeats();
         start_console();  // joins while the recorder does: start_recorder waits, start_console does not
         start_recorder();
@@ -67,7 +69,8 @@ class DistributedRun {
         start_recorder();
         start_console();
         monitor_.announce();
-        services_.start(service_args(), per_service_args(), launcher());
+        services_.start(service_args(), per_service_args(), launcher(),
+                        secure_start_order(services_.names(), options_.security_dir));  // handshake_order.hpp
       }
       if (hosts_.active()) {
         std::vector<std::string> placed{"despin"};
@@ -133,10 +136,7 @@ class DistributedRun {
             "--discovery-timeout", std::to_string(t_.discovery_s),
             "--scenario-timeout", std::to_string(t_.discovery_s),
             "--rt-priority", std::to_string(options_.rt_priority)};
-    if (!options_.security_dir.empty()) {
-      args.push_back("--security-dir");
-      args.push_back(options_.security_dir);
-    }
+    if (!options_.security_dir.empty()) args.insert(args.end(), {"--security-dir", options_.security_dir});
     return args;
   }
 

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <thread>
 
 namespace despin::services {
 
@@ -39,8 +40,11 @@ ProcessGroup::ProcessGroup(std::string dir, std::vector<std::string> names)
 }
 
 void ProcessGroup::start(const std::vector<std::string>& args,
-                         const std::map<std::string, std::vector<std::string>>& extra, const Launcher& launch) {
-  for (const auto& name : names_) {
+                         const std::map<std::string, std::vector<std::string>>& extra, const Launcher& launch,
+                         const ServiceStartOrder& order) {
+  const std::vector<std::string>& names = order.names.empty() ? names_ : order.names;
+  for (const auto& name : names) {
+    if (&name != &names.front() && order.gap.count() > 0) std::this_thread::sleep_for(order.gap);
     LaunchCommand c{(fs::path(dir_) / name).string(), args};
     if (const auto it = extra.find(name); it != extra.end()) c.args.insert(c.args.end(), it->second.begin(), it->second.end());
     if (launch) c = launch(name, c.path, c.args);

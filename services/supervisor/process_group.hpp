@@ -3,6 +3,7 @@
 // (RunControl STOP by the caller, then SIGTERM, then SIGKILL), every child reaped.
 #pragma once
 
+#include <chrono>
 #include <map>
 #include <memory>
 #include <string>
@@ -14,15 +15,22 @@
 
 namespace despin::services {
 
+// The order a group's children start in (handshake_order.hpp), with `gap` between two starts.
+struct ServiceStartOrder {
+  std::vector<std::string> names;  // empty: the group's own order
+  std::chrono::milliseconds gap{0};
+};
+
 class ProcessGroup {
  public:
   // Checks that every binary exists in `dir` before anything starts (throws naming it).
   ProcessGroup(std::string dir, std::vector<std::string> names);
 
   // The same flags for every service, plus `extra` ones for the services it names; `launch` (if
-  // set) says how each is started on its host.
+  // set) says how each is started on its host; `order`, when it names them, replaces the group's.
   void start(const std::vector<std::string>& args,
-             const std::map<std::string, std::vector<std::string>>& extra = {}, const Launcher& launch = {});
+             const std::map<std::string, std::vector<std::string>>& extra = {}, const Launcher& launch = {},
+             const ServiceStartOrder& order = {});
   void write_pid_file(const std::string& path) const;
   const std::vector<std::string>& names() const { return names_; }
 

@@ -1,1 +1,1 @@
-despin_add_test(NAME test_supervisor SOURCES test_supervisor.cpp test_host_placement.cpp test_lost_aims.cpp LIBS despin_supervisor)
+despin_add_test(NAME test_supervisor SOURCES test_supervisor.cpp test_host_placement.cpp test_lost_aims.cpp test_handshake_order.cpp LIBS despin_supervisor)
