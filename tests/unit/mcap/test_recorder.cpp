@@ -10,6 +10,7 @@
 #include <cstring>
 #include <cstdlib>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "despin.h"   // Cyclone (idlc) types
@@ -214,18 +215,34 @@ TEST(GroundParticipant, TheParticipantIndexBoundIsCheckedAndWinsOverTheProfile) 
   ::unsetenv(g::kParticipantIndexMaxEnv);
 }
 
+// The nudger tests' ground participant, on a domain of their own (181), and its nudger, after
+// 200 ms in which no other participant appeared. The nudger is deleted first.
+struct NudgedGround {
+  dds_entity_t ground = 0;
+  std::optional<despin::ground::DiscoveryNudger> nudger;
+  NudgedGround() {
+    loopback_domain(181);
+    ground = despin::ground::create_participant();
+    if (ground <= 0) return;
+    nudger.emplace(ground);
+    std::this_thread::sleep_for(200ms);
+  }
+  ~NudgedGround() {
+    nudger.reset();
+    if (ground > 0) dds_delete(ground);
+  }
+};
+
 // DiscoveryNudger (cyclone/discovery_nudger.hpp): a participant seen for the first time gets the
 // ground participant's announcement again at 20, 40, ..., 1 280 ms (kNudges of them; due times
 // that a late wake-up finds passed share one), each a new USER_DATA value that the newcomer
 // sees, and then no more: a participant already seen gets none.
 TEST(GroundParticipant, ANewcomerGetsTheAnnouncementsOfTheNudgeSchedule) {
   namespace g = despin::ground;
-  loopback_domain(181);
-  const dds_entity_t ground = g::create_participant();
-  ASSERT_GT(ground, 0);
+  NudgedGround n;
+  ASSERT_TRUE(n.nudger);
   {
-    g::DiscoveryNudger nudger(ground);
-    std::this_thread::sleep_for(200ms);
+    g::DiscoveryNudger& nudger = *n.nudger;
     EXPECT_EQ(nudger.participants_seen(), 0u);  // only our own participant so far
     EXPECT_EQ(nudger.announcements(), 0u);
     const auto t0 = std::chrono::steady_clock::now();
@@ -258,7 +275,6 @@ TEST(GroundParticipant, ANewcomerGetsTheAnnouncementsOfTheNudgeSchedule) {
     EXPECT_EQ(last, "despin announce " + std::to_string(made));
     dds_delete(newcomer);
   }
-  dds_delete(ground);
 }
 
 // A newcomer whose endpoints have arrived has heard the ground participant (it announces them to
@@ -268,12 +284,10 @@ TEST(GroundParticipant, ANewcomerGetsTheAnnouncementsOfTheNudgeSchedule) {
 // the end of the schedule it would have had.
 TEST(GroundParticipant, ANewcomerWhoseEndpointsArriveGetsNoMoreAnnouncements) {
   namespace g = despin::ground;
-  loopback_domain(181);
-  const dds_entity_t ground = g::create_participant();
-  ASSERT_GT(ground, 0);
+  NudgedGround n;
+  ASSERT_TRUE(n.nudger);
   {
-    g::DiscoveryNudger nudger(ground);
-    std::this_thread::sleep_for(200ms);
+    g::DiscoveryNudger& nudger = *n.nudger;
     TwinPublisher newcomer;  // a participant with a writer: its endpoint is announced to us
     const auto deadline = std::chrono::steady_clock::now() + 5s;
     while (nudger.participants_answered() == 0 && std::chrono::steady_clock::now() < deadline)
@@ -285,5 +299,4 @@ TEST(GroundParticipant, ANewcomerWhoseEndpointsArriveGetsNoMoreAnnouncements) {
     std::this_thread::sleep_for(g::kFirstNudge * (1 << (g::kNudges - 1)) + 400ms);
     EXPECT_EQ(nudger.announcements(), made);
   }
-  dds_delete(ground);
 }
