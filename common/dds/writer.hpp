@@ -12,6 +12,13 @@
 
 namespace despin::dds {
 
+// The heartbeat of a low-rate writer whose last samples someone waits to see acknowledged (a
+// service's status at its exit, the twin's forecast, the supervisor's commands): Cyclone's
+// readers (the recorder, the console) acknowledge only on a heartbeat, so with the profile's
+// 100 ms each such wait took up to 0.1 s. Fast DDS sends it only while a sample is
+// unacknowledged, so at these writers' rates it costs nothing.
+inline constexpr std::chrono::milliseconds kPromptAckHeartbeat{10};
+
 template <class T>
 class Writer {
  public:

@@ -193,14 +193,12 @@ std::string ServiceShell::missing_endpoints(std::string_view type, bool readers,
 
 ServiceShell::ServiceShell(dds::Participant& participant, std::string name,
                            ServiceOptions options, Wakeup& wakeup)
-    // The last heartbeat is waited for until every reader acknowledged it (beat()); the console
-    // and the recorder (Cyclone) acknowledge on a heartbeat, so with the profile's 100 ms one
-    // each service's exit would wait up to 0.1 s for them, as the twin's last MissionForecast
-    // did (twin_service.cpp). At 4 Hz a 10 ms heartbeat while a sample is unacknowledged costs
-    // nothing.
+    // The last heartbeat is waited for until every reader acknowledged it (beat()): with the
+    // profile's heartbeat each service's exit would wait up to 0.1 s for the console and the
+    // recorder, as the twin's last MissionForecast did (twin_service.cpp).
     : scenario_in_(participant), control_in_(participant),
       status_out_(participant, dds::topic_name<despin::ServiceStatus>(), dds::profile_name<despin::ServiceStatus>(),
-                  std::chrono::milliseconds(10)),
+                  dds::kPromptAckHeartbeat),
       name_(std::move(name)), options_(std::move(options)), wakeup_(wakeup) {
   scenario_in_.on_data([this] { wakeup_.notify(); });
   control_in_.on_data([this] { wakeup_.notify(); });

@@ -39,19 +39,16 @@ Rejection of_this_run(const T& x, uint64_t max_seq, const std::string& target_id
   if constexpr (std::is_same_v<T, despin::PulseResult>) return check_pulse(x, target_id);
   if constexpr (std::is_same_v<T, despin::PlantTruth>) return check_plant_truth(x, target_id);
 }
-
-constexpr std::chrono::milliseconds kCommandHeartbeat{10};
 }  // namespace
 
 RunMonitor::RunMonitor(dds::Participant& p, Wakeup& wakeup, const scenario::LoadedScenario& scn,
                        uint64_t max_pulses, topology::RunSet run)
-    // The console and the recorder (Cyclone) acknowledge on a heartbeat: with the profile's
-    // 100 ms one, every wait below for their acknowledgements took up to 0.1 s (STOP's took
-    // 0.10 s in every traced light run with the console; docs/console.md). Few samples, so a
-    // 10 ms heartbeat while one is unacknowledged costs nothing.
+    // Every command and announcement waits for its readers' acknowledgements (command()): with
+    // the profile's heartbeat STOP's wait took 0.10 s in every traced light run with the console
+    // (docs/console.md, session 11).
     : scenario_out_(p, dds::topic_name<despin::ScenarioAnnouncement>(), dds::profile_name<despin::ScenarioAnnouncement>(),
-                    kCommandHeartbeat),
-      control_out_(p, dds::topic_name<despin::RunControl>(), dds::profile_name<despin::RunControl>(), kCommandHeartbeat),
+                    dds::kPromptAckHeartbeat),
+      control_out_(p, dds::topic_name<despin::RunControl>(), dds::profile_name<despin::RunControl>(), dds::kPromptAckHeartbeat),
       state_in_(p), disturbance_in_(p), aim_in_(p), pulse_in_(p),
       status_in_(p), operator_in_(p), wakeup_(wakeup), scn_(scn), run_(run),
       join_({.lockstep = scn.proto.run().pacing() == scenario::PACING_LOCKSTEP, .max_seq = max_pulses + 1}),

@@ -51,10 +51,9 @@ TwinService::TwinService(dds::Participant& participant, ServiceShell& shell,
     // heartbeat), and the twin waits for them at its stop: with the profile's 100 ms heartbeat
     // the end-of-run forecast held the twin's exit up to 0.1 s
     // (docs/console-performance-log.md, "Session 8, in short").
-    // Low rate, so a 10 ms heartbeat while a forecast is unacknowledged costs nothing.
     : state_out_(participant),
       forecast_out_(participant, dds::topic_name<despin::MissionForecast>(), dds::profile_name<despin::MissionForecast>(),
-                    std::chrono::milliseconds(10)),
+                    dds::kPromptAckHeartbeat),
       pulse_in_(participant), peers_in_(participant),
       shell_(shell), options_(options), model_(scn), core_(mission::twin_config(scn, model_)),
       stop_(mission::stop_rule(scn)), forecaster_({stop_.capture_rate_rad_s, scn.rep_rate_hz}),
