@@ -145,6 +145,8 @@ void AlarmWatch::take() {
     } else {
       // The old run's alarms clear on the old writer; the new run's recording starts without them.
       rules_.new_run(limits);
+      twin_.reset();
+      services_.clear();
       for (const auto& a : rules_.evaluate(now_utc_ns())) publish(a);
       dds_delete(alarm_writer_);
       alarm_writer_ = make_alarm_writer();
@@ -152,6 +154,7 @@ void AlarmWatch::take() {
   }
   take_all<despin_TwinState>(state_reader_, [&](const despin_TwinState& s) {
     rules_.on_twin_state(s.seq, s.t_s, {s.omega_BN_B_rad_s[0], s.omega_BN_B_rad_s[1], s.omega_BN_B_rad_s[2]});
+    twin_ = TwinView{s.seq, s.pulses_applied, s.t_s, s.hold, s.end_of_run};
   });
   const std::uint64_t now = now_utc_ns();
   take_all<despin_ServiceStatus>(status_reader_, [&](const despin_ServiceStatus& s) {
@@ -162,6 +165,7 @@ void AlarmWatch::take() {
     b.samples_dropped = s.samples_dropped;
     b.detail = s.detail ? s.detail : "";
     rules_.on_status(b, now);
+    services_[b.name] = ServiceView{b.name, b.state, s.last_seq};
   });
 }
 
@@ -217,6 +221,13 @@ HttpReply AlarmWatch::acknowledge(std::string_view authorization, std::string_vi
   nlohmann::json out = to_json(a);
   out.update({{"acknowledged", true}, {"alarm_seq", seq_}, {"action_seq", action}});
   return reply(200, out);
+}
+
+LiveView AlarmWatch::live() const {
+  std::lock_guard lock(mutex_);
+  LiveView v{twin_, {}};
+  for (const auto& [name, s] : services_) v.services.push_back(s);
+  return v;
 }
 
 AlarmWatch::Counters AlarmWatch::counters() const {

@@ -14,7 +14,9 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
+#include <map>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <thread>
@@ -42,6 +44,9 @@ class AlarmWatch {
     std::uint64_t published = 0, acknowledged = 0, refused = 0, unauthorized = 0, malformed = 0;
   };
   Counters counters() const;
+  // This run's last TwinState and each service's last heartbeat, as taken (every kPeriod;
+  // GET /api/run).
+  LiveView live() const;
 
  private:
   void loop();
@@ -59,6 +64,8 @@ class AlarmWatch {
   std::string target_id_;
   dds_instance_handle_t announcer_ = 0;  // the writer of the last ScenarioAnnouncement taken (0: none yet)
   std::uint64_t seq_ = 0;
+  std::optional<TwinView> twin_;
+  std::map<std::string, ServiceView> services_;
   Counters counters_;
   std::atomic<bool> stop_{false};
   std::mutex wake_mutex_;             // stop() ends the loop's wait at once (the console's exit is on

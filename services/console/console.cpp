@@ -54,7 +54,8 @@ Console::Console(ConsoleOptions options) : opt_(std::move(options)) {
   try {
     ServerHooks hooks{[this] { return greeting(); }, [this](std::uint32_t id) { return advertised(id); },
                       [this](std::string_view a, std::string_view b) { return command(a, b); },
-                      [this](std::string_view a, std::string_view b) { return acknowledge(a, b); }, {}};
+                      [this](std::string_view a, std::string_view b) { return acknowledge(a, b); }, {},
+                      [this] { return run_status(); }};
     if (playback_)
       hooks.client_text = [this](std::string_view text) { return handle_parameter_request(text, *playback_); };
     server_ = std::make_unique<WsServer>(opt_.server, std::move(hooks));
@@ -157,6 +158,11 @@ HttpReply Console::acknowledge(std::string_view authorization, std::string_view 
   } catch (const std::exception& e) {  // a DDS write failed: said, the console goes on
     return {503, nlohmann::json{{"acknowledged", false}, {"reason", e.what()}}.dump()};
   }
+}
+
+HttpReply Console::run_status() {
+  if (!commands_) return {503, R"({"state":"none","reason":"despin-console --mcap serves a recording: there is no live run"})"};
+  return {200, run_status_json(commands_->view(), alarms_->live())};
 }
 
 std::optional<AlarmWatch::Counters> Console::alarm_counters() const {

@@ -102,6 +102,7 @@ class Console {
   std::vector<std::unique_ptr<Channel>> channels_;   // index = channel id - 1
   HttpReply command(std::string_view authorization, std::string_view body);
   HttpReply acknowledge(std::string_view authorization, std::string_view body);
+  HttpReply run_status();
 
   dds_entity_t participant_ = 0;                     // deleted by stop(), after the readers
   std::unique_ptr<ground::DiscoveryNudger> nudger_;  // live: its announcements (cyclone/discovery_nudger.hpp)

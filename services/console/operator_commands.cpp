@@ -90,4 +90,21 @@ std::string refusal(const RunView& run, RunCommandValue c) {
   return "unknown command";
 }
 
+std::string run_status_json(const RunView& run, const LiveView& live) {
+  static constexpr const char* kStates[] = {"STARTING", "READY", "RUNNING", "PAUSED", "STOPPING", "FAILED"};
+  const char* state = run.target_id.empty() || !run.started ? "none"
+                      : run.stopped                         ? "stopped"
+                      : run.paused                          ? "paused"
+                                                            : "running";
+  nlohmann::json j{{"state", state}, {"target_id", run.target_id}, {"fire_held", run.fire_held}, {"twin", nullptr},
+                   {"services", nlohmann::json::object()}};
+  if (const auto& t = live.twin)
+    j["twin"] = {{"seq", t->seq}, {"t_s", t->t_s}, {"pulses_applied", t->pulses_applied}, {"hold", t->hold},
+                 {"end_of_run", t->end_of_run}};
+  for (const ServiceView& s : live.services)
+    j["services"][s.name] = {{"state", s.state < std::size(kStates) ? kStates[s.state] : "state " + std::to_string(s.state)},
+                             {"last_seq", s.last_seq}};
+  return j.dump();
+}
+
 }  // namespace despin::console

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace despin::console {
 
@@ -47,5 +48,28 @@ struct RunView {
 
 // "" when the run's state allows `c`, else the reason ("the run is paused already").
 std::string refusal(const RunView& run, RunCommandValue c);
+
+// What the console last took of the run's own samples (alarm_watch.hpp): the twin's last
+// TwinState and each service's last heartbeat.
+struct TwinView {
+  std::uint64_t seq = 0, pulses_applied = 0;
+  double t_s = 0.0;
+  bool hold = false, end_of_run = false;
+};
+struct ServiceView {
+  std::string name;
+  std::uint32_t state = 0;  // idl/despin.idl ServiceState by value: 0 STARTING .. 5 FAILED
+  std::uint64_t last_seq = 0;
+};
+struct LiveView {
+  std::optional<TwinView> twin;
+  std::vector<ServiceView> services;  // by name
+};
+
+// The body of GET /api/run, for scripts and monitors that ask where the run is without a
+// WebSocket: {"state": "none" | "running" | "paused" | "stopped", "target_id", "fire_held",
+// "twin": {"seq", "t_s", "pulses_applied", "hold", "end_of_run"} or null before a TwinState,
+// "services": {"despin-twin": {"state": "PAUSED", "last_seq"}, ...}}.
+std::string run_status_json(const RunView& run, const LiveView& live);
 
 }  // namespace despin::console

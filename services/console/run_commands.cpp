@@ -151,6 +151,12 @@ HttpReply RunCommands::handle(std::string_view authorization, std::string_view b
   return reply(200, out);
 }
 
+RunView RunCommands::view() {
+  std::lock_guard lock(mutex_);
+  take_run_control();
+  return run_;
+}
+
 RunCommands::Counters RunCommands::counters() const {
   std::lock_guard lock(mutex_);
   return counters_;

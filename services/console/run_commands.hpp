@@ -43,6 +43,8 @@ class RunCommands {
     std::uint64_t accepted = 0, refused = 0, unauthorized = 0, malformed = 0;
   };
   Counters counters() const;
+  // The run as the RunControl samples seen so far tell it (any thread; GET /api/run).
+  RunView view();
 
  private:
   void take_run_control();  // mutex held

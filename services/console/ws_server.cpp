@@ -215,10 +215,12 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     const std::string_view api = target.substr(0, target.find('?'));
     const auto* hook = api == "/api/command" ? &server_.hooks.command
                        : api == "/api/alarm/acknowledge" ? &server_.hooks.acknowledge : nullptr;
-    if (hook && *hook) {
-      if (req.method() != http::verb::post) return refuse(http::status::method_not_allowed, "POST only");
+    const bool status = api == "/api/run" && server_.hooks.run_status;
+    if ((hook && *hook) || status) {
+      if (status && req.method() != http::verb::get) return refuse(http::status::method_not_allowed, "GET only");
+      if (!status && req.method() != http::verb::post) return refuse(http::status::method_not_allowed, "POST only");
       const auto auth = req[http::field::authorization];
-      const HttpReply r = (*hook)(std::string_view(auth.data(), auth.size()), req.body());
+      const HttpReply r = status ? server_.hooks.run_status() : (*hook)(std::string_view(auth.data(), auth.size()), req.body());
       auto res = std::make_shared<http::response<http::string_body>>(static_cast<http::status>(r.status), req.version());
       res->set(http::field::server, "despin-console");
       res->set(http::field::content_type, "application/json");

@@ -59,6 +59,9 @@ struct ServerHooks {
   // A client's text message before the subscriptions see it (I/O thread): the texts to send
   // back when the hook took it (playback parameters, playback_parameters.hpp), else nullopt.
   std::function<std::optional<std::vector<std::string>>(std::string_view text)> client_text;
+  // GET /api/run: where the run is (run_status_json, operator_commands.hpp), no token needed:
+  // the page's WebSocket shows the same to anyone who can reach the port. Unset: 404.
+  std::function<HttpReply()> run_status;
 };
 
 // One sample for publish(batch): its channel, receive time and payload.

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "command_token.hpp"
 #include "operator_commands.hpp"
@@ -130,6 +131,25 @@ TEST(AcknowledgeRequest, TheBodyNamesAnAlarmAndItsOperator) {
   EXPECT_THROW(parse_acknowledge_request(R"({"alarm_id": "", "operator": "alice"})"), std::invalid_argument);
   EXPECT_THROW(parse_acknowledge_request(R"({"alarm_id": "a/b", "operator": "al<ice"})"), std::invalid_argument);
   EXPECT_THROW(parse_acknowledge_request(R"({"alarm_id": "a/b", "operator": "alice", "x": 1})"), std::invalid_argument);
+}
+
+TEST(RunStatus, NamesTheRunsStateTheTwinsLastStateAndEachServicesHeartbeat) {
+  using nlohmann::json;
+  RunView run;
+  json j = json::parse(run_status_json(run, {}));
+  EXPECT_EQ(j, json::parse(R"({"state": "none", "target_id": "", "fire_held": false, "twin": null, "services": {}})"));
+  run.target_id = "DMSP";
+  run.apply(RunCommandValue::Start, false, true);
+  EXPECT_EQ(json::parse(run_status_json(run, {}))["state"], "running");
+  run.apply(RunCommandValue::Pause, true, false);
+  j = json::parse(run_status_json(run, LiveView{TwinView{41, 40, 0.5, true, false}, {{"despin-twin", 3, 40}, {"despin-x", 9, 1}}}));
+  EXPECT_EQ(j, json::parse(R"({"state": "paused", "target_id": "DMSP", "fire_held": true,
+    "twin": {"seq": 41, "pulses_applied": 40, "t_s": 0.5, "hold": true, "end_of_run": false},
+    "services": {"despin-twin": {"state": "PAUSED", "last_seq": 40}, "despin-x": {"state": "state 9", "last_seq": 1}}})"));
+  run.apply(RunCommandValue::Resume, true, false);
+  EXPECT_EQ(json::parse(run_status_json(run, {}))["state"], "running");
+  run.apply(RunCommandValue::Stop, false, true);  // stopped wins over paused: nothing goes on
+  EXPECT_EQ(json::parse(run_status_json(run, {}))["state"], "stopped");
 }
 
 }  // namespace

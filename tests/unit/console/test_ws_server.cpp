@@ -34,16 +34,22 @@ class Server : public ::testing::Test {
     o.port = 0;
     o.mounts = {{"/", dir_}};
     o.max_queue_bytes_per_client = 1u << 20;
-    server_ = std::make_unique<WsServer>(
-        o, ServerHooks{[] {
-                         return std::vector<std::string>{server_info_json("despin-console", "1"),
-                                                         advertise_json({{1, "despin_A", "cdr", "despin::A", "x", "omgidl"}})};
-                       },
-                       [](std::uint32_t id) { return id == 1; },
-                       [this](std::string_view auth, std::string_view body) {
-                         commands_.emplace_back(auth, body);
-                         return HttpReply{auth == "Bearer t" ? 200 : 401, R"({"accepted":true})"};
-                       }});
+    ServerHooks hooks{[] {
+                        return std::vector<std::string>{server_info_json("despin-console", "1"),
+                                                        advertise_json({{1, "despin_A", "cdr", "despin::A", "x", "omgidl"}})};
+                      },
+                      [](std::uint32_t id) { return id == 1; },
+                      [this](std::string_view auth, std::string_view body) {
+                        commands_.emplace_back(auth, body);
+                        return HttpReply{auth == "Bearer t" ? 200 : 401, R"({"accepted":true})"};
+                      },
+                      {},
+                      {},
+                      [this] {
+                        ++status_asked_;
+                        return HttpReply{200, R"({"state":"none"})"};
+                      }};
+    server_ = std::make_unique<WsServer>(o, std::move(hooks));
   }
   void TearDown() override {
     server_.reset();
@@ -83,6 +89,7 @@ class Server : public ::testing::Test {
   net::io_context ioc_;
   std::filesystem::path dir_;
   std::vector<std::pair<std::string, std::string>> commands_;  // (authorization, body) the hook got
+  int status_asked_ = 0;                                        // GET /api/run answered by the hook
   std::unique_ptr<WsServer> server_;
 };
 
@@ -192,6 +199,16 @@ TEST_F(Server, CommandsArePostedWithTheirAuthorizationToTheHook) {
   ASSERT_EQ(commands_.size(), 2u);  // the GET never reached it
   EXPECT_EQ(commands_[0], (std::pair<std::string, std::string>{"Bearer t", "{}"}));
   EXPECT_EQ(commands_[1], (std::pair<std::string, std::string>{"", "{}"}));
+}
+
+TEST_F(Server, TheRunStatusIsAGetWithoutTokenAndOtherMethodsAreRefused) {
+  std::string body;
+  EXPECT_EQ(http_status("GET /api/run HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n", &body), 200);
+  EXPECT_EQ(body, "{\"state\":\"none\"}\n");
+  EXPECT_EQ(http_status("GET /api/run?x=1 HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n"), 200);
+  EXPECT_EQ(http_status("POST /api/run HTTP/1.1\r\nHost: x\r\nContent-Length: 2\r\nConnection: close\r\n\r\n{}"), 405);
+  EXPECT_EQ(status_asked_, 2);  // the POST never reached it
+  EXPECT_TRUE(commands_.empty());
 }
 
 TEST_F(Server, ASlowClientsQueueIsBoundedAndDropsAreCounted) {
