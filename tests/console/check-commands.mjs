@@ -4,7 +4,8 @@
 // Run 1 (after SYNC_DIR/run1-started): PAUSE over HTTP; the page shows the twin PAUSED and
 // pulses_applied stays frozen for 2 s; then on the page's buttons RESUME without a token and
 // with a wrong one get 401 and change nothing, PAUSE is refused (409, "the run is paused
-// already"), RESUME with the token is accepted and pulses go on. Writes SYNC_DIR/run1-commanded.
+// already"), RESUME with the token is accepted and pulses go on; while paused, GET /api/run
+// says what the page shows. Writes SYNC_DIR/run1-commanded.
 // Run 2 (after SYNC_DIR/run2-started): HOLD_FIRE over HTTP, 1 s later RELEASE_FIRE, a second
 // RELEASE_FIRE refused ("fire is not held"), PAUSE, then the page's STOP (its confirmation
 // accepted). Writes SYNC_DIR/run2-commanded. The held pulses are checked in pulses.csv by the
@@ -73,6 +74,10 @@ await sleep(2000);
 const still = await get(() => [window.despin.pulsesApplied, window.despin.lastPulseSeq]);
 if (still[0] !== frozen[0] || still[1] !== frozen[1]) await fail(`paused, yet pulses went on: ${frozen} -> ${still}`);
 step(`run 1 paused at ${frozen[0]} pulses`);
+// GET /api/run says the same as the page: paused, the twin PAUSED, its last state's pulses.
+const status = await (await fetch(new URL("/api/run", url))).json();
+if (status.state !== "paused" || status.services?.["despin-twin"]?.state !== "PAUSED" || status.twin?.pulses_applied !== frozen[0])
+  await fail(`GET /api/run while paused at ${frozen[0]} pulses: ${JSON.stringify(status)}`);
 await expect(await press("RESUME", { "cmd-operator": "it-operator", "cmd-token": "" }), 401, "RESUME without a token");
 await expect(await press("RESUME", { "cmd-token": "0".repeat(64) }), 401, "RESUME with a wrong token");
 if ((await get(() => window.despin.run)) !== "PAUSE") await fail("a refused command reached the run");
@@ -89,12 +94,14 @@ step("run 1 resumed");
 // Run 2.
 await started("run2");
 await expect(await post("HOLD_FIRE"), 200, "HOLD_FIRE");
+step("run 2 fire held");
 await sleep(1000);  // pulses go on, held
 await expect(await post("RELEASE_FIRE"), 200, "RELEASE_FIRE");
 const release = await post("RELEASE_FIRE");
 await expect(release, 409, "a second RELEASE_FIRE");
 if (release.reason !== "fire is not held") await fail(`a second RELEASE_FIRE refused for "${release.reason}"`);
 await expect(await post("PAUSE"), 200, "PAUSE before STOP");
+step("run 2 released and paused");
 await pausedOnPage();
 await expect(await press("STOP"), 200, "STOP from the page");  // its confirmation is accepted (page.on("dialog"))
 await waitFor(() => window.despin.run === "STOP", "the page did not see STOP", 30000);

@@ -127,7 +127,8 @@ PY
 # 2c. Operator commands on the secure domain (docs/console.md, "Commands"): the console's
 # RunControl, with the console's identity and the topology's grant, is obeyed. PAUSE freezes the
 # twin (its PAUSED heartbeats in the recording keep one last_seq), RESUME continues, STOP ends the
-# run as the operator's stop; pulses.csv is the plain run's as far as it goes.
+# run as the operator's stop; pulses.csv is the plain run's as far as it goes. The console's GET
+# /api/run tells when the twin is paused and when it has gone past the plain run's pulses.
 NC=50000  # far more than the commands' few seconds at any speed: STOP ends it
 cport2="$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')"
 DESPIN_PKI_DIR="$PKI" "$BIN/despin" run "$SCENARIO" "${LIGHT[@]}" --pulses $NC --no-plots --mode distributed \
@@ -141,10 +142,19 @@ post() {  # post COMMAND: the HTTP status of the console's answer
   curl -s -o "$WORK/answer.json" -w '%{http_code}' -X POST -H "$auth" \
     -d "{\"command\":\"$1\",\"operator\":\"secure-op\"}" "http://127.0.0.1:$cport2/api/command"
 }
+until_status() {  # until_status PYTHON-EXPR-ON-j WHAT: polls the console's GET /api/run (60 s at most)
+  for _ in $(seq 600); do
+    curl -s -o "$WORK/status.json" "http://127.0.0.1:$cport2/api/run" && [[ "$(json "$WORK/status.json" "$1")" == True ]] && return
+    sleep 0.1
+  done
+  fail "the console's /api/run never showed $2: $(cat "$WORK/status.json")"
+}
 [[ "$(post PAUSE)" == 200 ]] || fail "secure PAUSE refused: $(cat "$WORK/answer.json")"
+until_status 'j["state"] == "paused" and j["services"].get("despin-twin", {}).get("state") == "PAUSED"' "the twin PAUSED"
 sleep 1.5
 [[ "$(post RESUME)" == 200 ]] || fail "secure RESUME refused: $(cat "$WORK/answer.json")"
-sleep 0.5
+# Past the plain run's length, however busy the machine, so that all of it is compared below.
+until_status "j['state'] == 'running' and bool(j['twin']) and j['twin']['pulses_applied'] > $N" "the twin past $N pulses"
 [[ "$(post STOP)" == 200 ]] || fail "secure STOP refused: $(cat "$WORK/answer.json")"
 wait $cmd_run || { cat "$WORK/secure-cmd.err" >&2; fail "the commanded secure run failed"; }
 grep -q "stopped by the operator (despin-console)" "$WORK/secure-cmd.err" || fail "no operator stop: $(cat "$WORK/secure-cmd.err")"
