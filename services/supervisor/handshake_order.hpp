@@ -29,8 +29,15 @@ std::vector<std::string> handshake_start_order(const std::vector<std::string>& s
 // left one pair late in 1 of 8 runs beside two busy loops, 20 ms in none of 8 (docs/security.md).
 inline constexpr std::chrono::milliseconds kHandshakeStartGap{20};
 
-// A secure run's (`security_dir` set) start order: handshake_start_order with that gap; an
-// insecure run's: the group's own, all at once.
+// The supervisor (`despin`) is on the domain before every service, so it is the running one
+// towards each newcomer: a service whose prefix sorts above the supervisor's receives the
+// supervisor's request before it knows the supervisor, and that pair authenticates 0.5 s late
+// whatever the order. make-pki.sh's subject names give the supervisor the largest prefix; a
+// PKI of one's own may not. "" when no service sorts above it, else one line naming them.
+std::string supervisor_handshake_warning(const std::vector<std::string>& services, const std::string& security_dir);
+
+// A secure run's (`security_dir` set) start order: handshake_start_order with that gap (and
+// the supervisor's warning on stderr, if any); an insecure run's: the group's own, all at once.
 ServiceStartOrder secure_start_order(const std::vector<std::string>& services, const std::string& security_dir);
 
 }  // namespace despin::services

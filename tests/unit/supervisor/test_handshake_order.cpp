@@ -45,6 +45,7 @@ TEST_F(HandshakeOrderTest, ServicesStartFromTheLargestPrefixDown) {
   identity("despin-jitter", "despin-jitter");
   identity("despin-optimiser", "despin-optimiser");
   identity("despin-tracer", "despin-tracer");
+  identity("despin", "despin");  // secure_start_order compares the supervisor's too
   const std::vector<std::string> topology_order{"despin-twin", "despin-jitter", "despin-optimiser", "despin-tracer"};
   const std::vector<std::string> expected{"despin-jitter", "despin-optimiser", "despin-tracer", "despin-twin"};
   EXPECT_EQ(handshake_start_order(topology_order, dir_.string()), expected);
@@ -55,6 +56,17 @@ TEST_F(HandshakeOrderTest, ServicesStartFromTheLargestPrefixDown) {
   const ServiceStartOrder insecure = secure_start_order(topology_order, "");
   EXPECT_TRUE(insecure.names.empty());
   EXPECT_EQ(insecure.gap.count(), 0);
+}
+
+TEST_F(HandshakeOrderTest, ASupervisorIdentityThatSortsBelowAServiceIsSaid) {
+  identity("despin-twin", "despin-twin-1");    // c1f667…
+  identity("despin-jitter", "despin-jitter");  // f52071…
+  identity("despin", "despin");                // fd23dd…: above both, as make-pki.sh makes it
+  EXPECT_EQ(supervisor_handshake_warning({"despin-twin", "despin-jitter"}, dir_.string()), "");
+  identity("despin", "despin-twin-1");         // c1f667…: below the jitter's, equal to the twin's
+  const std::string w = supervisor_handshake_warning({"despin-twin", "despin-jitter"}, dir_.string());
+  EXPECT_NE(w.find("smaller GUID prefix than despin-jitter's"), std::string::npos) << w;
+  EXPECT_EQ(w.find("despin-twin"), std::string::npos) << w;  // an equal prefix is not above
 }
 
 TEST_F(HandshakeOrderTest, AMissingIdentityIsRefused) {
