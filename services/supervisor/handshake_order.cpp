@@ -29,7 +29,9 @@ std::vector<std::string> largest_first(Keyed keyed) {
   return out;
 }
 
-std::string warning_for(const security::GuidPrefix6& supervisor, const Keyed& keyed) {
+// The services of `keyed` whose prefix sorts above the supervisor's (its identity is "despin").
+std::string warning_for(const Keyed& keyed, const std::string& security_dir) {
+  const security::GuidPrefix6 supervisor = prefix_of("despin", security_dir);
   std::string above;
   for (const auto& [prefix, name] : keyed)
     if (prefix > supervisor) above += (above.empty() ? "" : ", ") + name;
@@ -47,13 +49,13 @@ std::vector<std::string> handshake_start_order(const std::vector<std::string>& s
 }
 
 std::string supervisor_handshake_warning(const std::vector<std::string>& services, const std::string& security_dir) {
-  return warning_for(prefix_of("despin", security_dir), keyed_by_prefix(services, security_dir));
+  return warning_for(keyed_by_prefix(services, security_dir), security_dir);
 }
 
 ServiceStartOrder secure_start_order(const std::vector<std::string>& services, const std::string& security_dir) {
   if (security_dir.empty()) return {};
   Keyed keyed = keyed_by_prefix(services, security_dir);  // each certificate read once
-  if (const std::string w = warning_for(prefix_of("despin", security_dir), keyed); !w.empty())
+  if (const std::string w = warning_for(keyed, security_dir); !w.empty())
     std::cerr << "despin run: " << w << std::endl;
   return {largest_first(std::move(keyed)), kHandshakeStartGap};
 }
